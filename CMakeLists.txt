@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(isolux VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ISOLUX_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ISOLUX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings are errors in isolux's own code only; third-party headers are
+# included as SYSTEM by their imported targets.
+function(isolux_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                                           -Wconversion -Wno-sign-conversion -Werror)
+endfunction()
+
+# Each folder is one static library; dependencies only point downwards:
+# core <- sampling <- meshing <- solver, with io and app on top.
+add_subdirectory(core)
+add_subdirectory(sampling)
+add_subdirectory(io)
+add_subdirectory(app)
+
+if(ISOLUX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ISOLUX_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,38 @@
+# Thin wrapper over CMake presets. `make demo` and `make test` do all the
+# set-up they need on a fresh Debian 12 machine (as root, or with sudo).
+PRESET ?= release
+BUILD  := build/$(PRESET)
+JOBS   ?= $(shell nproc)
+
+.PHONY: all deps configure build demo test bench format check-format clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/build.ninja: CMakeLists.txt CMakePresets.json | deps
+	cmake --preset $(PRESET)
+
+configure: deps $(BUILD)/build.ninja
+
+build: configure
+	cmake --build --preset $(PRESET) -j $(JOBS)
+
+demo: build
+	@bash scripts/demo.sh $(BUILD)
+
+test: build
+	ctest --preset $(PRESET) -j $(JOBS)
+
+bench: build
+	$(BUILD)/bench/isolux_bench_kernel
+
+format:
+	find core sampling meshing solver io app tests bench -name '*.h' -o -name '*.cpp' | xargs -r clang-format -i
+
+check-format:
+	find core sampling meshing solver io app tests bench -name '*.h' -o -name '*.cpp' | xargs -r clang-format --dry-run -Werror
+
+clean:
+	rm -rf build out

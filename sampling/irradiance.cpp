@@ -1,0 +1,112 @@
+#include "sampling/irradiance.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <type_traits>
+
+#include "core/error.h"
+#include "core/polygon.h"
+#include "sampling/irradiance_kernel.h"
+
+namespace isolux {
+
+PolygonEmitter PolygonEmitter::fromVertices(std::vector<Vec3d> vertices, double radiance) {
+  const Vec3d n = newellNormal(vertices);
+  ISOLUX_CHECK(lengthSquared(n) > 0);
+  return {std::move(vertices), normalize(n), radiance};
+}
+
+double polygonFactor(std::span<const Vec3d> vertices, const Vec3d& frontNormal, const Vec3d& x,
+                     const Vec3d& n) {
+  return kernel::polygonFactor(vertices, frontNormal, x, n);
+}
+
+double discFactor(const DiscEmitter& disc, const Vec3d& x, const Vec3d& n) {
+  return kernel::discFactor(disc, x, n);
+}
+
+namespace {
+
+// G for any emitter and scalar type; the emitter's radiance is applied by
+// the caller.
+template <class T>
+T factor(const Emitter& emitter, const Vec3<T>& x, const Vec3d& n) {
+  return std::visit(
+      [&](const auto& e) -> T {
+        using E = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<E, PolygonEmitter>) {
+          return kernel::polygonFactor(std::span<const Vec3d>(e.vertices), e.normal, x, n);
+        } else {
+          return kernel::discFactor(e, x, n);
+        }
+      },
+      emitter);
+}
+
+double radianceOf(const Emitter& emitter) {
+  return std::visit([](const auto& e) { return e.radiance; }, emitter);
+}
+
+}  // namespace
+
+double irradiance(const Emitter& emitter, const Vec3d& x, const Vec3d& n) {
+  return radianceOf(emitter) * factor<double>(emitter, x, n);
+}
+
+LineDerivatives irradianceAlongLine(const Emitter& emitter, const Vec3d& origin,
+                                    const Vec3d& direction, const Vec3d& n, double t) {
+  using J = Jet<double>;
+  const Vec3<J> x{J(origin.x + t * direction.x, direction.x, 0),
+                  J(origin.y + t * direction.y, direction.y, 0),
+                  J(origin.z + t * direction.z, direction.z, 0)};
+  const J g = factor<J>(emitter, x, n);
+  const double L = radianceOf(emitter);
+  return {L * g.v, L * g.d, L * g.dd};
+}
+
+double irradiance(const Emitter& emitter, const Vec3d& x, const Vec3d& n,
+                  EvaluationCounter& counter) {
+  counter.add({1, 0});
+  return irradiance(emitter, x, n);
+}
+
+LineDerivatives irradianceAlongLine(const Emitter& emitter, const Vec3d& origin,
+                                    const Vec3d& direction, const Vec3d& n, double t,
+                                    EvaluationCounter& counter) {
+  counter.add({0, 1});
+  return irradianceAlongLine(emitter, origin, direction, n, t);
+}
+
+void irradianceBatch(const Emitter& emitter, std::span<const Vec3d> points,
+                     std::span<const Vec3d> normals, std::span<double> out,
+                     EvaluationCounter& counter) {
+  ISOLUX_CHECK(normals.size() == points.size() || normals.size() == 1);
+  ISOLUX_CHECK(out.size() == points.size());
+  const bool oneNormal = normals.size() == 1;
+  const double L = radianceOf(emitter);
+  // Dispatch on the emitter type once, outside the loop.
+  auto run = [&](auto&& g) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i != range.end(); ++i)
+                          out[i] = L * g(points[i], normals[oneNormal ? 0 : i]);
+                      });
+  };
+  std::visit(
+      [&](const auto& e) {
+        using E = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<E, PolygonEmitter>) {
+          const std::span<const Vec3d> v(e.vertices);
+          run([&](const Vec3d& x, const Vec3d& n) {
+            return kernel::polygonFactor(v, e.normal, x, n);
+          });
+        } else {
+          run([&](const Vec3d& x, const Vec3d& n) { return kernel::discFactor(e, x, n); });
+        }
+      },
+      emitter);
+  counter.add({points.size(), 0});
+}
+
+}  // namespace isolux

@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per library; every case is registered with ctest.
+function(isolux_test_binary name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  isolux_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "ISOLUX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+isolux_test_binary(core_tests SOURCES ${CORE_TEST_SOURCES} LIBS isolux_core)
+
+file(GLOB SAMPLING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sampling/*.cpp)
+isolux_test_binary(sampling_tests SOURCES ${SAMPLING_TEST_SOURCES} LIBS isolux_sampling)
+# The stress test's oracle instantiates the kernel in quadruple precision.
+target_compile_options(sampling_tests PRIVATE -fext-numeric-literals)
+target_link_libraries(sampling_tests PRIVATE quadmath)
+
+file(GLOB IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+if(IO_TEST_SOURCES)
+  isolux_test_binary(io_tests SOURCES ${IO_TEST_SOURCES} LIBS isolux_io)
+endif()
+
+# Command-line tests run the real `isolux` executable.
+file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+if(APP_TEST_SOURCES)
+  isolux_test_binary(app_tests SOURCES ${APP_TEST_SOURCES} LIBS isolux_core)
+  add_dependencies(app_tests isolux)
+  target_compile_definitions(app_tests PRIVATE ISOLUX_EXECUTABLE="$<TARGET_FILE:isolux>"
+                                               ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
