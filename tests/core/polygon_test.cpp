@@ -1,0 +1,80 @@
+#include "core/polygon.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace isolux {
+namespace {
+
+std::vector<Vec3d> unitSquare() { return {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}; }
+
+TEST(Polygon, NewellNormalFollowsVertexOrder) {
+  const Vec3d n = newellNormal(unitSquare());
+  EXPECT_DOUBLE_EQ(n.z, 2.0);  // twice the area, pointing to the front (+z for CCW)
+  std::vector<Vec3d> reversed(unitSquare().rbegin(), unitSquare().rend());
+  EXPECT_DOUBLE_EQ(newellNormal(reversed).z, -2.0);
+}
+
+TEST(Polygon, AreaAndCentroidFarFromOrigin) {
+  std::vector<Vec3d> square = unitSquare();
+  for (Vec3d& v : square) v += Vec3d{1e6, -2e6, 3e6};
+  EXPECT_NEAR(polygonArea(square), 1.0, 1e-9);
+  const Vec3d c = polygonCentroid(square);
+  EXPECT_NEAR(c.x, 1e6 + 0.5, 1e-9);
+  EXPECT_NEAR(c.y, -2e6 + 0.5, 1e-9);
+}
+
+TEST(Polygon, CentroidOfNonConvexLShape) {
+  // L of three unit squares: centroid is the mean of their centres.
+  const std::vector<Vec3d> l = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
+  const Vec3d c = polygonCentroid(l);
+  EXPECT_NEAR(c.x, (0.5 + 1.5 + 0.5) / 3, 1e-15);
+  EXPECT_NEAR(c.y, (0.5 + 0.5 + 1.5) / 3, 1e-15);
+  EXPECT_FALSE(isConvex(l));
+  EXPECT_TRUE(isConvex(unitSquare()));
+}
+
+TEST(Polygon, RepeatedVerticesAreRemoved) {
+  const std::vector<Vec3d> v = {{0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}};
+  EXPECT_EQ(withoutRepeatedVertices(v).size(), 3u);
+}
+
+TEST(Polygon, ValidPolygonsPass) {
+  EXPECT_TRUE(checkPolygon(unitSquare()));
+  const std::vector<Vec3d> l = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
+  EXPECT_TRUE(checkPolygon(l));
+}
+
+TEST(Polygon, DefectsAreNamed) {
+  EXPECT_EQ(checkPolygon(std::vector<Vec3d>{{0, 0, 0}, {1, 0, 0}}).defect,
+            PolygonDefect::kTooFewVertices);
+  EXPECT_EQ(checkPolygon(std::vector<Vec3d>{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}).defect,
+            PolygonDefect::kZeroArea);
+  EXPECT_EQ(checkPolygon(std::vector<Vec3d>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0.1}, {0, 1, 0}}).defect,
+            PolygonDefect::kNonPlanar);
+  // A bow tie.
+  const PolygonCheck bowTie =
+      checkPolygon(std::vector<Vec3d>{{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}});
+  EXPECT_EQ(bowTie.defect, PolygonDefect::kSelfIntersecting);
+  EXPECT_NE(bowTie.detail.find("edges 0 and 2"), std::string::npos) << bowTie.detail;
+  const double nan = std::nan("");
+  EXPECT_EQ(checkPolygon(std::vector<Vec3d>{{0, 0, 0}, {1, 0, nan}, {1, 1, 0}}).defect,
+            PolygonDefect::kNonFinite);
+  // A spike folding back along an edge.
+  EXPECT_EQ(checkPolygon(std::vector<Vec3d>{{0, 0, 0}, {2, 0, 0}, {1, 0, 0}, {1, 1, 0}}).defect,
+            PolygonDefect::kSelfIntersecting);
+}
+
+TEST(Polygon, PlanarityToleranceIsRelativeToSize) {
+  // The same shape at 1e-6 and 1e6 scale: planarity is judged relative to size.
+  for (double s : {1e-6, 1.0, 1e6}) {
+    const std::vector<Vec3d> ok = {{0, 0, 0}, {s, 0, 0}, {s, s, 1e-9 * s}, {0, s, 0}};
+    const std::vector<Vec3d> bad = {{0, 0, 0}, {s, 0, 0}, {s, s, 1e-3 * s}, {0, s, 0}};
+    EXPECT_TRUE(checkPolygon(ok)) << s;
+    EXPECT_EQ(checkPolygon(bad).defect, PolygonDefect::kNonPlanar) << s;
+  }
+}
+
+}  // namespace
+}  // namespace isolux
