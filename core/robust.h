@@ -31,6 +31,12 @@ inline double differenceOfProducts(double a, double b, double c, double d) {
   return dop + err;
 }
 
+// a + b = s + e exactly, given |a| >= |b| or a == 0 (Dekker's FastTwoSum).
+inline TwoSum fastTwoSum(double a, double b) {
+  const double s = a + b;
+  return {s, b - (s - a)};
+}
+
 // A vector held as an unevaluated sum hi + lo, as produced by subtracting
 // two points exactly.
 struct Vec3dd {
@@ -41,6 +47,26 @@ inline Vec3dd exactDifference(const Vec3d& a, const Vec3d& b) {
   const TwoSum x = twoSum(a.x, -b.x);
   const TwoSum y = twoSum(a.y, -b.y);
   const TwoSum z = twoSum(a.z, -b.z);
+  return {{x.s, y.s, z.s}, {x.e, y.e, z.e}};
+}
+
+// a + (b - a) s in double-double arithmetic: the point at parameter s on
+// the line through a and b, exactly on that line to O(eps^2) even when it is
+// close to the origin (the receiver point). A rounding of s only slides the
+// point along the line.
+inline Vec3dd pointOnLine(const Vec3dd& a, const Vec3dd& b, double s) {
+  auto component = [s](double ah, double al, double bh, double bl) {
+    const TwoSum e = twoSum(bh, -ah);
+    const double elo = e.e + (bl - al);
+    const double ph = e.s * s;
+    const double plo = std::fma(e.s, s, -ph) + elo * s;
+    const TwoSum sum = twoSum(ah, ph);
+    const TwoSum out = fastTwoSum(sum.s, sum.e + (al + plo));
+    return out;
+  };
+  const TwoSum x = component(a.hi.x, a.lo.x, b.hi.x, b.lo.x);
+  const TwoSum y = component(a.hi.y, a.lo.y, b.hi.y, b.lo.y);
+  const TwoSum z = component(a.hi.z, a.lo.z, b.hi.z, b.lo.z);
   return {{x.s, y.s, z.s}, {x.e, y.e, z.e}};
 }
 

@@ -68,7 +68,10 @@ class Scratch {
 template <class T>
 struct RelativeVertex {
   using Type = Vec3<T>;
-  static Type make(const Vec3d& v, const Vec3<T>& x) { return Vec3<T>(v) - x; }
+  template <class V>
+  static Type make(const V& v, const Vec3<T>& x) {
+    return Vec3<T>(v) - x;
+  }
   static Vec3<T> value(const Type& r) { return r; }
 };
 template <>
@@ -84,23 +87,34 @@ inline double dotN(const Vec3d& n, const Vec3dd& r) {
 
 // One edge's term of Eq. (2): beta * n . unit(a x b), beta the angle the
 // edge subtends at x, computed as atan2(|a x b|, a . b) (never an acos).
+//
+// An edge along the horizon (both ends on the receiver's tangent plane, as
+// the chord a clipping leaves) lies in a plane through x whose normal is n
+// itself, so n . unit(a x b) = +-1 exactly; computing it would instead
+// amplify the rounding of the clipped ends by 1/distance when x lies close
+// to the chord (a receiver point just in front of the emitter's plane).
 template <class N, class T>
-T edgeTerm(const Vec3<T>& a, const Vec3<T>& b, const Vec3<N>& n) {
+T edgeTerm(const Vec3<T>& a, const Vec3<T>& b, const Vec3<N>& n, bool alongHorizon = false) {
   using std::atan2;
   using std::sqrt;
   const Vec3<T> c = cross(a, b);
   const T c2 = dot(c, c);
   if (!(c2 > T(0))) return T(0);  // a, b parallel: beta = 0 (x is never on an edge)
   const T s = sqrt(c2);
-  return atan2(s, dot(a, b)) * dotN(n, c) / s;
+  const T beta = atan2(s, dot(a, b));
+  if (alongHorizon) return dotN(n, c) > T(0) ? beta : -beta;
+  return beta * dotN(n, c) / s;
 }
-inline double edgeTerm(const Vec3dd& a, const Vec3dd& b, const Vec3d& n) {
+inline double edgeTerm(const Vec3dd& a, const Vec3dd& b, const Vec3d& n,
+                       bool alongHorizon = false) {
   const Vec3d c = accurateCross(a, b);
   const double c2 = dot(c, c);
   if (!(c2 > 0)) return 0;
   const double s = std::sqrt(c2);
   const double d = dot(a.hi, b.hi) + (dot(a.hi, b.lo) + dot(a.lo, b.hi));
-  return std::atan2(s, d) * dot(n, c) / s;
+  const double beta = std::atan2(s, d);
+  if (alongHorizon) return dot(n, c) > 0 ? beta : -beta;
+  return beta * dot(n, c) / s;
 }
 
 // The point where edge (a, b) crosses the horizon plane, given the signed
@@ -110,10 +124,11 @@ Vec3<T> horizonCrossing(const Vec3<T>& a, const Vec3<T>& b, const T& da, const T
   const T s = da / (da - db);
   return a + (b - a) * s;
 }
+// In double the crossing is kept exactly on the edge line (core/robust.h):
+// the clipped edge's direction, seen from a receiver point next to it, is as
+// ill-conditioned as the unclipped one.
 inline Vec3dd horizonCrossing(const Vec3dd& a, const Vec3dd& b, double da, double db) {
-  const double s = da / (da - db);
-  const Vec3d av = a.hi + a.lo;
-  return {av + ((b.hi - a.hi) + (b.lo - a.lo)) * s, {}};
+  return pointOnLine(a, b, da / (da - db));
 }
 
 // --- Polygon (seed Eq. (2)).
@@ -123,11 +138,17 @@ inline Vec3dd horizonCrossing(const Vec3dd& a, const Vec3dd& b, double da, doubl
 // Clipping a non-convex polygon by one plane (Sutherland-Hodgman) may leave
 // zero-width bridges along the horizon; they are traversed once each way, so
 // their terms cancel and the sum stays exact.
-template <class T, class N>
-T polygonFactor(std::span<const Vec3d> vertices, const Vec3d& frontNormal, const Vec3<T>& x,
-                const Vec3<N>& n) {
+//
+// If `magnitude` is given it receives (1/2) sum_i |term_i|: the size of the
+// numbers the sum cancels, so that magnitude / G is the kernel's condition
+// number (used by the stress test). V, the vertex type, is Vec3d but for the
+// stress test's perturbed high-precision inputs.
+template <class T, class N, class V = Vec3d>
+T polygonFactor(std::span<const V> vertices, const Vec3d& frontNormal, const Vec3<T>& x,
+                const Vec3<N>& n, T* magnitude = nullptr) {
   using Rel = RelativeVertex<T>;
   using R = typename Rel::Type;
+  if (magnitude) *magnitude = T(0);
   const std::size_t count = vertices.size();
   if (count < 3) return T(0);
 
@@ -149,26 +170,41 @@ T polygonFactor(std::span<const Vec3d> vertices, const Vec3d& frontNormal, const
   if (!(front > T(0)) || above == 0) return T(0);  // behind the emitter, or below the horizon
 
   T sum = T(0);
-  if (above == static_cast<int>(count)) {
-    for (std::size_t i = 0; i < count; ++i) sum += edgeTerm(r[(i + 1) % count], r[i], n);
-    return sum * T(0.5);
-  }
+  // onHorizon[i]: ring vertex i is a clipping crossing (nullptr: none is).
+  auto accumulate = [&](const R* ring, std::size_t size, const unsigned char* onHorizon) {
+    for (std::size_t i = 0; i < size; ++i) {
+      const std::size_t j = (i + 1) % size;
+      const bool horizonEdge = onHorizon && onHorizon[i] && onHorizon[j];
+      const T term = edgeTerm(ring[j], ring[i], n, horizonEdge);
+      sum += term;
+      if (magnitude) *magnitude += T(0.5) * (term < T(0) ? -term : term);
+    }
+    // G >= 0; a rounding below zero (an emitter barely above the horizon)
+    // is clamped.
+    return sum > T(0) ? sum * T(0.5) : T(0);
+  };
+  if (above == static_cast<int>(count)) return accumulate(r, count, nullptr);
 
   // Clip to the horizon (Sutherland-Hodgman against one plane).
   Scratch<R> clippedStore(2 * count);
+  Scratch<unsigned char> crossingStore(2 * count);
   R* clipped = clippedStore.data();
+  unsigned char* crossing = crossingStore.data();
   std::size_t m = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const std::size_t j = (i + 1) % count;
     const bool inI = h[i] > T(0), inJ = h[j] > T(0);
-    if (inI) clipped[m++] = r[i];
+    if (inI) {
+      crossing[m] = 0;
+      clipped[m++] = r[i];
+    }
     if (inI != inJ) {
+      crossing[m] = 1;
       clipped[m++] = inI ? horizonCrossing(r[i], r[j], h[i], h[j])
                          : horizonCrossing(r[j], r[i], h[j], h[i]);
     }
   }
-  for (std::size_t i = 0; i < m; ++i) sum += edgeTerm(clipped[(i + 1) % m], clipped[i], n);
-  return sum * T(0.5);
+  return accumulate(clipped, m, crossing);
 }
 
 // --- Disc.

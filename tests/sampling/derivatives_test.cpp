@@ -11,18 +11,17 @@
 namespace isolux {
 namespace {
 
-// Fourth-order central differences of E(origin + t d).
-struct FiniteDifferences {
-  double first, second;
-};
-FiniteDifferences finiteDifferences(const Emitter& e, const Vec3d& o, const Vec3d& d,
-                                    const Vec3d& n, double t, double h) {
-  auto f = [&](double s) { return irradiance(e, o + d * s, n); };
-  const double fm2 = f(t - 2 * h), fm1 = f(t - h), f0 = f(t), fp1 = f(t + h), fp2 = f(t + 2 * h);
-  return {(fm2 - 8 * fm1 + 8 * fp1 - fp2) / (12 * h),
-          (-fm2 + 16 * fm1 - 30 * f0 + 16 * fp1 - fp2) / (12 * h * h)};
+// Fourth-order central difference of f at t with step h.
+template <class F>
+double centralDifference(F f, double t, double h) {
+  return (f(t - 2 * h) - 8 * f(t - h) + 8 * f(t + h) - f(t + 2 * h)) / (12 * h);
 }
 
+// E' against differences of E, and E'' against differences of the jets' E'
+// (differencing E twice would amplify the kernel's rounding by 1/h^2). The
+// tolerance adds the differences' own error, estimated from two steps, and
+// their rounding noise: the kernel is accurate to about 1e-10 relative in
+// its worst-conditioned cases (a disc barely above the horizon).
 void checkAgainstFiniteDifferences(const Emitter& e, const Vec3d& o, const Vec3d& d,
                                    const Vec3d& n, double t, const char* what) {
   const LineDerivatives jet = irradianceAlongLine(e, o, d, n, t);
@@ -30,15 +29,16 @@ void checkAgainstFiniteDifferences(const Emitter& e, const Vec3d& o, const Vec3d
   // with the production kernel to rounding, not bit for bit.
   const double value = irradiance(e, o + d * t, n);
   EXPECT_NEAR(jet.value, value, 1e-12 * std::abs(value) + 1e-15) << what;
-  // The finite differences' own error is estimated from two step sizes and
-  // added to the tolerance: near a horizon event (a disc barely above the
-  // horizon) E's higher derivatives are large and h = 1e-3 is not small.
-  const FiniteDifferences fd = finiteDifferences(e, o, d, n, t, 1e-3);
-  const FiniteDifferences fd2 = finiteDifferences(e, o, d, n, t, 5e-4);
+  auto f = [&](double s) { return irradiance(e, o + d * s, n); };
+  auto fp = [&](double s) { return irradianceAlongLine(e, o, d, n, s).first; };
+  const double h = 1e-3;
+  const double d1 = centralDifference(f, t, h / 2), d1Coarse = centralDifference(f, t, h);
+  const double d2 = centralDifference(fp, t, h / 2), d2Coarse = centralDifference(fp, t, h);
   const double scale = std::abs(jet.value) + std::abs(jet.first) + std::abs(jet.second);
-  EXPECT_NEAR(jet.first, fd2.first, 1e-7 * scale + 2 * std::abs(fd.first - fd2.first))
+  EXPECT_NEAR(jet.first, d1, 1e-8 * scale + 2 * std::abs(d1 - d1Coarse) + 1e-10 * std::abs(value) / h)
       << what << " t=" << t;
-  EXPECT_NEAR(jet.second, fd2.second, 1e-5 * scale + 2 * std::abs(fd.second - fd2.second))
+  EXPECT_NEAR(jet.second, d2,
+              1e-8 * scale + 2 * std::abs(d2 - d2Coarse) + 1e-10 * std::abs(jet.first) / h)
       << what << " t=" << t;
 }
 

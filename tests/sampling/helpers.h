@@ -2,6 +2,7 @@
 // motions, and closed forms coded from their formulas.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
