@@ -1,0 +1,43 @@
+// Command-line arguments of a subcommand: `--name VALUE`, `--name=VALUE`,
+// `--flag`, `-h`/`--help`, positional arguments, and `--` to end options.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace isolux {
+
+// Bad usage (unknown option, missing value): main prints it and exits 2.
+// The message starts with the command's name, as in "irradiance: ...".
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct OptionSpec {
+  std::string_view name;  // without the leading "--"
+  bool takesValue = false;
+};
+
+struct Arguments {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string, std::less<>> values;  // options given with a value
+  std::set<std::string, std::less<>> flags;                // options given without one
+  bool help = false;
+
+  std::optional<std::string> value(std::string_view name) const;
+  bool flag(std::string_view name) const { return flags.contains(name); }
+};
+
+// Throws UsageError for an unknown option, a missing or unexpected value,
+// or an option given twice.
+Arguments parseArguments(std::span<const std::string> args, std::span<const OptionSpec> options,
+                         std::string_view command);
+
+}  // namespace isolux

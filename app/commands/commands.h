@@ -1,0 +1,24 @@
+// The subcommands of `isolux`, one file each. Each takes the arguments after
+// its name, returns the exit status, and throws InputError (bad input) or
+// UsageError (bad usage); main catches both.
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace isolux {
+
+struct Command {
+  std::string_view name;
+  std::string_view summary;  // one line for `isolux --help`
+  int (*run)(std::span<const std::string> args);
+};
+
+int runIrradiance(std::span<const std::string> args);
+
+inline constexpr Command kCommands[] = {
+    {"irradiance", "direct irradiance at receiver points (exact, per emitter)", &runIrradiance},
+};
+
+}  // namespace isolux

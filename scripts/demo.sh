@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The isolux demo: direct irradiance on a floor grid under a square lamp.
+#
+# Usage: scripts/demo.sh BUILD_DIR   (e.g. build/release; `make demo` passes it)
+# Writes out/demo/irradiance.csv under the repository root and prints a
+# summary. The floor cannot block the lamp's light on itself, so the run
+# passes --unoccluded (occlusion is not implemented yet; see docs/cli.md).
+set -euo pipefail
+
+if [[ $# -ne 1 ]]; then
+  echo "usage: $0 BUILD_DIR" >&2
+  exit 2
+fi
+# Resolve BUILD_DIR before moving to the repository root, so that a path
+# relative to the caller's directory still works.
+build_dir=$(cd "$1" && pwd)
+cd "$(dirname "$0")/.."
+
+isolux="$build_dir/app/isolux"
+if [[ ! -x "$isolux" ]]; then
+  echo "$0: $isolux not found; build first (make build)" >&2
+  exit 2
+fi
+
+scene=data/scenes/square_lamp.json
+points=data/scenes/floor_grid.csv
+out=out/demo/irradiance.csv
+mkdir -p "$(dirname "$out")"
+"$isolux" irradiance "$scene" --points "$points" --unoccluded --out "$out"
+
+echo "isolux demo: 1 m x 1 m lamp (L = 100 W/(m^2 sr)) 2.5 m above a 4 m x 4 m floor"
+awk -F, 'NR > 1 {
+           n++; sum += $7
+           if (n == 1 || $7 < min) min = $7
+           if (n == 1 || $7 > max) max = $7
+         }
+         END {
+           printf "  points:  %d\n", n
+           printf "  min E:   %.6g W/m^2\n", min
+           printf "  max E:   %.6g W/m^2\n", max
+           printf "  mean E:  %.6g W/m^2\n", sum / n
+         }' "$out"
+echo "  output:  $out (columns x,y,z,nx,ny,nz,E)"
