@@ -1,1 +1,8 @@
+find_package(benchmark REQUIRED)
+find_package(TBB REQUIRED)
 
+# Benchmarks are programs, not tests: ctest does not run them. Figures go to
+# BENCHMARKS.md with the command and the machine.
+add_executable(isolux_bench_kernel kernel_bench.cpp)
+target_link_libraries(isolux_bench_kernel PRIVATE isolux_sampling benchmark::benchmark TBB::tbb)
+isolux_warnings(isolux_bench_kernel)

@@ -123,15 +123,29 @@ PolygonCheck checkPolygon(std::span<const Vec3d> vertices, const PolygonToleranc
             "has " + std::to_string(vertices.size()) + " distinct vertices; a polygon needs 3"};
   }
   const double diameter = polygonDiameter(vertices);
+  if (!(diameter > 0)) return {PolygonDefect::kZeroArea, "has zero area (all its vertices coincide)"};
+  // The plane to judge the polygon in: Newell's normal, unless the signed
+  // area cancels (a bow tie), in which case the widest vertex triangle's
+  // normal, so that the crossing is reported rather than a zero area.
   const Vec3d normal = newellNormal(vertices);
   const double twiceArea = length(normal);
-  if (!(diameter > 0) || !(twiceArea > 2 * tol.area * diameter * diameter)) {
-    return {PolygonDefect::kZeroArea, "has zero area (its vertices are collinear)"};
+  Vec3d planeNormal = normal;
+  if (!(twiceArea > 2 * tol.area * diameter * diameter)) {
+    planeNormal = {};
+    for (std::size_t i = 1; i < vertices.size(); ++i)
+      for (std::size_t j = i + 1; j < vertices.size(); ++j) {
+        const Vec3d c = cross(vertices[i] - vertices[0], vertices[j] - vertices[0]);
+        if (lengthSquared(c) > lengthSquared(planeNormal)) planeNormal = c;
+      }
+    if (!(length(planeNormal) > 2 * tol.area * diameter * diameter))
+      return {PolygonDefect::kZeroArea, "has zero area (its vertices are collinear)"};
   }
-  const Vec3d unit = normal / twiceArea;
-  const Vec3d centroid = polygonCentroid(vertices);
+  const Vec3d unit = normalize(planeNormal);
+  Vec3d centre{};
+  for (const Vec3d& v : vertices) centre += v;
+  centre = centre / static_cast<double>(vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const double off = std::abs(dot(vertices[i] - centroid, unit));
+    const double off = std::abs(dot(vertices[i] - centre, unit));
     if (off > tol.planarity * diameter) {
       std::ostringstream os;
       os.precision(3);
@@ -142,7 +156,7 @@ PolygonCheck checkPolygon(std::span<const Vec3d> vertices, const PolygonToleranc
   }
   // Simplicity: no two non-adjacent edges may touch (O(n^2), fine for the
   // few-dozen-vertex polygons of a scene file).
-  const Frame frame = Frame::fromNormal(centroid, unit);
+  const Frame frame = Frame::fromNormal(centre, unit);
   const std::vector<Vec2d> p = projectToFrame(vertices, frame);
   const std::size_t n = p.size();
   const double eps = 1e-12 * diameter * diameter;
@@ -170,6 +184,8 @@ PolygonCheck checkPolygon(std::span<const Vec3d> vertices, const PolygonToleranc
               "is self-intersecting: it folds back on itself at vertex " + std::to_string(i)};
     }
   }
+  if (!(twiceArea > 2 * tol.area * diameter * diameter))
+    return {PolygonDefect::kZeroArea, "has zero area"};
   return {};
 }
 

@@ -10,6 +10,7 @@
 // so Jets need not carry its (zero) derivatives.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/fastmath.h"
 #include "core/jet.h"
 #include "core/quadrature.h"
 #include "core/robust.h"
@@ -105,14 +107,23 @@ T edgeTerm(const Vec3<T>& a, const Vec3<T>& b, const Vec3<N>& n, bool alongHoriz
   if (alongHorizon) return dotN(n, c) > T(0) ? beta : -beta;
   return beta * dotN(n, c) / s;
 }
+// In double: the plain cross product of the hi parts is as accurate as the
+// compensated one while the edge subtends a fair angle (|a x b| is not much
+// smaller than |a||b|); only for nearly parallel or opposite a, b, where the
+// plain one cancels, is the compensated product worth its cost.
 inline double edgeTerm(const Vec3dd& a, const Vec3dd& b, const Vec3d& n,
                        bool alongHorizon = false) {
-  const Vec3d c = accurateCross(a, b);
-  const double c2 = dot(c, c);
+  Vec3d c = cross(a.hi, b.hi);
+  double c2 = dot(c, c);
+  double d = dot(a.hi, b.hi);
+  if (c2 < 0.25 * lengthSquared(a.hi) * lengthSquared(b.hi)) {
+    c = accurateCross(a, b);
+    c2 = dot(c, c);
+    d += dot(a.hi, b.lo) + dot(a.lo, b.hi);
+  }
   if (!(c2 > 0)) return 0;
   const double s = std::sqrt(c2);
-  const double d = dot(a.hi, b.hi) + (dot(a.hi, b.lo) + dot(a.lo, b.hi));
-  const double beta = std::atan2(s, d);
+  const double beta = angleOf(s, d);
   if (alongHorizon) return dot(n, c) > 0 ? beta : -beta;
   return beta * dot(n, c) / s;
 }
@@ -127,8 +138,14 @@ Vec3<T> horizonCrossing(const Vec3<T>& a, const Vec3<T>& b, const T& da, const T
 // In double the crossing is kept exactly on the edge line (core/robust.h):
 // the clipped edge's direction, seen from a receiver point next to it, is as
 // ill-conditioned as the unclipped one.
+// Computed plainly when the crossing is not much closer to x than the ends
+// (its direction from x is then as accurate as theirs).
 inline Vec3dd horizonCrossing(const Vec3dd& a, const Vec3dd& b, double da, double db) {
-  return pointOnLine(a, b, da / (da - db));
+  const double s = da / (da - db);
+  const Vec3d p = a.hi + (b.hi - a.hi) * s;
+  const double far = std::max(lengthSquared(a.hi), lengthSquared(b.hi));
+  if (lengthSquared(p) > 0.25 * far) return {p, {}};
+  return pointOnLine(a, b, s);
 }
 
 // --- Polygon (seed Eq. (2)).
@@ -173,7 +190,7 @@ T polygonFactor(std::span<const V> vertices, const Vec3d& frontNormal, const Vec
   // onHorizon[i]: ring vertex i is a clipping crossing (nullptr: none is).
   auto accumulate = [&](const R* ring, std::size_t size, const unsigned char* onHorizon) {
     for (std::size_t i = 0; i < size; ++i) {
-      const std::size_t j = (i + 1) % size;
+      const std::size_t j = i + 1 == size ? 0 : i + 1;  // no integer division on the hot path
       const bool horizonEdge = onHorizon && onHorizon[i] && onHorizon[j];
       const T term = edgeTerm(ring[j], ring[i], n, horizonEdge);
       sum += term;
@@ -192,7 +209,7 @@ T polygonFactor(std::span<const V> vertices, const Vec3d& frontNormal, const Vec
   unsigned char* crossing = crossingStore.data();
   std::size_t m = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t j = (i + 1) % count;
+    const std::size_t j = i + 1 == count ? 0 : i + 1;
     const bool inI = h[i] > T(0), inJ = h[j] > T(0);
     if (inI) {
       crossing[m] = 0;

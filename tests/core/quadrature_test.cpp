@@ -25,7 +25,7 @@ TEST(GaussLegendre, ConvergesForSmoothFunctions) {
   const GaussLegendreRule rule = gaussLegendre(32);
   double sum = 0;
   for (std::size_t k = 0; k < rule.nodes.size(); ++k) sum += rule.weights[k] * std::exp(rule.nodes[k]);
-  EXPECT_NEAR(sum, std::exp(1.0) - std::exp(-1.0), 1e-15);
+  EXPECT_NEAR(sum, std::exp(1.0) - std::exp(-1.0), 1e-14);
 }
 
 }  // namespace

@@ -84,8 +84,9 @@ TEST(Invariance, RigidMotionsAndUniformScaling) {
     for (const Vec3d& v : base) moved.push_back(rot(v) * scale + shift);
     const double g1 = polygonG(moved, rot(x) * scale + shift, rot(n));
     // Rounding the moved coordinates perturbs the geometry by about
-    // 1e-16 |shift| / scale relative to its size; that bounds the change.
-    EXPECT_NEAR(g1, g0, 1e-13 * (1 + length(shift) / scale) * std::max(g0, 1e-6));
+    // 1e-16 |shift| / scale relative to its size; that bounds the change,
+    // with an absolute floor for the edge terms' own rounding.
+    EXPECT_NEAR(g1, g0, 1e-13 * (1 + length(shift) / scale) * g0 + 1e-15);
   }
 }
 
