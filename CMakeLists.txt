@@ -13,6 +13,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# isolux never reads errno: without this flag every sqrt carries a branch to
+# a libm call that sets it.
+add_compile_options(-fno-math-errno)
+
 # Warnings are errors in isolux's own code only; third-party headers are
 # included as SYSTEM by their imported targets.
 function(isolux_warnings target)

@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "core/fastmath.h"
 #include "sampling/irradiance.h"
 
 namespace isolux {
@@ -99,8 +100,9 @@ BENCHMARK(BM_Batch)
     ->UseRealTime();
 
 // The naive limit: Lambert's formula for an emitter entirely above the
-// horizon, no one-sidedness, no clipping, no compensated arithmetic, a
-// structure-of-arrays loop the compiler can vectorize.
+// horizon, no one-sidedness, no clipping, no compensated arithmetic, with
+// the same inline angle function, in a structure-of-arrays loop the
+// compiler can vectorize.
 void naiveKernel(const std::vector<Vec3d>& v, const double* px, const double* py, const double* pz,
                  const double* nx, const double* ny, const double* nz, double* out, std::size_t n) {
   const std::size_t k = v.size();
@@ -114,7 +116,7 @@ void naiveKernel(const std::vector<Vec3d>& v, const double* px, const double* py
       const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
       const double s = std::sqrt(cx * cx + cy * cy + cz * cz);
       const double d = ax * bx + ay * by + az * bz;
-      sum += std::atan2(s, d) * (nx[i] * cx + ny[i] * cy + nz[i] * cz) / s;
+      sum += angleOf(s, d) * (nx[i] * cx + ny[i] * cy + nz[i] * cz) / s;
     }
     out[i] = 0.5 * sum;
   }

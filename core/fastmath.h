@@ -12,27 +12,25 @@ namespace isolux {
 // approximation (Moshier, "Methods and Programs for Mathematical Functions",
 // 1989), accurate to about 1 ulp; tests/core/fastmath_test.cpp measures it
 // against std::atan2.
+//
+// Branch-free: the reduction is chosen by selects, so random directions cost
+// no mispredicted branches, and the compiler may vectorize a loop over it.
 inline double angleOf(double s, double d) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kTan3Pi8 = 2.41421356237309504880;
   constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - double(pi/2)
   const double ad = d < 0 ? -d : d;
-  // Reduce atan(s / ad) to atan(z) + base with |z| <= tan(pi/8).
-  double z, base, correction;
-  if (s > kTan3Pi8 * ad) {  // beyond 3pi/8 (and d == 0)
-    z = -ad / s;
-    base = kPi / 2;
-    correction = kMoreBits;
-  } else if (s > 0.66 * ad) {  // beyond about pi/6 (Cephes' split)
-    z = (s - ad) / (s + ad);
-    base = kPi / 4;
-    correction = 0.5 * kMoreBits;
-  } else {
-    if (!(ad > 0)) return s == s ? 0.0 : s;  // s = d = 0; NaN propagates
-    z = s / ad;
-    base = 0;
-    correction = 0;
-  }
+  // Reduce atan(s / ad) to base + atan(z) with |z| <= tan(pi/8): beyond
+  // 3pi/8 (and for d == 0) z = -ad/s, beyond about pi/6 (Cephes' split)
+  // z = (s - ad)/(s + ad), else z = s/ad.
+  const bool steep = s > kTan3Pi8 * ad;
+  const bool middle = !steep && s > 0.66 * ad;
+  const double num = steep ? -ad : (middle ? s - ad : s);
+  double den = steep ? s : (middle ? s + ad : ad);
+  den = den > 0 ? den : 1.0;  // s = d = 0 gives num = 0: angle 0
+  const double base = steep ? kPi / 2 : (middle ? kPi / 4 : 0.0);
+  const double correction = steep ? kMoreBits : (middle ? 0.5 * kMoreBits : 0.0);
+  const double z = num / den;
   const double z2 = z * z;
   const double p =
       (((-8.750608600031904122785e-1 * z2 - 1.615753718733365076637e1) * z2 -

@@ -107,16 +107,21 @@ T edgeTerm(const Vec3<T>& a, const Vec3<T>& b, const Vec3<N>& n, bool alongHoriz
   if (alongHorizon) return dotN(n, c) > T(0) ? beta : -beta;
   return beta * dotN(n, c) / s;
 }
-// In double: the plain cross product of the hi parts is as accurate as the
-// compensated one while the edge subtends a fair angle (|a x b| is not much
-// smaller than |a||b|); only for nearly parallel or opposite a, b, where the
-// plain one cancels, is the compensated product worth its cost.
+// In double, a x b is computed as s x (b - a) with s the shorter of a and b
+// (the identity a x b = a x (b - a) = b x (b - a)): for nearly parallel a, b
+// (a small or distant edge) the edge vector b - a is exact and small, and
+// crossing it with the shorter vector keeps a receiver point next to a
+// vertex exact too. Only for nearly opposite a and b (x close to the edge
+// itself, beta near pi, where the direction of a x b is ill-conditioned and
+// beta/sin(beta) amplifies its error) is the compensated product needed.
 inline double edgeTerm(const Vec3dd& a, const Vec3dd& b, const Vec3d& n,
                        bool alongHorizon = false) {
-  Vec3d c = cross(a.hi, b.hi);
+  const Vec3d e = b.hi - a.hi;
+  Vec3d c = lengthSquared(a.hi) < lengthSquared(b.hi) ? cross(a.hi, e) : cross(b.hi, e);
   double c2 = dot(c, c);
   double d = dot(a.hi, b.hi);
-  if (c2 < 0.25 * lengthSquared(a.hi) * lengthSquared(b.hi)) {
+  // |c|^2 + d^2 = |a|^2 |b|^2, so this is beta > 150 degrees.
+  if (d < 0 && c2 < (1.0 / 3.0) * (d * d)) {
     c = accurateCross(a, b);
     c2 = dot(c, c);
     d += dot(a.hi, b.lo) + dot(a.lo, b.hi);
@@ -138,13 +143,13 @@ Vec3<T> horizonCrossing(const Vec3<T>& a, const Vec3<T>& b, const T& da, const T
 // In double the crossing is kept exactly on the edge line (core/robust.h):
 // the clipped edge's direction, seen from a receiver point next to it, is as
 // ill-conditioned as the unclipped one.
-// Computed plainly when the crossing is not much closer to x than the ends
-// (its direction from x is then as accurate as theirs).
+// Computed plainly unless the crossing is much closer to x than the ends:
+// its direction from x then has an error of eps |far end| / |p| <= 16 eps.
 inline Vec3dd horizonCrossing(const Vec3dd& a, const Vec3dd& b, double da, double db) {
   const double s = da / (da - db);
   const Vec3d p = a.hi + (b.hi - a.hi) * s;
   const double far = std::max(lengthSquared(a.hi), lengthSquared(b.hi));
-  if (lengthSquared(p) > 0.25 * far) return {p, {}};
+  if (lengthSquared(p) > (1.0 / 256) * far) return {p, {}};
   return pointOnLine(a, b, s);
 }
 
