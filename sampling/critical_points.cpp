@@ -1,0 +1,164 @@
+#include "sampling/critical_points.h"
+
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <algorithm>
+
+namespace isolux {
+
+namespace {
+
+constexpr double kTTolerance = 1e-12;
+
+// Signs with a dead zone: |x| <= zero counts as 0 (E identically zero behind
+// the emitter, or a numerically flat plateau).
+int sign(double x, double zero) { return x > zero ? 1 : (x < -zero ? -1 : 0); }
+
+// A root of E'' bracketed by [lo, hi] (E'' of opposite signs at the ends).
+double inflectionIn(LineSampler& sampler, const LineSample& lo, const LineSample& hi,
+                    int& iterations) {
+  std::uintmax_t maxIter = 100;
+  auto f = [&](double t) { return sampler.at(t).second; };
+  // Inflections need less precision than the maximum: they only split
+  // regions, and any point of (t_1 - 1e-10, t_1 + 1e-10) does.
+  const auto tol = [](double a, double b) { return std::abs(b - a) <= 1e-10; };
+  const std::pair<double, double> r =
+      boost::math::tools::toms748_solve(f, lo.t, hi.t, lo.second, hi.second, tol, maxIter);
+  iterations += static_cast<int>(maxIter);
+  return 0.5 * (r.first + r.second);
+}
+
+// The root of E' in [lo.t, hi.t] (E'(lo) > 0 > E'(hi)): Newton steps with
+// the exact E'' while they stay inside the shrinking bracket and E'' < 0
+// (the concave side of the maximum, where Newton converges), bisection
+// otherwise (after Numerical Recipes' rtsafe).
+double maximumIn(LineSampler& sampler, LineSample lo, LineSample hi, double guess) {
+  double t = std::clamp(guess, lo.t, hi.t);
+  for (int iter = 0; iter < 100; ++iter) {
+    const LineSample s = sampler.at(t);
+    if (s.first == 0) return t;
+    if (s.first > 0) {
+      lo = s;
+    } else {
+      hi = s;
+    }
+    double next = 0.5 * (lo.t + hi.t);
+    if (s.second < 0) {
+      const double newton = t - s.first / s.second;
+      if (newton > lo.t && newton < hi.t) next = newton;
+    }
+    if (std::abs(next - t) <= kTTolerance || hi.t - lo.t <= kTTolerance) return next;
+    t = next;
+  }
+  return t;
+}
+
+}  // namespace
+
+std::optional<double> discLineTangency(const DiscEmitter& disc, const Vec3d& from,
+                                       const Vec3d& to) {
+  // Sphere centres C(s) = c + s w, radii R^2 = a^2 + s^2; the distance from
+  // C(s) to the line equals R(s) where the sphere touches it:
+  //   |q + s w|^2 - ((q + s w) . u)^2 = a^2 + s^2,  q = c - from, u = unit(to - from).
+  const Vec3d D = to - from;
+  const double len = length(D);
+  if (!(len > 0)) return std::nullopt;
+  const Vec3d u = D / len;
+  const Vec3d q = disc.center - from;
+  const Vec3d& w = disc.normal;
+  const double qu = dot(q, u), wu = dot(w, u), qw = dot(q, w);
+  const double qa = -wu * wu;
+  const double qb = 2 * (qw - qu * wu);
+  const double qc = dot(q, q) - qu * qu - disc.radius * disc.radius;
+  double roots[2];
+  int count = 0;
+  if (std::abs(qa) < 1e-14) {
+    if (qb != 0) roots[count++] = -qc / qb;
+  } else {
+    const double disc2 = qb * qb - 4 * qa * qc;
+    if (disc2 < 0) return std::nullopt;
+    const double r = -0.5 * (qb + std::copysign(std::sqrt(disc2), qb));
+    if (r != 0) roots[count++] = qc / r;
+    roots[count++] = r / qa;
+  }
+  std::optional<double> best;
+  double bestS = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < count; ++i) {
+    const double s = roots[i];
+    const Vec3d centre = disc.center + w * s;
+    const double t = dot(centre - from, u) / len;
+    const Vec3d touch = from + D * t;
+    if (dot(touch - disc.center, w) > 0 && s < bestS) {
+      bestS = s;
+      best = t;
+    }
+  }
+  return best;
+}
+
+CriticalPoints findCriticalPoints(LineSampler& sampler) {
+  CriticalPoints cp;
+  const LineSample s0 = sampler.at(0), s1 = sampler.at(1);
+  const double scale = std::max({std::abs(s0.value), std::abs(s1.value),
+                                 std::abs(s0.first), std::abs(s1.first), 1e-300});
+  const double zero = 1e-12 * scale;
+  const int g0 = sign(s0.first, zero), g1 = sign(s1.first, zero);
+
+  // Where is the maximum? (seed Sec. 6: "by examining the values of the
+  // derivative at a and b")
+  LineSample peak;
+  if (g0 > 0 && g1 < 0) {
+    double guess = s0.first / (s0.first - s1.first);  // secant of E'
+    const std::span<const Emitter> emitters = sampler.function().emitters();
+    if (emitters.size() == 1) {
+      if (const auto* d = std::get_if<DiscEmitter>(&emitters[0])) {
+        if (auto t = discLineTangency(*d, sampler.function().from(), sampler.function().to());
+            t && *t > 0 && *t < 1) {
+          guess = *t;
+          cp.geometricStart = true;
+        }
+      }
+    }
+    const int before = static_cast<int>(sampler.samples().size());
+    const double tm = maximumIn(sampler, s0, s1, guess);
+    cp.maximumIterations = static_cast<int>(sampler.samples().size()) - before;
+    cp.tMax = tm;
+    peak = sampler.at(tm);
+    if (!(peak.second < 0)) {
+      cp.problem = "E'' is not negative at the maximum";
+      return cp;
+    }
+  } else if (g0 < 0 && g1 > 0) {
+    cp.problem = "E' rises from negative to positive: a minimum inside the segment";
+    return cp;
+  } else if (g0 <= 0 && g1 <= 0) {
+    peak = s0;  // decreasing: the peak is at t = 0
+  } else {
+    peak = s1;  // increasing
+  }
+  cp.tPeak = peak.t;
+
+  // Inflections: a sign change of E'' between an end and the peak. Away
+  // from the peak E is convex (E'' > 0), near it concave.
+  const double zero2 = 1e-12 * std::max({std::abs(s0.second), std::abs(s1.second),
+                                         std::abs(peak.second), 1e-300});
+  auto findOn = [&](const LineSample& end, const LineSample& top) {
+    if (end.t == top.t) return;
+    const int ge = sign(end.second, zero2), gt = sign(top.second, zero2);
+    if (ge > 0 && gt < 0) {
+      cp.inflections.push_back(end.t < top.t ? inflectionIn(sampler, end, top, cp.inflectionIterations)
+                                             : inflectionIn(sampler, top, end, cp.inflectionIterations));
+    } else if (ge < 0 && gt > 0) {
+      cp.problem = "E is concave far from its peak and convex near it";
+    }
+  };
+  findOn(s0, peak);
+  findOn(s1, peak);
+  std::sort(cp.inflections.begin(), cp.inflections.end());
+  return cp;
+}
+
+}  // namespace isolux

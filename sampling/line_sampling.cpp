@@ -1,0 +1,327 @@
+#include "sampling/line_sampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace isolux {
+
+namespace {
+
+int sign(double x, double zero) { return x > zero ? 1 : (x < -zero ? -1 : 0); }
+
+// Adaptive subdivision of one region or, in the generic scheme, of the
+// whole line. Every segment it emits carries its bound.
+class Subdivider {
+ public:
+  enum class Mode { kCentral, kTail, kGeneric };
+
+  Subdivider(LineSampler& sampler, const LineOptions& options, PiecewisePolynomial& out)
+      : sampler_(sampler), options_(options), out_(out) {}
+
+  // Seed Sec. 5.1 (central) or 5.2 (tail) on [a, b], or the generic scheme.
+  void refine(const LineSample& a, const LineSample& b, Mode mode, Curvature curvature) {
+    if (b.t - a.t < options_.minLength) {
+      emitLinear(a, b, curvature, /*trusted=*/mode != Mode::kGeneric || consistent(a, b));
+      return;
+    }
+    if (mode == Mode::kCentral) {
+      // The parabola through the Hermite cubic's midpoint costs nothing.
+      Segment q = hermiteParabola(a, b);
+      if (!extremumInside(q)) {
+        q.bound = envelopeBound(a, b, curvature, q);
+        if (accepted(q.bound, a, b)) {
+          out_.segments().push_back(q);
+          return;
+        }
+      }
+    }
+    const LineSample m = sampler_.at(0.5 * (a.t + b.t));
+    if (mode == Mode::kGeneric) {
+      if (!consistent(a, m) || !consistent(m, b)) {
+        refine(a, m, mode, curvature);
+        refine(m, b, mode, curvature);
+        return;
+      }
+      curvature = curvatureOf(a, m, b);
+    }
+    // The parabola through a, m, b, bounded on each half with the
+    // derivatives at a, m and b (Sec. 5.2, Fig. 6b).
+    Segment q = Segment::quadraticThroughMidpoint(a.t, b.t, a.value, m.value, b.value);
+    if (!extremumInside(q)) {
+      const Segment left = restricted(q, a.t, m.t), right = restricted(q, m.t, b.t);
+      const double bl = envelopeBound(a, m, curvature, left);
+      const double br = envelopeBound(m, b, curvature, right);
+      if (accepted(bl, a, m) && accepted(br, m, b)) {
+        q.bound = std::max(bl, br);
+        out_.segments().push_back(q);
+        return;
+      }
+    }
+    // Linear on each half (Fig. 6c); subdivide only the half that fails.
+    halve(a, m, mode, curvature);
+    halve(m, b, mode, curvature);
+  }
+
+  bool converged() const { return converged_; }
+
+ private:
+  void halve(const LineSample& a, const LineSample& b, Mode mode, Curvature curvature) {
+    Segment l = Segment::linear(a.t, b.t, a.value, b.value);
+    l.bound = envelopeBound(a, b, curvature, l);
+    if (accepted(l.bound, a, b)) {
+      out_.segments().push_back(l);
+    } else {
+      refine(a, b, mode, curvature);
+    }
+  }
+
+  void emitLinear(const LineSample& a, const LineSample& b, Curvature curvature, bool trusted) {
+    Segment l = Segment::linear(a.t, b.t, a.value, b.value);
+    l.bound = envelopeBound(a, b, curvature, l);
+    if (!trusted) l.bound = std::max(l.bound, std::abs(b.value - a.value));
+    if (!accepted(l.bound, a, b)) converged_ = false;
+    out_.segments().push_back(l);
+  }
+
+  double allowed(const LineSample& a, const LineSample& b) const {
+    return options_.tolerance *
+           std::max(std::min(a.value, b.value), options_.floor * sampler_.maxValue());
+  }
+  bool accepted(double bound, const LineSample& a, const LineSample& b) const {
+    return bound <= allowed(a, b);
+  }
+
+  // E' and E'' keep their signs from a to b (zero agrees with anything).
+  bool consistent(const LineSample& a, const LineSample& b) const {
+    const double z1 = zero1(), z2 = zero2();
+    return sign(a.first, z1) * sign(b.first, z1) >= 0 &&
+           sign(a.second, z2) * sign(b.second, z2) >= 0;
+  }
+  Curvature curvatureOf(const LineSample& a, const LineSample& m, const LineSample& b) const {
+    const double z2 = zero2();
+    const int s = sign(a.second, z2) + sign(m.second, z2) + sign(b.second, z2);
+    return s < 0 ? Curvature::kConcave : Curvature::kConvex;
+  }
+  // Dead zones for the signs: relative to the largest value on the line
+  // (per unit t, per unit t^2; t spans the segment).
+  double zero1() const { return 1e-10 * sampler_.maxValue(); }
+  double zero2() const { return 1e-10 * sampler_.maxValue(); }
+
+  // The same polynomial on a sub-interval, in that sub-interval's local
+  // coordinate.
+  static Segment restricted(const Segment& p, double t0, double t1) {
+    const double h = p.t1 - p.t0;
+    const double s0 = (t0 - p.t0) / h, w = (t1 - t0) / h;
+    Segment r = p;
+    r.t0 = t0;
+    r.t1 = t1;
+    // P(s0 + w u) = c0 + c1 (s0 + w u) + c2 (s0 + w u)^2
+    r.c = {p.c[0] + s0 * (p.c[1] + s0 * p.c[2]), w * (p.c[1] + 2 * s0 * p.c[2]), w * w * p.c[2]};
+    return r;
+  }
+
+  LineSampler& sampler_;
+  const LineOptions& options_;
+  PiecewisePolynomial& out_;
+  bool converged_ = true;
+};
+
+// The regions between the critical points, with their shapes.
+std::vector<LineRegion> regionsOf(const CriticalPoints& cp) {
+  std::vector<double> cuts = {0.0};
+  for (double t : cp.inflections)
+    if (t < cp.tPeak) cuts.push_back(t);
+  if (cp.tMax) cuts.push_back(*cp.tMax);
+  for (double t : cp.inflections)
+    if (t > cp.tPeak) cuts.push_back(t);
+  cuts.push_back(1.0);
+  std::vector<LineRegion> regions;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    LineRegion r;
+    r.t0 = cuts[i];
+    r.t1 = cuts[i + 1];
+    if (r.t1 - r.t0 <= 0) continue;
+    const double mid = 0.5 * (r.t0 + r.t1);
+    r.direction = mid < cp.tPeak ? 1 : -1;
+    // Convex beyond the inflections, concave between them and the peak.
+    bool beyond = false;
+    for (double t : cp.inflections)
+      beyond |= mid < cp.tPeak ? (t < cp.tPeak && mid < t) : (t > cp.tPeak && mid > t);
+    r.curvature = beyond ? Curvature::kConvex : Curvature::kConcave;
+    regions.push_back(r);
+  }
+  return regions;
+}
+
+// Does every sample agree with the claimed shape of its region?
+// Dead zones are relative to the largest |E'| and |E''| sampled, so that
+// samples the root finders took next to a critical point (within 1e-12 of
+// it, on either side) do not count against it.
+std::string verify(const std::vector<LineRegion>& regions, const std::vector<LineSample>& samples) {
+  double maxFirst = 0, maxSecond = 0;
+  for (const LineSample& s : samples) {
+    maxFirst = std::max(maxFirst, std::abs(s.first));
+    maxSecond = std::max(maxSecond, std::abs(s.second));
+  }
+  const double zero1 = 1e-7 * maxFirst, zero2 = 1e-7 * maxSecond;
+  for (const LineSample& s : samples) {
+    for (const LineRegion& r : regions) {
+      if (s.t <= r.t0 || s.t >= r.t1) continue;  // critical points themselves are exempt
+      if (sign(s.first, zero1) * r.direction < 0)
+        return "E' has the wrong sign at t = " + std::to_string(s.t);
+      if (sign(s.second, zero2) * static_cast<int>(r.curvature) < 0)
+        return "E'' has the wrong sign at t = " + std::to_string(s.t);
+    }
+  }
+  return {};
+}
+
+void finishReconstruction(LineReconstruction& r, const LineSampler& sampler,
+                          const LineFunction& f) {
+  r.poly.finish();
+  r.peak = sampler.maxValue();
+  r.evaluations = f.counts();
+}
+
+}  // namespace
+
+LineReconstruction reconstructLineGeneric(LineFunction& f, const LineOptions& options) {
+  LineSampler sampler(f);
+  LineReconstruction r;
+  Subdivider sub(sampler, options, r.poly);
+  const LineSample a = sampler.at(0), b = sampler.at(1);
+  sub.refine(a, b, Subdivider::Mode::kGeneric, Curvature::kConvex);
+  r.converged = sub.converged();
+  r.unimodal = false;
+  r.fallback = "generic scheme requested";
+  finishReconstruction(r, sampler, f);
+  return r;
+}
+
+LineReconstruction reconstructLine(LineFunction& f, const LineOptions& options) {
+  LineSampler sampler(f);
+  LineReconstruction r;
+  auto generic = [&](std::string why) {
+    r.poly.segments().clear();
+    r.regions.clear();
+    r.unimodal = false;
+    r.fallback = std::move(why);
+    Subdivider sub(sampler, options, r.poly);
+    sub.refine(sampler.at(0), sampler.at(1), Subdivider::Mode::kGeneric, Curvature::kConvex);
+    r.converged = sub.converged();
+    finishReconstruction(r, sampler, f);
+    return r;
+  };
+  if (!expectUnimodal(f.emitters()))
+    return generic(f.emitters().size() == 1 ? "non-convex emitter" : "several emitters summed");
+
+  r.critical = findCriticalPoints(sampler);
+  if (!r.critical.problem.empty()) return generic(r.critical.problem);
+  r.regions = regionsOf(r.critical);
+  // A side without an inflection has one shape throughout: the sign of E''
+  // at its outer end decides it (a short line near the peak is concave).
+  for (LineRegion& reg : r.regions) {
+    const bool hasInflection = std::any_of(r.critical.inflections.begin(),
+                                           r.critical.inflections.end(), [&](double t) {
+                                             return t == reg.t0 || t == reg.t1;
+                                           });
+    if (hasInflection) continue;
+    const LineSample end = sampler.at(reg.direction > 0 ? reg.t0 : reg.t1);
+    reg.curvature = end.second > 0 ? Curvature::kConvex : Curvature::kConcave;
+  }
+  Subdivider sub(sampler, options, r.poly);
+  for (LineRegion& reg : r.regions) {
+    // Tails are the outer regions, where E is convex (Sec. 5.2).
+    reg.tail = reg.curvature == Curvature::kConvex;
+    sub.refine(sampler.at(reg.t0), sampler.at(reg.t1),
+               reg.tail ? Subdivider::Mode::kTail : Subdivider::Mode::kCentral, reg.curvature);
+  }
+  if (const std::string problem = verify(r.regions, sampler.samples());
+      !problem.empty()) {
+    return generic("unimodality check failed: " + problem);
+  }
+  r.converged = sub.converged();
+  r.unimodal = true;
+  finishReconstruction(r, sampler, f);
+  return r;
+}
+
+LineReconstruction uniformLinear(LineFunction& f, int samples) {
+  ISOLUX_CHECK_GE(samples, 2);
+  LineReconstruction r;
+  std::vector<double> v(samples);
+  for (int i = 0; i < samples; ++i) v[i] = f.value(static_cast<double>(i) / (samples - 1));
+  for (int i = 0; i + 1 < samples; ++i) {
+    r.poly.segments().push_back(Segment::linear(static_cast<double>(i) / (samples - 1),
+                                                static_cast<double>(i + 1) / (samples - 1), v[i],
+                                                v[i + 1]));
+  }
+  r.peak = *std::max_element(v.begin(), v.end());
+  r.poly.finish();
+  r.evaluations = f.counts();
+  return r;
+}
+
+LineReconstruction uniformQuadratic(LineFunction& f, int samples) {
+  ISOLUX_CHECK_GE(samples, 3);
+  ISOLUX_CHECK_EQ(samples % 2, 1);
+  LineReconstruction r;
+  std::vector<double> v(samples);
+  for (int i = 0; i < samples; ++i) v[i] = f.value(static_cast<double>(i) / (samples - 1));
+  for (int i = 0; i + 2 < samples; i += 2) {
+    r.poly.segments().push_back(Segment::quadraticThroughMidpoint(
+        static_cast<double>(i) / (samples - 1), static_cast<double>(i + 2) / (samples - 1), v[i],
+        v[i + 1], v[i + 2]));
+  }
+  r.peak = *std::max_element(v.begin(), v.end());
+  r.poly.finish();
+  r.evaluations = f.counts();
+  return r;
+}
+
+LineError measureLineError(const LineFunction& f, const PiecewisePolynomial& p, double floor,
+                           int points) {
+  std::vector<double> ts;
+  for (int i = 0; i <= points; ++i) ts.push_back(static_cast<double>(i) / points);
+  for (const Segment& s : p.segments()) {
+    ts.push_back(s.t0);
+    ts.push_back(0.5 * (s.t0 + s.t1));
+    ts.push_back(0.25 * (3 * s.t0 + s.t1));
+    ts.push_back(0.25 * (s.t0 + 3 * s.t1));
+  }
+  std::vector<double> exact(ts.size());
+  double peak = 0;
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    exact[i] = f.exactValue(ts[i]);
+    peak = std::max(peak, exact[i]);
+  }
+  LineError e;
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const double d = std::abs(p(ts[i]) - exact[i]);
+    const double rel = d / std::max({exact[i], floor * peak, 1e-300});
+    e.maxAbsolute = std::max(e.maxAbsolute, d);
+    if (rel > e.maxRelative) {
+      e.maxRelative = rel;
+      e.tAtMaxRelative = ts[i];
+    }
+  }
+  return e;
+}
+
+std::vector<double> segmentErrors(const LineFunction& f, const PiecewisePolynomial& p,
+                                  int pointsPerSegment) {
+  std::vector<double> errors;
+  for (const Segment& s : p.segments()) {
+    double worst = 0;
+    for (int i = 0; i <= pointsPerSegment; ++i) {
+      const double t = s.t0 + (s.t1 - s.t0) * i / pointsPerSegment;
+      worst = std::max(worst, std::abs(s(t) - f.exactValue(t)));
+    }
+    errors.push_back(worst);
+  }
+  return errors;
+}
+
+}  // namespace isolux
