@@ -55,7 +55,8 @@ void clippedFraction(benchmark::State& state, const Receivers& r, const PolygonE
   std::size_t clipped = 0;
   for (std::size_t i = 0; i < kPoints; ++i) {
     int below = 0;
-    for (const Vec3d& v : e.vertices) below += dot(r.normals[i], v - r.points[i]) <= 0;
+    for (const Vec3d& v : e.vertices)
+      below += dot(r.normals[i], v - r.points[i]) <= 0;
     clipped += below > 0 && below < 4;
   }
   state.counters["clipped"] = static_cast<double>(clipped) / kPoints;

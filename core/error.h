@@ -55,14 +55,14 @@ std::string checkMessage(const char* expr, const A& a, const B& b) {
     if (!(cond)) ::isolux::checkFailed(__FILE__, __LINE__, "CHECK(" #cond ") failed"); \
   } while (false)
 
-#define ISOLUX_CHECK_OP(a, op, b)                                                         \
-  do {                                                                                    \
-    const auto& isolux_a_ = (a);                                                          \
-    const auto& isolux_b_ = (b);                                                          \
-    if (!(isolux_a_ op isolux_b_))                                                        \
-      ::isolux::checkFailed(__FILE__, __LINE__,                                           \
-                            ::isolux::detail::checkMessage(#a " " #op " " #b, isolux_a_, \
-                                                           isolux_b_));                   \
+#define ISOLUX_CHECK_OP(a, op, b)                                                   \
+  do {                                                                              \
+    const auto& isolux_a_ = (a);                                                    \
+    const auto& isolux_b_ = (b);                                                    \
+    if (!(isolux_a_ op isolux_b_))                                                  \
+      ::isolux::checkFailed(                                                        \
+          __FILE__, __LINE__,                                                       \
+          ::isolux::detail::checkMessage(#a " " #op " " #b, isolux_a_, isolux_b_)); \
   } while (false)
 
 #define ISOLUX_CHECK_LE(a, b) ISOLUX_CHECK_OP(a, <=, b)

@@ -13,7 +13,8 @@ Vec3d newellNormal(std::span<const Vec3d> vertices) {
   const std::size_t count = vertices.size();
   if (count < 3) return n;
   const Vec3d o = vertices[0];
-  for (std::size_t i = 1; i + 1 < count; ++i) n += cross(vertices[i] - o, vertices[i + 1] - o);
+  for (std::size_t i = 1; i + 1 < count; ++i)
+    n += cross(vertices[i] - o, vertices[i + 1] - o);
   return n;
 }
 
@@ -66,7 +67,8 @@ std::vector<Vec3d> withoutRepeatedVertices(std::span<const Vec3d> vertices) {
   out.reserve(vertices.size());
   for (const Vec3d& v : vertices)
     if (out.empty() || !(out.back() == v)) out.push_back(v);
-  while (out.size() > 1 && out.back() == out.front()) out.pop_back();
+  while (out.size() > 1 && out.back() == out.front())
+    out.pop_back();
   return out;
 }
 
@@ -123,7 +125,8 @@ PolygonCheck checkPolygon(std::span<const Vec3d> vertices, const PolygonToleranc
             "has " + std::to_string(vertices.size()) + " distinct vertices; a polygon needs 3"};
   }
   const double diameter = polygonDiameter(vertices);
-  if (!(diameter > 0)) return {PolygonDefect::kZeroArea, "has zero area (all its vertices coincide)"};
+  if (!(diameter > 0))
+    return {PolygonDefect::kZeroArea, "has zero area (all its vertices coincide)"};
   // The plane to judge the polygon in: Newell's normal, unless the signed
   // area cancels (a bow tie), in which case the widest vertex triangle's
   // normal, so that the crossing is reported rather than a zero area.
@@ -142,7 +145,8 @@ PolygonCheck checkPolygon(std::span<const Vec3d> vertices, const PolygonToleranc
   }
   const Vec3d unit = normalize(planeNormal);
   Vec3d centre{};
-  for (const Vec3d& v : vertices) centre += v;
+  for (const Vec3d& v : vertices)
+    centre += v;
   centre = centre / static_cast<double>(vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const double off = std::abs(dot(vertices[i] - centre, unit));

@@ -1,11 +1,16 @@
 #include "sampling/critical_points.h"
 
 #include <boost/math/tools/roots.hpp>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
+#include <type_traits>
 #include <utility>
+
 #include <algorithm>
+#include "core/polygon.h"
 
 namespace isolux {
 
@@ -15,16 +20,20 @@ constexpr double kTTolerance = 1e-12;
 
 // Signs with a dead zone: |x| <= zero counts as 0 (E identically zero behind
 // the emitter, or a numerically flat plateau).
-int sign(double x, double zero) { return x > zero ? 1 : (x < -zero ? -1 : 0); }
+int sign(double x, double zero) {
+  return x > zero ? 1 : (x < -zero ? -1 : 0);
+}
 
-// A root of E'' bracketed by [lo, hi] (E'' of opposite signs at the ends).
+// A root of E'' (an extremum of E') bracketed by [lo, hi], E'' of opposite
+// signs at the two ends: TOMS 748 (Alefeld, Potra and Shi), Boost's
+// bracketing solver.
 double inflectionIn(LineSampler& sampler, const LineSample& lo, const LineSample& hi,
                     int& iterations) {
+  // Inflections only split regions: any point within 1e-9 of t_1 does.
+  constexpr double kTolerance = 1e-9;
   std::uintmax_t maxIter = 100;
   auto f = [&](double t) { return sampler.at(t).second; };
-  // Inflections need less precision than the maximum: they only split
-  // regions, and any point of (t_1 - 1e-10, t_1 + 1e-10) does.
-  const auto tol = [](double a, double b) { return std::abs(b - a) <= 1e-10; };
+  const auto tol = [](double a, double b) { return std::abs(b - a) <= kTolerance; };
   const std::pair<double, double> r =
       boost::math::tools::toms748_solve(f, lo.t, hi.t, lo.second, hi.second, tol, maxIter);
   iterations += static_cast<int>(maxIter);
@@ -102,8 +111,8 @@ std::optional<double> discLineTangency(const DiscEmitter& disc, const Vec3d& fro
 CriticalPoints findCriticalPoints(LineSampler& sampler) {
   CriticalPoints cp;
   const LineSample s0 = sampler.at(0), s1 = sampler.at(1);
-  const double scale = std::max({std::abs(s0.value), std::abs(s1.value),
-                                 std::abs(s0.first), std::abs(s1.first), 1e-300});
+  const double scale = std::max(
+      {std::abs(s0.value), std::abs(s1.value), std::abs(s0.first), std::abs(s1.first), 1e-300});
   const double zero = 1e-12 * scale;
   const int g0 = sign(s0.first, zero), g1 = sign(s1.first, zero);
 
@@ -114,12 +123,22 @@ CriticalPoints findCriticalPoints(LineSampler& sampler) {
     double guess = s0.first / (s0.first - s1.first);  // secant of E'
     const std::span<const Emitter> emitters = sampler.function().emitters();
     if (emitters.size() == 1) {
-      if (const auto* d = std::get_if<DiscEmitter>(&emitters[0])) {
-        if (auto t = discLineTangency(*d, sampler.function().from(), sampler.function().to());
-            t && *t > 0 && *t < 1) {
-          guess = *t;
-          cp.geometricStart = true;
-        }
+      // A disc's maximum is placed geometrically (exact for a parallel
+      // receiver); a polygon starts from its equal-area disc's.
+      const DiscEmitter disc = std::visit(
+          [](const auto& e) -> DiscEmitter {
+            if constexpr (std::is_same_v<std::decay_t<decltype(e)>, DiscEmitter>) {
+              return e;
+            } else {
+              return {polygonCentroid(e.vertices), e.normal,
+                      std::sqrt(polygonArea(e.vertices) / std::numbers::pi), e.radiance};
+            }
+          },
+          emitters[0]);
+      if (auto t = discLineTangency(disc, sampler.function().from(), sampler.function().to());
+          t && *t > 0 && *t < 1) {
+        guess = *t;
+        cp.geometricStart = std::holds_alternative<DiscEmitter>(emitters[0]);
       }
     }
     const int before = static_cast<int>(sampler.samples().size());
@@ -143,14 +162,25 @@ CriticalPoints findCriticalPoints(LineSampler& sampler) {
 
   // Inflections: a sign change of E'' between an end and the peak. Away
   // from the peak E is convex (E'' > 0), near it concave.
-  const double zero2 = 1e-12 * std::max({std::abs(s0.second), std::abs(s1.second),
-                                         std::abs(peak.second), 1e-300});
+  const double zero2 =
+      1e-12 * std::max({std::abs(s0.second), std::abs(s1.second), std::abs(peak.second), 1e-300});
   auto findOn = [&](const LineSample& end, const LineSample& top) {
     if (end.t == top.t) return;
     const int ge = sign(end.second, zero2), gt = sign(top.second, zero2);
     if (ge > 0 && gt < 0) {
-      cp.inflections.push_back(end.t < top.t ? inflectionIn(sampler, end, top, cp.inflectionIterations)
-                                             : inflectionIn(sampler, top, end, cp.inflectionIterations));
+      // Narrow the bracket with the samples the maximum search already
+      // took: E'' changes sign between two consecutive ones.
+      LineSample lo = end.t < top.t ? end : top, hi = end.t < top.t ? top : end;
+      for (const LineSample& s : sampler.samples()) {
+        if (s.t <= lo.t || s.t >= hi.t) continue;
+        if ((s.second > 0) == (lo.second > 0)) {
+          lo = s;
+        } else {
+          hi = s;
+          break;
+        }
+      }
+      cp.inflections.push_back(inflectionIn(sampler, lo, hi, cp.inflectionIterations));
     } else if (ge < 0 && gt > 0) {
       cp.problem = "E is concave far from its peak and convex near it";
     }

@@ -33,7 +33,6 @@ CriticalPoints findCriticalPoints(LineSampler& sampler);
 // For a disc: the point of the line where the smallest isolux sphere
 // (sphere through the rim, seed Sec. 3.1) touches it, as a parameter t;
 // exact maximum of E on the line for a receiver parallel to the disc.
-std::optional<double> discLineTangency(const DiscEmitter& disc, const Vec3d& from,
-                                       const Vec3d& to);
+std::optional<double> discLineTangency(const DiscEmitter& disc, const Vec3d& from, const Vec3d& to);
 
 }  // namespace isolux

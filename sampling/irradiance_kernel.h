@@ -12,8 +12,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <span>
 #include <type_traits>
@@ -222,8 +222,8 @@ T polygonFactor(std::span<const V> vertices, const Vec3d& frontNormal, const Vec
     }
     if (inI != inJ) {
       crossing[m] = 1;
-      clipped[m++] = inI ? horizonCrossing(r[i], r[j], h[i], h[j])
-                         : horizonCrossing(r[j], r[i], h[j], h[i]);
+      clipped[m++] =
+          inI ? horizonCrossing(r[i], r[j], h[i], h[j]) : horizonCrossing(r[j], r[i], h[j], h[i]);
     }
   }
   return accumulate(clipped, m, crossing);
@@ -291,8 +291,8 @@ T discArcIntegral(const DiscLocal<T>& p, const T& a, N nu, N nv, N nw, const T& 
   const T B = T(2) * a * rho;
   const T cpsi = p.pu / rho, spsi = p.pv / rho;
   const T psi = atan2(p.pv, p.pu);
-  const T P1 = c1 * cpsi + c2 * spsi;   // coefficient of cos(theta)
-  const T P2 = -c1 * spsi + c2 * cpsi;  // coefficient of sin(theta)
+  const T P1 = c1 * cpsi + c2 * spsi;              // coefficient of cos(theta)
+  const T P2 = -c1 * spsi + c2 * cpsi;             // coefficient of sin(theta)
   const T Am = (a - rho) * (a - rho) + p.h * p.h;  // A - B
   const T Ap = (a + rho) * (a + rho) + p.h * p.h;  // A + B
   const T S = sqrt(Am * Ap);
@@ -356,9 +356,7 @@ T discFactor(const DiscEmitter& disc, const Vec3<T>& x, const Vec3<N>& n) {
   const T alpha = acos(np / T(K));
   const T phi0 = T(chi) - alpha, phi1 = T(chi) + alpha;
   const T arc = discArcIntegral(p, a, nu, nv, nw, phi0, phi1);
-  auto rim = [&](const T& phi) {
-    return Vec3<T>(a * cos(phi) - p.pu, a * sin(phi) - p.pv, -p.h);
-  };
+  auto rim = [&](const T& phi) { return Vec3<T>(a * cos(phi) - p.pu, a * sin(phi) - p.pv, -p.h); };
   const Vec3<N> nLocal(nu, nv, nw);
   // Chord from q(phi1) back to q(phi0): term beta n . unit(r_next x r_cur).
   const T chord = edgeTerm(rim(phi0), rim(phi1), nLocal);

@@ -23,7 +23,8 @@ LineSample LineFunction::sample(double t) {
 double LineFunction::value(double t) {
   double e = 0;
   const Vec3d x = point(t);
-  for (const Emitter& emitter : emitters_) e += irradiance(emitter, x, normal_);
+  for (const Emitter& emitter : emitters_)
+    e += irradiance(emitter, x, normal_);
   counts_.values += emitters_.size();
   return e;
 }
@@ -38,12 +39,15 @@ LineSample LineSampler::at(double t) {
   return s;
 }
 
-std::vector<LineSample> LineSampler::samples() const { return cache_; }
+std::vector<LineSample> LineSampler::samples() const {
+  return cache_;
+}
 
 double LineFunction::exactValue(double t) const {
   double e = 0;
   const Vec3d x = point(t);
-  for (const Emitter& emitter : emitters_) e += irradiance(emitter, x, normal_);
+  for (const Emitter& emitter : emitters_)
+    e += irradiance(emitter, x, normal_);
   return e;
 }
 

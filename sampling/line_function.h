@@ -3,8 +3,8 @@
 // cross section of the full illumination function").
 #pragma once
 
-#include <span>
 #include <algorithm>
+#include <span>
 #include <vector>
 
 #include "core/vecmath.h"

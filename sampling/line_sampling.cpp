@@ -9,7 +9,9 @@ namespace isolux {
 
 namespace {
 
-int sign(double x, double zero) { return x > zero ? 1 : (x < -zero ? -1 : 0); }
+int sign(double x, double zero) {
+  return x > zero ? 1 : (x < -zero ? -1 : 0);
+}
 
 // Adaptive subdivision of one region or, in the generic scheme, of the
 // whole line. Every segment it emits carries its bound.
@@ -29,7 +31,7 @@ class Subdivider {
     if (mode == Mode::kCentral) {
       // The parabola through the Hermite cubic's midpoint costs nothing.
       Segment q = hermiteParabola(a, b);
-      if (!extremumInside(q)) {
+      if (!extremumInside(q) && shapeHolds(a, b, curvature)) {
         q.bound = envelopeBound(a, b, curvature, q);
         if (accepted(q.bound, a, b)) {
           out_.segments().push_back(q);
@@ -39,16 +41,19 @@ class Subdivider {
     }
     const LineSample m = sampler_.at(0.5 * (a.t + b.t));
     if (mode == Mode::kGeneric) {
-      if (!consistent(a, m) || !consistent(m, b)) {
+      curvature = curvatureOf(a, m, b);
+      if (!consistent(a, m) || !consistent(m, b) || !shapeHolds(a, m, curvature) ||
+          !shapeHolds(m, b, curvature)) {
         refine(a, m, mode, curvature);
         refine(m, b, mode, curvature);
         return;
       }
-      curvature = curvatureOf(a, m, b);
+    } else if (!shapeHolds(a, m, curvature) || !shapeHolds(m, b, curvature)) {
+      contradicted_ = true;  // the region is not what the critical points said
     }
     // The parabola through a, m, b, bounded on each half with the
     // derivatives at a, m and b (Sec. 5.2, Fig. 6b).
-    Segment q = Segment::quadraticThroughMidpoint(a.t, b.t, a.value, m.value, b.value);
+    Segment q = Segment::quadraticThrough(a.t, b.t, a.value, m.t, m.value, b.value);
     if (!extremumInside(q)) {
       const Segment left = restricted(q, a.t, m.t), right = restricted(q, m.t, b.t);
       const double bl = envelopeBound(a, m, curvature, left);
@@ -65,6 +70,8 @@ class Subdivider {
   }
 
   bool converged() const { return converged_; }
+  // True if samples inside a region contradicted its claimed convexity.
+  bool contradicted() const { return contradicted_; }
 
  private:
   void halve(const LineSample& a, const LineSample& b, Mode mode, Curvature curvature) {
@@ -91,6 +98,17 @@ class Subdivider {
   }
   bool accepted(double bound, const LineSample& a, const LineSample& b) const {
     return bound <= allowed(a, b);
+  }
+
+  // The data of a convex (concave) function: the chord's slope lies between
+  // the end slopes, in order. A kink (E' jumping where the line crosses an
+  // emitter's plane) or a missed inflection violates it, and the envelope
+  // bounds would then be wrong.
+  bool shapeHolds(const LineSample& a, const LineSample& b, Curvature curvature) const {
+    const double slope = (b.value - a.value) / (b.t - a.t);
+    const double tol = 1e-9 * (std::abs(a.first) + std::abs(b.first) + std::abs(slope)) + 1e-300;
+    if (curvature == Curvature::kConvex) return a.first <= slope + tol && slope <= b.first + tol;
+    return a.first >= slope - tol && slope >= b.first - tol;
   }
 
   // E' and E'' keep their signs from a to b (zero agrees with anything).
@@ -126,6 +144,7 @@ class Subdivider {
   const LineOptions& options_;
   PiecewisePolynomial& out_;
   bool converged_ = true;
+  bool contradicted_ = false;
 };
 
 // The regions between the critical points, with their shapes.
@@ -223,10 +242,9 @@ LineReconstruction reconstructLine(LineFunction& f, const LineOptions& options) 
   // A side without an inflection has one shape throughout: the sign of E''
   // at its outer end decides it (a short line near the peak is concave).
   for (LineRegion& reg : r.regions) {
-    const bool hasInflection = std::any_of(r.critical.inflections.begin(),
-                                           r.critical.inflections.end(), [&](double t) {
-                                             return t == reg.t0 || t == reg.t1;
-                                           });
+    const bool hasInflection =
+        std::any_of(r.critical.inflections.begin(), r.critical.inflections.end(),
+                    [&](double t) { return t == reg.t0 || t == reg.t1; });
     if (hasInflection) continue;
     const LineSample end = sampler.at(reg.direction > 0 ? reg.t0 : reg.t1);
     reg.curvature = end.second > 0 ? Curvature::kConvex : Curvature::kConcave;
@@ -238,10 +256,11 @@ LineReconstruction reconstructLine(LineFunction& f, const LineOptions& options) 
     sub.refine(sampler.at(reg.t0), sampler.at(reg.t1),
                reg.tail ? Subdivider::Mode::kTail : Subdivider::Mode::kCentral, reg.curvature);
   }
-  if (const std::string problem = verify(r.regions, sampler.samples());
-      !problem.empty()) {
+  if (const std::string problem = verify(r.regions, sampler.samples()); !problem.empty()) {
     return generic("unimodality check failed: " + problem);
   }
+  if (sub.contradicted())
+    return generic("unimodality check failed: samples contradict a region's convexity");
   r.converged = sub.converged();
   r.unimodal = true;
   finishReconstruction(r, sampler, f);
@@ -252,7 +271,8 @@ LineReconstruction uniformLinear(LineFunction& f, int samples) {
   ISOLUX_CHECK_GE(samples, 2);
   LineReconstruction r;
   std::vector<double> v(samples);
-  for (int i = 0; i < samples; ++i) v[i] = f.value(static_cast<double>(i) / (samples - 1));
+  for (int i = 0; i < samples; ++i)
+    v[i] = f.value(static_cast<double>(i) / (samples - 1));
   for (int i = 0; i + 1 < samples; ++i) {
     r.poly.segments().push_back(Segment::linear(static_cast<double>(i) / (samples - 1),
                                                 static_cast<double>(i + 1) / (samples - 1), v[i],
@@ -269,7 +289,8 @@ LineReconstruction uniformQuadratic(LineFunction& f, int samples) {
   ISOLUX_CHECK_EQ(samples % 2, 1);
   LineReconstruction r;
   std::vector<double> v(samples);
-  for (int i = 0; i < samples; ++i) v[i] = f.value(static_cast<double>(i) / (samples - 1));
+  for (int i = 0; i < samples; ++i)
+    v[i] = f.value(static_cast<double>(i) / (samples - 1));
   for (int i = 0; i + 2 < samples; i += 2) {
     r.poly.segments().push_back(Segment::quadraticThroughMidpoint(
         static_cast<double>(i) / (samples - 1), static_cast<double>(i + 2) / (samples - 1), v[i],
@@ -284,7 +305,8 @@ LineReconstruction uniformQuadratic(LineFunction& f, int samples) {
 LineError measureLineError(const LineFunction& f, const PiecewisePolynomial& p, double floor,
                            int points) {
   std::vector<double> ts;
-  for (int i = 0; i <= points; ++i) ts.push_back(static_cast<double>(i) / points);
+  for (int i = 0; i <= points; ++i)
+    ts.push_back(static_cast<double>(i) / points);
   for (const Segment& s : p.segments()) {
     ts.push_back(s.t0);
     ts.push_back(0.5 * (s.t0 + s.t1));

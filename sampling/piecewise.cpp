@@ -16,14 +16,25 @@ Segment Segment::linear(double t0, double t1, double e0, double e1) {
   return s;
 }
 
-Segment Segment::quadraticThroughMidpoint(double t0, double t1, double e0, double em,
-                                          double e1) {
+Segment Segment::quadraticThroughMidpoint(double t0, double t1, double e0, double em, double e1) {
   // P(0) = e0, P(1/2) = em, P(1) = e1.
   Segment s;
   s.t0 = t0;
   s.t1 = t1;
   s.degree = 2;
   s.c = {e0, 4 * em - 3 * e0 - e1, 2 * (e0 + e1) - 4 * em};
+  return s;
+}
+
+Segment Segment::quadraticThrough(double t0, double t1, double e0, double tm, double em,
+                                  double e1) {
+  const double sm = (tm - t0) / (t1 - t0);
+  Segment s;
+  s.t0 = t0;
+  s.t1 = t1;
+  s.degree = 2;
+  const double c2 = (em - e0 - (e1 - e0) * sm) / (sm * (sm - 1));
+  s.c = {e0, e1 - e0 - c2, c2};
   return s;
 }
 
@@ -46,7 +57,8 @@ void PiecewisePolynomial::finish() {
 
 double PiecewisePolynomial::maxBound() const {
   double b = 0;
-  for (const Segment& s : segments_) b = std::max(b, s.bound);
+  for (const Segment& s : segments_)
+    b = std::max(b, s.bound);
   return b;
 }
 

@@ -23,6 +23,8 @@ struct Segment {
   static Segment linear(double t0, double t1, double e0, double e1);
   // The parabola through (t0, e0), (midpoint, em), (t1, e1).
   static Segment quadraticThroughMidpoint(double t0, double t1, double e0, double em, double e1);
+  // The parabola through (t0, e0), (tm, em), (t1, e1), t0 < tm < t1.
+  static Segment quadraticThrough(double t0, double t1, double e0, double tm, double em, double e1);
 };
 
 class PiecewisePolynomial {

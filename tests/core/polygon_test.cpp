@@ -7,7 +7,9 @@
 namespace isolux {
 namespace {
 
-std::vector<Vec3d> unitSquare() { return {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}; }
+std::vector<Vec3d> unitSquare() {
+  return {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+}
 
 TEST(Polygon, NewellNormalFollowsVertexOrder) {
   const Vec3d n = newellNormal(unitSquare());
@@ -18,7 +20,8 @@ TEST(Polygon, NewellNormalFollowsVertexOrder) {
 
 TEST(Polygon, AreaAndCentroidFarFromOrigin) {
   std::vector<Vec3d> square = unitSquare();
-  for (Vec3d& v : square) v += Vec3d{1e6, -2e6, 3e6};
+  for (Vec3d& v : square)
+    v += Vec3d{1e6, -2e6, 3e6};
   EXPECT_NEAR(polygonArea(square), 1.0, 1e-9);
   const Vec3d c = polygonCentroid(square);
   EXPECT_NEAR(c.x, 1e6 + 0.5, 1e-9);

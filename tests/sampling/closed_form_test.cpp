@@ -56,7 +56,8 @@ TEST(ClosedForm, PerpendicularRectangleSharingAnEdgeLine) {
         const std::vector<Vec3d> v = {{0, d, 0}, {a, d, 0}, {a, d, c}, {0, d, c}};
         const double X = a / d, Y = c / d, s = std::sqrt(1 + Y * Y);
         const double expected = 0.5 * (std::atan(X) - std::atan(X / s) / s);
-        EXPECT_NEAR(polygonG(v, {0, 0, 0}, {0, 0, 1}), expected, 1e-14) << a << ' ' << c << ' ' << d;
+        EXPECT_NEAR(polygonG(v, {0, 0, 0}, {0, 0, 1}), expected, 1e-14)
+            << a << ' ' << c << ' ' << d;
       }
 }
 
@@ -81,7 +82,8 @@ TEST(Invariance, RigidMotionsAndUniformScaling) {
     const Vec3d shift{10 * u(rng), 10 * u(rng), 10 * u(rng)};
     const double scale = std::pow(10.0, 3 * u(rng));
     std::vector<Vec3d> moved;
-    for (const Vec3d& v : base) moved.push_back(rot(v) * scale + shift);
+    for (const Vec3d& v : base)
+      moved.push_back(rot(v) * scale + shift);
     const double g1 = polygonG(moved, rot(x) * scale + shift, rot(n));
     // Rounding the moved coordinates perturbs the geometry by about
     // 1e-16 |shift| / scale relative to its size; that bounds the change,
@@ -128,7 +130,7 @@ TEST(Additivity, AdjacentEmittersSuperpose) {
 
 TEST(OneSided, BehindTheEmitterIsDark) {
   const std::vector<Vec3d> lamp = rectangleDown(-1, 1, -1, 1, 1.0);
-  EXPECT_EQ(polygonG(lamp, {0, 0, 2}, {0, 0, -1}), 0.0);  // above, facing it
+  EXPECT_EQ(polygonG(lamp, {0, 0, 2}, {0, 0, -1}), 0.0);       // above, facing it
   EXPECT_EQ(polygonG(lamp, {0.3, 0.2, 1.0}, {0, 0, 1}), 0.0);  // in its plane
   EXPECT_GT(polygonG(lamp, {0, 0, 1 - 1e-12}, {0, 0, 1}), 0.0);
   // Facing away: the emitter is below the horizon.

@@ -22,8 +22,8 @@ double centralDifference(F f, double t, double h) {
 // tolerance adds the differences' own error, estimated from two steps, and
 // their rounding noise: the kernel is accurate to about 1e-10 relative in
 // its worst-conditioned cases (a disc barely above the horizon).
-void checkAgainstFiniteDifferences(const Emitter& e, const Vec3d& o, const Vec3d& d,
-                                   const Vec3d& n, double t, const char* what) {
+void checkAgainstFiniteDifferences(const Emitter& e, const Vec3d& o, const Vec3d& d, const Vec3d& n,
+                                   double t, const char* what) {
   const LineDerivatives jet = irradianceAlongLine(e, o, d, n, t);
   // The jet's value runs through plain (uncompensated) arithmetic: it agrees
   // with the production kernel to rounding, not bit for bit.
@@ -35,7 +35,8 @@ void checkAgainstFiniteDifferences(const Emitter& e, const Vec3d& o, const Vec3d
   const double d1 = centralDifference(f, t, h / 2), d1Coarse = centralDifference(f, t, h);
   const double d2 = centralDifference(fp, t, h / 2), d2Coarse = centralDifference(fp, t, h);
   const double scale = std::abs(jet.value) + std::abs(jet.first) + std::abs(jet.second);
-  EXPECT_NEAR(jet.first, d1, 1e-8 * scale + 2 * std::abs(d1 - d1Coarse) + 1e-10 * std::abs(value) / h)
+  EXPECT_NEAR(jet.first, d1,
+              1e-8 * scale + 2 * std::abs(d1 - d1Coarse) + 1e-10 * std::abs(value) / h)
       << what << " t=" << t;
   EXPECT_NEAR(jet.second, d2,
               1e-8 * scale + 2 * std::abs(d2 - d2Coarse) + 1e-10 * std::abs(jet.first) / h)

@@ -38,8 +38,8 @@ TEST(Disc, MatchesManySidedPolygons) {
   std::uniform_real_distribution<double> u(-1, 1);
   int straddling = 0;
   for (int i = 0; i < 120; ++i) {
-    const DiscEmitter d{{0, 0, 1}, normalize(Vec3d{0.4 * u(rng), 0.4 * u(rng), -1}),
-                        0.1 + std::abs(u(rng)), 1.0};
+    const DiscEmitter d{
+        {0, 0, 1}, normalize(Vec3d{0.4 * u(rng), 0.4 * u(rng), -1}), 0.1 + std::abs(u(rng)), 1.0};
     const Vec3d x{1.5 * u(rng), 1.5 * u(rng), -0.6 * std::abs(u(rng))};
     const double tilt = i % 2 ? 0.2 : 2.5;
     const Vec3d n = normalize(Vec3d{tilt * u(rng), tilt * u(rng), 1});
@@ -74,7 +74,8 @@ TEST(Disc, NearTheRimAndCloseToThePlane) {
     }
   // Right at the rim and 1e-9 above the plane: finite, and between the
   // limits 0 and pi.
-  for (const Vec3d x : {Vec3d{1, 0, -1e-9}, Vec3d{0.3, 0.2, -1e-12}, Vec3d{1.0 + 1e-12, 0, -1e-12}}) {
+  for (const Vec3d x :
+       {Vec3d{1, 0, -1e-9}, Vec3d{0.3, 0.2, -1e-12}, Vec3d{1.0 + 1e-12, 0, -1e-12}}) {
     const double g = irradiance(d, x, {0, 0, 1});
     EXPECT_TRUE(std::isfinite(g) && g >= 0 && g <= std::numbers::pi) << x;
   }
@@ -117,8 +118,10 @@ TEST(Disc, MaximumOnTiltedPlanesAgreesWithDenseSearch) {
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 30; ++i) {
-    const DiscEmitter d{{0, 0, 1.5}, normalize(Vec3d{0.5 * u(rng), 0.5 * u(rng), -1}),
-                        0.3 + 0.5 * std::abs(u(rng)), 1.0};
+    const DiscEmitter d{{0, 0, 1.5},
+                        normalize(Vec3d{0.5 * u(rng), 0.5 * u(rng), -1}),
+                        0.3 + 0.5 * std::abs(u(rng)),
+                        1.0};
     const Vec3d n = normalize(Vec3d{0.4 * u(rng), 0.4 * u(rng), 1});
     const Plane plane = Plane::throughPoint(n, {0, 0, 0});
     EvaluationCounter counter;

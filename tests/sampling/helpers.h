@@ -48,7 +48,8 @@ inline Rotation randomRotation(std::mt19937_64& rng) {
 inline std::vector<Vec3d> randomConvexDown(std::mt19937_64& rng, int k, double size) {
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<double> angles(k);
-  for (double& a : angles) a = 2 * std::numbers::pi * u(rng);
+  for (double& a : angles)
+    a = 2 * std::numbers::pi * u(rng);
   std::sort(angles.begin(), angles.end());
   const double ax = size * (0.3 + u(rng)), ay = size * (0.3 + u(rng));
   std::vector<Vec3d> v;

@@ -32,7 +32,8 @@ Estimate monteCarlo(const PolygonEmitter& e, const Vec3d& x, const Vec3d& n, int
   for (int s = 0; s < samples; ++s) {
     const double pick = u(rng) * total;
     std::size_t t = 0;
-    while (t + 1 < cdf.size() && cdf[t] < pick) ++t;
+    while (t + 1 < cdf.size() && cdf[t] < pick)
+      ++t;
     double b1 = u(rng), b2 = u(rng);
     if (b1 + b2 > 1) {
       b1 = 1 - b1;
@@ -64,7 +65,8 @@ TEST(MonteCarlo, TiltedAndHorizonClippedConfigurations) {
     // Strongly tilted normals: many of these cut the emitter with the horizon.
     const Vec3d n = normalize(Vec3d{2 * u(rng), 2 * u(rng), 0.3 + std::abs(u(rng))});
     int below = 0;
-    for (const Vec3d& v : e.vertices) below += dot(n, v - x) < 0;
+    for (const Vec3d& v : e.vertices)
+      below += dot(n, v - x) < 0;
     clipped += below > 0 && below < static_cast<int>(e.vertices.size());
     const Estimate mc = monteCarlo(e, x, n, 200000, rng);
     const double exact = irradiance(e, x, n);

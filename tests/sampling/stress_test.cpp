@@ -53,18 +53,18 @@ struct Config {
 
 enum Family {
   kGeneric,
-  kNearPlane,     // 1e-12 (relative) in front of the emitter's plane
-  kNearEdge,      // on and near edges and vertices, close to the plane
-  kHorizon,       // the receiver's horizon cuts the emitter
-  kTinyAndFar,    // emitters of size 1e-6 seen from 100
-  kOffset,        // coordinates offset by 1e6
-  kScale,         // sizes from 1e-6 to 1e6
-  kSliver,        // aspect ratios down to 1e-9
+  kNearPlane,   // 1e-12 (relative) in front of the emitter's plane
+  kNearEdge,    // on and near edges and vertices, close to the plane
+  kHorizon,     // the receiver's horizon cuts the emitter
+  kTinyAndFar,  // emitters of size 1e-6 seen from 100
+  kOffset,      // coordinates offset by 1e6
+  kScale,       // sizes from 1e-6 to 1e6
+  kSliver,      // aspect ratios down to 1e-9
   kFamilies
 };
 const char* familyName(int f) {
-  static const char* names[] = {"generic", "near plane", "near edge/vertex", "horizon",
-                                "tiny and far", "offset 1e6", "scale 1e-6..1e6", "sliver"};
+  static const char* names[] = {"generic",      "near plane", "near edge/vertex", "horizon",
+                                "tiny and far", "offset 1e6", "scale 1e-6..1e6",  "sliver"};
   return names[f];
 }
 
@@ -92,7 +92,8 @@ Config makeConfig(int family, std::mt19937_64& rng) {
       x.z = -logUniform(-13, -11);
       break;
     case kNearEdge: {
-      const std::size_t i = static_cast<std::size_t>(u(rng) * static_cast<double>(v.size())) % v.size();
+      const std::size_t i =
+          static_cast<std::size_t>(u(rng) * static_cast<double>(v.size())) % v.size();
       const Vec3d a = v[i], b = v[(i + 1) % v.size()];
       const double s = u(rng) < 0.3 ? 0.0 : u(rng);  // a vertex, or along the edge
       const Vec3d onEdge = a + (b - a) * s;
@@ -124,7 +125,8 @@ Config makeConfig(int family, std::mt19937_64& rng) {
   Vec3d shift = (testing::randomUnit(rng) * 10.0) * size;
   if (family == kOffset) shift = testing::randomUnit(rng) * 1e6;
   Config c;
-  for (const Vec3d& p : v) c.vertices.push_back(rot(p * size) + shift);
+  for (const Vec3d& p : v)
+    c.vertices.push_back(rot(p * size) + shift);
   c.normal = rot(Vec3d{0, 0, -1});
   c.x = rot(x * size) + shift;
   c.n = normalize(rot(n));
@@ -137,8 +139,8 @@ struct Reference {
 Reference referenceFactor(const Config& c, std::mt19937_64& rng) {
   const Vec3<Quad> x(c.x), n(c.n);
   Quad magnitude = 0;
-  const Quad g = kernel::polygonFactor(std::span<const Vec3d>(c.vertices), c.normal, x, n,
-                                       &magnitude);
+  const Quad g =
+      kernel::polygonFactor(std::span<const Vec3d>(c.vertices), c.normal, x, n, &magnitude);
   if (!(g > 0)) return {0, 0};
   double kappa = static_cast<double>(magnitude / g);
   // Input condition, from random relative perturbations of size eps of the
@@ -150,9 +152,10 @@ Reference referenceFactor(const Config& c, std::mt19937_64& rng) {
   };
   std::vector<Vec3<Quad>> moved(c.vertices.size());
   for (int k = 0; k < 3; ++k) {
-    for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = perturb(Vec3<Quad>(c.vertices[i]));
-    const Quad gk = kernel::polygonFactor(std::span<const Vec3<Quad>>(moved), c.normal, perturb(x),
-                                          perturb(n));
+    for (std::size_t i = 0; i < moved.size(); ++i)
+      moved[i] = perturb(Vec3<Quad>(c.vertices[i]));
+    const Quad gk =
+        kernel::polygonFactor(std::span<const Vec3<Quad>>(moved), c.normal, perturb(x), perturb(n));
     kappa = std::max(kappa, static_cast<double>(abs(gk - g) / (g * eps)));
   }
   return {static_cast<double>(g), kappa};
@@ -200,9 +203,10 @@ TEST(Stress, DoubleKernelAgainstQuadruplePrecision) {
         worstCase = buf;
       }
     }
-    std::printf("[stress] %-17s worst relative %.2g (kappa <= 1e5), %.2g overall (at kappa %.2g);"
-                " tiny E: worst absolute/pi %.2g\n",
-                familyName(f), familyRel, familyRelAll, familyKappa, familyAbs);
+    std::printf(
+        "[stress] %-17s worst relative %.2g (kappa <= 1e5), %.2g overall (at kappa %.2g);"
+        " tiny E: worst absolute/pi %.2g\n",
+        familyName(f), familyRel, familyRelAll, familyKappa, familyAbs);
     worstAbsolute = std::max(worstAbsolute, familyAbs);
   }
   std::printf("[stress] %d configurations, %d with E > 1e-9 pi L, %d of them with kappa > 1e5\n",
