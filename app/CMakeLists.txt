@@ -1,5 +1,10 @@
 # The `isolux` command-line program: one file per subcommand in commands/.
-add_executable(isolux main.cpp arguments.cpp commands/irradiance.cpp)
-target_link_libraries(isolux PRIVATE isolux_io)
+# nlohmann/json writes the JSON outputs (`isolux line`). GLOBAL: the target
+# is then visible to tests/ too, whose command-line tests parse that output.
+find_package(nlohmann_json 3.10 REQUIRED GLOBAL)
+
+add_executable(isolux main.cpp arguments.cpp occlusion.cpp option_values.cpp output.cpp
+                      commands/irradiance.cpp commands/line.cpp)
+target_link_libraries(isolux PRIVATE isolux_io nlohmann_json::nlohmann_json)
 target_compile_definitions(isolux PRIVATE ISOLUX_VERSION="${PROJECT_VERSION}")
 isolux_warnings(isolux)

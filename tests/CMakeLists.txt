@@ -28,7 +28,7 @@ endif()
 # Command-line tests run the real `isolux` executable.
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 if(APP_TEST_SOURCES)
-  isolux_test_binary(app_tests SOURCES ${APP_TEST_SOURCES} LIBS isolux_sampling)
+  isolux_test_binary(app_tests SOURCES ${APP_TEST_SOURCES} LIBS isolux_sampling nlohmann_json::nlohmann_json)
   add_dependencies(app_tests isolux)
   target_compile_definitions(app_tests PRIVATE ISOLUX_EXECUTABLE="$<TARGET_FILE:isolux>"
                                                ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

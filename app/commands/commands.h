@@ -16,9 +16,12 @@ struct Command {
 };
 
 int runIrradiance(std::span<const std::string> args);
+int runLine(std::span<const std::string> args);
 
 inline constexpr Command kCommands[] = {
     {"irradiance", "direct irradiance at receiver points (exact, per emitter)", &runIrradiance},
+    {"line", "direct irradiance along a receiver segment: polynomial pieces, error-bounded",
+     &runLine},
 };
 
 }  // namespace isolux

@@ -3,11 +3,12 @@
 // each evaluated exactly (sampling/irradiance.h). See docs/cli.md.
 #include <cstdio>
 #include <optional>
-#include <stdexcept>
 #include <vector>
 
 #include "app/arguments.h"
 #include "app/commands/commands.h"
+#include "app/occlusion.h"
+#include "app/output.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/points.h"
@@ -45,17 +46,6 @@ Exit status: 0 on success, 2 for bad input or usage (no output written),
 
 constexpr OptionSpec kOptions[] = {{"points", true}, {"out", true}, {"unoccluded", false}};
 
-// Until visibility lands, a non-emitting surface would be silently ignored
-// as a blocker; refusing is better than a wrong answer.
-void refuseOccluders(const Scene& scene) {
-  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-    if (scene.surfaces[i].isEmitter()) continue;
-    throw InputError(scene.path, surfacePlace(scene.surfaces[i], i),
-                     "does not emit, so it could block light, and occlusion is not implemented "
-                     "yet; pass --unoccluded if nothing blocks the light");
-  }
-}
-
 // E(x_i, n_i) summed over the emitters, in emitter order.
 std::vector<double> directIrradiance(const std::vector<Emitter>& emitters,
                                      const ReceiverPoints& points) {
@@ -67,11 +57,6 @@ std::vector<double> directIrradiance(const std::vector<Emitter>& emitters,
       total[i] += one[i];
   }
   return total;
-}
-
-void writeStandardOutput(const std::string& text) {
-  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
-    throw std::runtime_error("cannot write to standard output");
 }
 
 }  // namespace
@@ -104,15 +89,8 @@ int runIrradiance(std::span<const std::string> args) {
 
   // Open the output before the computation, so that an unwritable path is
   // reported at once; if anything throws, the temporary is removed.
-  std::optional<AtomicFile> out;
-  if (outPath) out.emplace(*outPath);
-  const std::string csv = formatIrradianceCsv(points, directIrradiance(scene.emitters(), points));
-  if (out) {
-    out->write(csv);
-    out->commit();
-  } else {
-    writeStandardOutput(csv);
-  }
+  CommandOutput output(outPath);
+  output.write(formatIrradianceCsv(points, directIrradiance(scene.emitters(), points)));
   return 0;
 }
 

@@ -3,19 +3,13 @@
 // closed form through the whole pipeline, and outputs that a failed run
 // neither creates nor destroys.
 //
-// This binary links isolux_core only, so the expected values come from the
-// kernel templates that sampling's irradiance() itself evaluates
-// (sampling/irradiance_kernel.h), instantiated here for double.
+// The expected values come from the kernel templates that sampling's
+// irradiance() itself evaluates (sampling/irradiance_kernel.h), instantiated
+// here for double, so that the pipeline is checked to the last digit.
 #include <gtest/gtest.h>
-#include <stdlib.h>
-#include <sys/wait.h>
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <span>
 #include <sstream>
@@ -25,71 +19,15 @@
 #include "core/polygon.h"
 #include "core/vecmath.h"
 #include "sampling/irradiance_kernel.h"
+#include "tests/app/cli_fixture.h"
 
 namespace isolux {
 namespace {
 
-namespace fs = std::filesystem;
+using cli_testing::expectOneLineError;
+using cli_testing::Result;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "isolux_cli_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir); }
-
-  // Runs `isolux ARGS` inside dir (so relative paths land there).
-  Result run(const std::string& args) const {
-    const std::string command = "cd '" + dir.string() + "' && '" ISOLUX_EXECUTABLE "' " + args +
-                                " >'" + (dir / ".stdout").string() + "' 2>'" +
-                                (dir / ".stderr").string() + "'";
-    const int wait = std::system(command.c_str());
-    Result r;
-    r.status = WIFEXITED(wait) ? WEXITSTATUS(wait) : -1;
-    r.out = read(".stdout");
-    r.err = read(".stderr");
-    fs::remove(dir / ".stdout");
-    fs::remove(dir / ".stderr");
-    return r;
-  }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name, std::ios::binary) << text;
-  }
-  std::string read(const std::string& name) const {
-    std::ifstream in(dir / name, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  bool exists(const std::string& name) const { return fs::exists(dir / name); }
-  // The files in dir, sorted ("a.json b.csv"): no temporaries left behind.
-  std::string listing() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir))
-      names.push_back(entry.path().filename());
-    std::sort(names.begin(), names.end());
-    std::string out;
-    for (const auto& n : names)
-      out += (out.empty() ? "" : " ") + n;
-    return out;
-  }
-
-  fs::path dir;
-};
-
-// stderr holds exactly one line, "isolux: " + a message starting with `start`.
-void expectOneLineError(const Result& r, const std::string& start) {
-  EXPECT_EQ(r.err.rfind("isolux: " + start, 0), 0u) << r.err;
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-}
+class Cli : public cli_testing::CliFixture {};
 
 // The rows of an output CSV, checking its header.
 std::vector<std::vector<double>> parseCsv(const std::string& csv) {

@@ -1,0 +1,80 @@
+// Running the real `isolux` executable from a test, as a user would: each
+// test gets a fresh temporary directory to run in, and helpers to write
+// inputs, read outputs and list what a run left behind.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace isolux::cli_testing {
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+class CliFixture : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (std::filesystem::temp_directory_path() / "isolux_cli_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    dir = pattern;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+
+  // Runs `isolux ARGS` inside dir (so relative paths land there).
+  Result run(const std::string& args) const {
+    const std::string command = "cd '" + dir.string() + "' && '" ISOLUX_EXECUTABLE "' " + args +
+                                " >'" + (dir / ".stdout").string() + "' 2>'" +
+                                (dir / ".stderr").string() + "'";
+    const int wait = std::system(command.c_str());
+    Result r;
+    r.status = WIFEXITED(wait) ? WEXITSTATUS(wait) : -1;
+    r.out = read(".stdout");
+    r.err = read(".stderr");
+    std::filesystem::remove(dir / ".stdout");
+    std::filesystem::remove(dir / ".stderr");
+    return r;
+  }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name, std::ios::binary) << text;
+  }
+  std::string read(const std::string& name) const {
+    std::ifstream in(dir / name, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  bool exists(const std::string& name) const { return std::filesystem::exists(dir / name); }
+  // The files in dir, sorted ("a.json b.csv"): no temporaries left behind.
+  std::string listing() const {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+      names.push_back(entry.path().filename());
+    std::sort(names.begin(), names.end());
+    std::string out;
+    for (const auto& n : names)
+      out += (out.empty() ? "" : " ") + n;
+    return out;
+  }
+
+  std::filesystem::path dir;
+};
+
+// stderr holds exactly one line, "isolux: " + a message starting with `start`.
+inline void expectOneLineError(const Result& r, const std::string& start) {
+  EXPECT_EQ(r.err.rfind("isolux: " + start, 0), 0u) << r.err;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+}
+
+}  // namespace isolux::cli_testing
