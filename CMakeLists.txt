@@ -16,6 +16,10 @@ endif()
 # isolux never reads errno: without this flag every sqrt carries a branch to
 # a libm call that sets it.
 add_compile_options(-fno-math-errno)
+# No contraction of a * b + c into fused multiply-adds: the x86-64-v3 clones
+# of the hot kernels (core/target.h) then compute bit for bit what the
+# baseline code does, so results do not depend on the CPU.
+add_compile_options(-ffp-contract=off)
 
 # Warnings are errors in isolux's own code only; third-party headers are
 # included as SYSTEM by their imported targets.

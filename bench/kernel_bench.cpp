@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/fastmath.h"
+#include "core/target.h"
 #include "sampling/irradiance.h"
 
 namespace isolux {
@@ -103,9 +104,10 @@ BENCHMARK(BM_Batch)
 // The naive limit: Lambert's formula for an emitter entirely above the
 // horizon, no one-sidedness, no clipping, no compensated arithmetic, with
 // the same inline angle function, in a structure-of-arrays loop the
-// compiler can vectorize.
-void naiveKernel(const std::vector<Vec3d>& v, const double* px, const double* py, const double* pz,
-                 const double* nx, const double* ny, const double* nz, double* out, std::size_t n) {
+// compiler can vectorize, compiled with the same clones as the kernel.
+ISOLUX_HOT void naiveKernel(const std::vector<Vec3d>& v, const double* px, const double* py,
+                            const double* pz, const double* nx, const double* ny, const double* nz,
+                            double* out, std::size_t n) {
   const std::size_t k = v.size();
   for (std::size_t i = 0; i < n; ++i) {
     double sum = 0;

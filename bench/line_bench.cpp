@@ -74,6 +74,7 @@ struct Row {
   std::size_t segments;
   double error;
   int uniformLinear, uniformQuadratic;
+  double linearErrorAtSameCount;  // uniform linear with as many samples as structured used
 };
 
 // The fewest uniform samples whose true error is at most `target`
@@ -120,7 +121,14 @@ std::vector<Row> evaluationTable() {
               r.poly.segments().size(),
               error,
               0,
-              0};
+              0,
+              0.0};
+      {
+        LineFunction g(l.emitters, l.from, l.to, l.normal);
+        const int n = static_cast<int>(r.evaluations.total());
+        row.linearErrorAtSameCount =
+            measureLineError(g, uniformLinear(g, n).poly, floor, 8192).maxRelative;
+      }
       row.uniformLinear = fewestUniform(l, error, floor, uniformLinear, 1);
       row.uniformQuadratic = fewestUniform(l, error, floor, uniformQuadratic, 2);
       if (!r.unimodal) row.line += " [" + r.fallback + "]";
@@ -132,15 +140,25 @@ std::vector<Row> evaluationTable() {
 
 void printTable(const std::vector<Row>& rows) {
   std::printf(
-      "| line | tolerance | structured evaluations (derivative) | segments | true max "
-      "error | uniform linear | ratio | uniform quadratic | ratio |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+      "| line | tolerance | structured evaluations | segments | true max error | "
+      "uniform linear, same error | ratio | uniform quadratic, same error | ratio | "
+      "uniform linear error, same count | Lin/Struct |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  auto count = [](int n) { return n < 0 ? std::string("> 1e6") : std::to_string(n); };
+  auto ratio = [](int n, double d) {
+    char b[32];
+    if (n < 0) return std::string("> 1e4");
+    std::snprintf(b, sizeof b, "%.2f", n / d);
+    return std::string(b);
+  };
   for (const Row& r : rows) {
     const double n = static_cast<double>(r.values + r.derivatives);
-    std::printf("| %s | %g%% | %llu | %zu | %.3g%% | %d | %.2f | %d | %.2f |\n", r.line.c_str(),
-                100 * r.tolerance, static_cast<unsigned long long>(r.values + r.derivatives),
-                r.segments, 100 * r.error, r.uniformLinear, r.uniformLinear / n, r.uniformQuadratic,
-                r.uniformQuadratic / n);
+    std::printf("| %s | %g%% | %llu | %zu | %.3g%% | %s | %s | %s | %s | %.3g%% | %.2f |\n",
+                r.line.c_str(), 100 * r.tolerance,
+                static_cast<unsigned long long>(r.values + r.derivatives), r.segments,
+                100 * r.error, count(r.uniformLinear).c_str(), ratio(r.uniformLinear, n).c_str(),
+                count(r.uniformQuadratic).c_str(), ratio(r.uniformQuadratic, n).c_str(),
+                100 * r.linearErrorAtSameCount, r.linearErrorAtSameCount / r.error);
   }
 }
 

@@ -108,41 +108,71 @@ std::optional<double> discLineTangency(const DiscEmitter& disc, const Vec3d& fro
   return best;
 }
 
+std::optional<double> geometricPeakGuess(const LineFunction& f, std::size_t emitter) {
+  const Emitter& e = f.emitters()[emitter];
+  // A disc's maximum is placed geometrically (exact for a receiver parallel
+  // to it); a polygon's is guessed from its equal-area disc.
+  const DiscEmitter disc = std::visit(
+      [](const auto& x) -> DiscEmitter {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, DiscEmitter>) {
+          return x;
+        } else {
+          return {polygonCentroid(x.vertices), x.normal,
+                  std::sqrt(polygonArea(x.vertices) / std::numbers::pi), x.radiance};
+        }
+      },
+      e);
+  const std::optional<double> t = discLineTangency(disc, f.from(), f.to());
+  if (t && *t > 0 && *t < 1) return t;
+  return std::nullopt;
+}
+
 CriticalPoints findCriticalPoints(LineSampler& sampler) {
   CriticalPoints cp;
   const LineSample s0 = sampler.at(0), s1 = sampler.at(1);
   const double scale = std::max(
       {std::abs(s0.value), std::abs(s1.value), std::abs(s0.first), std::abs(s1.first), 1e-300});
   const double zero = 1e-12 * scale;
-  const int g0 = sign(s0.first, zero), g1 = sign(s1.first, zero);
+  int g0 = sign(s0.first, zero), g1 = sign(s1.first, zero);
 
-  // Where is the maximum? (seed Sec. 6: "by examining the values of the
-  // derivative at a and b")
-  LineSample peak;
-  if (g0 > 0 && g1 < 0) {
-    double guess = s0.first / (s0.first - s1.first);  // secant of E'
-    const std::span<const Emitter> emitters = sampler.function().emitters();
-    if (emitters.size() == 1) {
-      // A disc's maximum is placed geometrically (exact for a parallel
-      // receiver); a polygon starts from its equal-area disc's.
-      const DiscEmitter disc = std::visit(
-          [](const auto& e) -> DiscEmitter {
-            if constexpr (std::is_same_v<std::decay_t<decltype(e)>, DiscEmitter>) {
-              return e;
-            } else {
-              return {polygonCentroid(e.vertices), e.normal,
-                      std::sqrt(polygonArea(e.vertices) / std::numbers::pi), e.radiance};
-            }
-          },
-          emitters[0]);
-      if (auto t = discLineTangency(disc, sampler.function().from(), sampler.function().to());
-          t && *t > 0 && *t < 1) {
-        guess = *t;
-        cp.geometricStart = std::holds_alternative<DiscEmitter>(emitters[0]);
+  // Where is the maximum? The seed examines E' at the ends (Sec. 6). On a
+  // long line both ends can be too dark to tell (E' underflows, or they lie
+  // behind the emitter): the geometric guess is sampled too, and a value
+  // above both ends proves a maximum inside.
+  LineSample lo = s0, hi = s1;
+  std::optional<LineSample> probe;
+  if (sampler.function().emitters().size() == 1) {
+    if (const std::optional<double> t = geometricPeakGuess(sampler.function(), 0)) {
+      probe = sampler.at(*t);
+      cp.geometricStart = std::holds_alternative<DiscEmitter>(sampler.function().emitters()[0]);
+      if (probe->value > std::max(s0.value, s1.value)) {
+        if (probe->first > 0) {
+          lo = *probe;
+          g0 = 1;
+          if (g1 > 0) {
+            cp.problem = "E rises again towards the end of the segment";
+            return cp;
+          }
+          g1 = -1;
+        } else {
+          hi = *probe;
+          g1 = -1;
+          if (g0 < 0) {
+            cp.problem = "E falls from the start of the segment, then rises to its peak";
+            return cp;
+          }
+          g0 = 1;
+        }
       }
     }
+  }
+  LineSample peak;
+  if (g0 > 0 && g1 < 0) {
+    double guess = lo.first / (lo.first - hi.first);  // secant of E'
+    guess = lo.t + (hi.t - lo.t) * (std::isfinite(guess) ? guess : 0.5);
+    if (probe) guess = probe->t;
     const int before = static_cast<int>(sampler.samples().size());
-    const double tm = maximumIn(sampler, s0, s1, guess);
+    const double tm = probe && probe->first == 0 ? probe->t : maximumIn(sampler, lo, hi, guess);
     cp.maximumIterations = static_cast<int>(sampler.samples().size()) - before;
     cp.tMax = tm;
     peak = sampler.at(tm);
@@ -170,17 +200,17 @@ CriticalPoints findCriticalPoints(LineSampler& sampler) {
     if (ge > 0 && gt < 0) {
       // Narrow the bracket with the samples the maximum search already
       // took: E'' changes sign between two consecutive ones.
-      LineSample lo = end.t < top.t ? end : top, hi = end.t < top.t ? top : end;
+      LineSample left = end.t < top.t ? end : top, right = end.t < top.t ? top : end;
       for (const LineSample& s : sampler.samples()) {
-        if (s.t <= lo.t || s.t >= hi.t) continue;
-        if ((s.second > 0) == (lo.second > 0)) {
-          lo = s;
+        if (s.t <= left.t || s.t >= right.t) continue;
+        if ((s.second > 0) == (left.second > 0)) {
+          left = s;
         } else {
-          hi = s;
+          right = s;
           break;
         }
       }
-      cp.inflections.push_back(inflectionIn(sampler, lo, hi, cp.inflectionIterations));
+      cp.inflections.push_back(inflectionIn(sampler, left, right, cp.inflectionIterations));
     } else if (ge < 0 && gt > 0) {
       cp.problem = "E is concave far from its peak and convex near it";
     }

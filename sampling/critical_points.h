@@ -30,6 +30,10 @@ struct CriticalPoints {
 // in the brackets [0, t_m] and [t_m, 1]. Tolerance: 1e-12 in t.
 CriticalPoints findCriticalPoints(LineSampler& sampler);
 
+// Where the emitter's maximum on the line should be: the isolux tangency of
+// the emitter (a disc) or of its equal-area disc (a polygon), if inside (0, 1).
+std::optional<double> geometricPeakGuess(const LineFunction& f, std::size_t emitter);
+
 // For a disc: the point of the line where the smallest isolux sphere
 // (sphere through the rim, seed Sec. 3.1) touches it, as a parameter t;
 // exact maximum of E on the line for a receiver parallel to the disc.

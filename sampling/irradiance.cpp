@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/polygon.h"
+#include "core/target.h"
 #include "sampling/irradiance_kernel.h"
 
 namespace isolux {
@@ -17,12 +18,12 @@ PolygonEmitter PolygonEmitter::fromVertices(std::vector<Vec3d> vertices, double 
   return {std::move(vertices), normalize(n), radiance};
 }
 
-double polygonFactor(std::span<const Vec3d> vertices, const Vec3d& frontNormal, const Vec3d& x,
-                     const Vec3d& n) {
+ISOLUX_HOT double polygonFactor(std::span<const Vec3d> vertices, const Vec3d& frontNormal,
+                                const Vec3d& x, const Vec3d& n) {
   return kernel::polygonFactor(vertices, frontNormal, x, n);
 }
 
-double discFactor(const DiscEmitter& disc, const Vec3d& x, const Vec3d& n) {
+ISOLUX_HOT double discFactor(const DiscEmitter& disc, const Vec3d& x, const Vec3d& n) {
   return kernel::discFactor(disc, x, n);
 }
 
@@ -50,7 +51,7 @@ double radianceOf(const Emitter& emitter) {
 
 }  // namespace
 
-double irradiance(const Emitter& emitter, const Vec3d& x, const Vec3d& n) {
+ISOLUX_HOT double irradiance(const Emitter& emitter, const Vec3d& x, const Vec3d& n) {
   return radianceOf(emitter) * factor<double>(emitter, x, n);
 }
 
@@ -78,34 +79,37 @@ LineDerivatives irradianceAlongLine(const Emitter& emitter, const Vec3d& origin,
   return irradianceAlongLine(emitter, origin, direction, n, t);
 }
 
+namespace {
+
+// One chunk of a batch, in the emitter's own loop (the dispatch on the
+// emitter type happens once per chunk).
+ISOLUX_HOT void evaluateRange(const Emitter& emitter, std::span<const Vec3d> points,
+                              std::span<const Vec3d> normals, std::span<double> out,
+                              std::size_t begin, std::size_t end) {
+  const bool oneNormal = normals.size() == 1;
+  const double L = radianceOf(emitter);
+  if (const auto* p = std::get_if<PolygonEmitter>(&emitter)) {
+    const std::span<const Vec3d> v(p->vertices);
+    for (std::size_t i = begin; i != end; ++i)
+      out[i] = L * kernel::polygonFactor(v, p->normal, points[i], normals[oneNormal ? 0 : i]);
+  } else {
+    const DiscEmitter& d = std::get<DiscEmitter>(emitter);
+    for (std::size_t i = begin; i != end; ++i)
+      out[i] = L * kernel::discFactor(d, points[i], normals[oneNormal ? 0 : i]);
+  }
+}
+
+}  // namespace
+
 void irradianceBatch(const Emitter& emitter, std::span<const Vec3d> points,
                      std::span<const Vec3d> normals, std::span<double> out,
                      EvaluationCounter& counter) {
   ISOLUX_CHECK(normals.size() == points.size() || normals.size() == 1);
   ISOLUX_CHECK(out.size() == points.size());
-  const bool oneNormal = normals.size() == 1;
-  const double L = radianceOf(emitter);
-  // Dispatch on the emitter type once, outside the loop.
-  auto run = [&](auto&& g) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1024),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t i = range.begin(); i != range.end(); ++i)
-                          out[i] = L * g(points[i], normals[oneNormal ? 0 : i]);
-                      });
-  };
-  std::visit(
-      [&](const auto& e) {
-        using E = std::decay_t<decltype(e)>;
-        if constexpr (std::is_same_v<E, PolygonEmitter>) {
-          const std::span<const Vec3d> v(e.vertices);
-          run([&](const Vec3d& x, const Vec3d& n) {
-            return kernel::polygonFactor(v, e.normal, x, n);
-          });
-        } else {
-          run([&](const Vec3d& x, const Vec3d& n) { return kernel::discFactor(e, x, n); });
-        }
-      },
-      emitter);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      evaluateRange(emitter, points, normals, out, range.begin(), range.end());
+                    });
   counter.add({points.size(), 0});
 }
 

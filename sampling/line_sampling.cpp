@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 
@@ -24,7 +25,8 @@ class Subdivider {
 
   // Seed Sec. 5.1 (central) or 5.2 (tail) on [a, b], or the generic scheme.
   void refine(const LineSample& a, const LineSample& b, Mode mode, Curvature curvature) {
-    if (b.t - a.t < options_.minLength) {
+    if (b.t - a.t < options_.minLength ||
+        sampler_.function().counts().total() >= options_.maxEvaluations) {
       emitLinear(a, b, curvature, /*trusted=*/mode != Mode::kGeneric || consistent(a, b));
       return;
     }
@@ -44,6 +46,17 @@ class Subdivider {
       curvature = curvatureOf(a, m, b);
       if (!consistent(a, m) || !consistent(m, b) || !shapeHolds(a, m, curvature) ||
           !shapeHolds(m, b, curvature)) {
+        // An inflection (or a kink) inside a monotone stretch: once the
+        // stretch is short enough, E lies between its end values, and the
+        // chord is within |E(b) - E(a)| of it.
+        if (monotone(a, m, b)) {
+          Segment l = Segment::linear(a.t, b.t, a.value, b.value);
+          l.bound = std::abs(b.value - a.value);
+          if (accepted(l.bound, a, b)) {
+            out_.segments().push_back(l);
+            return;
+          }
+        }
         refine(a, m, mode, curvature);
         refine(m, b, mode, curvature);
         return;
@@ -105,10 +118,23 @@ class Subdivider {
   // emitter's plane) or a missed inflection violates it, and the envelope
   // bounds would then be wrong.
   bool shapeHolds(const LineSample& a, const LineSample& b, Curvature curvature) const {
-    const double slope = (b.value - a.value) / (b.t - a.t);
-    const double tol = 1e-9 * (std::abs(a.first) + std::abs(b.first) + std::abs(slope)) + 1e-300;
+    const double h = b.t - a.t;
+    const double slope = (b.value - a.value) / h;
+    // Relative slack, plus the rounding of the slope itself on short
+    // intervals.
+    const double tol =
+        1e-9 * (std::abs(a.first) + std::abs(b.first) + std::abs(slope)) +
+        8 * std::numeric_limits<double>::epsilon() * (std::abs(a.value) + std::abs(b.value)) / h +
+        1e-300;
     if (curvature == Curvature::kConvex) return a.first <= slope + tol && slope <= b.first + tol;
     return a.first >= slope - tol && slope >= b.first - tol;
+  }
+
+  // E' has one sign at a, m and b (zero agrees with anything).
+  bool monotone(const LineSample& a, const LineSample& m, const LineSample& b) const {
+    const double z1 = zero1();
+    const int sa = sign(a.first, z1), sm = sign(m.first, z1), sb = sign(b.first, z1);
+    return sa * sm >= 0 && sm * sb >= 0 && sa * sb >= 0;
   }
 
   // E' and E'' keep their signs from a to b (zero agrees with anything).
@@ -206,12 +232,26 @@ void finishReconstruction(LineReconstruction& r, const LineSampler& sampler,
 
 }  // namespace
 
+// The generic scheme on [0, 1], first split at each emitter's geometric
+// peak guess, so that no lamp whose light misses both ends and the
+// midpoints goes unseen.
+void refineGeneric(LineSampler& sampler, Subdivider& sub) {
+  std::vector<double> cuts = {0.0, 1.0};
+  for (std::size_t e = 0; e < sampler.function().emitters().size(); ++e)
+    if (const std::optional<double> t = geometricPeakGuess(sampler.function(), e))
+      cuts.push_back(*t);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+    sub.refine(sampler.at(cuts[i]), sampler.at(cuts[i + 1]), Subdivider::Mode::kGeneric,
+               Curvature::kConvex);
+}
+
 LineReconstruction reconstructLineGeneric(LineFunction& f, const LineOptions& options) {
   LineSampler sampler(f);
   LineReconstruction r;
   Subdivider sub(sampler, options, r.poly);
-  const LineSample a = sampler.at(0), b = sampler.at(1);
-  sub.refine(a, b, Subdivider::Mode::kGeneric, Curvature::kConvex);
+  refineGeneric(sampler, sub);
   r.converged = sub.converged();
   r.unimodal = false;
   r.fallback = "generic scheme requested";
@@ -228,13 +268,16 @@ LineReconstruction reconstructLine(LineFunction& f, const LineOptions& options) 
     r.unimodal = false;
     r.fallback = std::move(why);
     Subdivider sub(sampler, options, r.poly);
-    sub.refine(sampler.at(0), sampler.at(1), Subdivider::Mode::kGeneric, Curvature::kConvex);
+    refineGeneric(sampler, sub);
     r.converged = sub.converged();
     finishReconstruction(r, sampler, f);
     return r;
   };
-  if (!expectUnimodal(f.emitters()))
-    return generic(f.emitters().size() == 1 ? "non-convex emitter" : "several emitters summed");
+  if (!expectUnimodal(f.emitters())) {
+    const std::size_t n = f.emitters().size();
+    return generic(n == 0 ? "no emitters"
+                          : (n == 1 ? "non-convex emitter" : "several emitters summed"));
+  }
 
   r.critical = findCriticalPoints(sampler);
   if (!r.critical.problem.empty()) return generic(r.critical.problem);

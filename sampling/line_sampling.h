@@ -13,6 +13,7 @@
 // The floor (default 1e-3) lets dark tails terminate.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,10 @@
 namespace isolux {
 
 struct LineOptions {
-  double tolerance = 0.05;  // relative error (0.05 = 5%)
-  double floor = 1e-3;      // absolute floor, as a fraction of E_peak
-  double minLength = 1e-7;  // in t: no segment is split below this length
+  double tolerance = 0.05;                // relative error (0.05 = 5%)
+  double floor = 1e-3;                    // absolute floor, as a fraction of E_peak
+  double minLength = 1e-10;               // in t: no segment is split below this length
+  std::uint64_t maxEvaluations = 100000;  // subdivision stops (not converged) past this
 };
 
 // A region between critical points: E monotone (direction +1 increasing,

@@ -95,7 +95,7 @@ double goldenSectionMax(const LineFunction& f, double lo, double hi) {
 
 TEST(CriticalPoints, MaximumAndInflectionsAgreeWithDenseSearches) {
   std::mt19937_64 rng(1993);
-  int found = 0, maxIterations = 0, inflectionIterations = 0, inflections = 0;
+  int found = 0, maxIterations = 0, inflectionIterations = 0, inflections = 0, hidden = 0;
   for (int i = 0; i < 400; ++i) {
     LineCase c = randomCase(rng, 0.3);
     LineFunction f(c.emitters, c.from, c.to, c.normal);
@@ -134,7 +134,17 @@ TEST(CriticalPoints, MaximumAndInflectionsAgreeWithDenseSearches) {
       if ((prev > 0) != (s > 0)) changes.push_back(t - 0.5 / 4000);
       prev = s;
     }
-    ASSERT_EQ(changes.size(), cp.inflections.size()) << c.kind << " case " << i;
+    if (changes.size() != cp.inflections.size()) {
+      // More sign changes of E'' than the ends and the peak reveal (a disc
+      // cut by the horizon): the structure is not the seed's, and the
+      // reconstruction must say so rather than trust it.
+      LineFunction g(c.emitters, c.from, c.to, c.normal);
+      const LineReconstruction r = reconstructLine(g, LineOptions{});
+      EXPECT_FALSE(r.unimodal) << c.kind << " case " << i << ": " << changes.size()
+                               << " sign changes of E'', " << cp.inflections.size() << " found";
+      ++hidden;
+      continue;
+    }
     for (std::size_t k = 0; k < changes.size(); ++k) {
       EXPECT_NEAR(cp.inflections[k], changes[k], 0.6 / 4000) << c.kind << " case " << i;
       // And E'' vanishes there.
@@ -150,9 +160,9 @@ TEST(CriticalPoints, MaximumAndInflectionsAgreeWithDenseSearches) {
   EXPECT_GE(found, 200);
   std::printf(
       "[critical] %d lines with an interior maximum: %.1f evaluations per maximum, "
-      "%.1f per inflection\n",
+      "%.1f per inflection; %d with inflections the end samples cannot reveal (all fall back)\n",
       found, static_cast<double>(maxIterations) / found,
-      static_cast<double>(inflectionIterations) / std::max(1, inflections));
+      static_cast<double>(inflectionIterations) / std::max(1, inflections), hidden);
 }
 
 TEST(CriticalPoints, DiscTangencyIsTheMaximumForAParallelReceiver) {
@@ -363,6 +373,40 @@ TEST(EnvelopeBound, TwiceTheChordErrorForAParabolaAndValidForConvexFunctions) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace isolux
+
+namespace isolux {
+namespace {
+
+// Regression (found through `isolux line`): on a line a million times longer
+// than the lamp both ends are so dark that E' at the ends says nothing, and
+// the structured method used to return a flat zero with bound 0.
+TEST(LineSampling, VeryLongLinesFindThePeak) {
+  const std::vector<Emitter> lamp = {
+      PolygonEmitter::fromVertices(testing::rectangleDown(-0.5, 0.5, -0.5, 0.5, 2.5), 100)};
+  const double peak = irradiance(lamp[0], {0, 0, 0}, {0, 0, 1});
+  for (double half : {1e4, 1e6, 1e7, 1e10}) {
+    LineFunction f(lamp, {-half, 0, 0}, {half, 0, 0}, {0, 0, 1});
+    const LineReconstruction r = reconstructLine(f, LineOptions{});
+    EXPECT_NEAR(r.peak, peak, 1e-9 * peak) << half;
+    EXPECT_LE(r.evaluations.total(), LineOptions{}.maxEvaluations + 100) << half;
+    if (r.converged) {
+      EXPECT_LE(measureLineError(f, r.poly, LineOptions{}.floor, 4096).maxRelative, 0.05) << half;
+    }
+    // Wherever the reconstruction stands, it is not the flat zero.
+    EXPECT_NEAR(r.poly(0.5), peak, 0.05 * peak) << half;
+  }
+}
+
+TEST(LineSampling, NoEmittersSaysSo) {
+  const std::vector<Emitter> none;
+  LineFunction f(none, {0, 0, 0}, {1, 0, 0}, {0, 0, 1});
+  const LineReconstruction r = reconstructLine(f, LineOptions{});
+  EXPECT_EQ(r.fallback, "no emitters");
+  EXPECT_EQ(r.peak, 0.0);
 }
 
 }  // namespace
