@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include "core/polygon.h"
+#include "sampling/disc_maximum.h"
 
 namespace isolux {
 
@@ -79,33 +80,13 @@ std::optional<double> discLineTangency(const DiscEmitter& disc, const Vec3d& fro
   const Vec3d q = disc.center - from;
   const Vec3d& w = disc.normal;
   const double qu = dot(q, u), wu = dot(w, u), qw = dot(q, w);
-  const double qa = -wu * wu;
-  const double qb = 2 * (qw - qu * wu);
-  const double qc = dot(q, q) - qu * qu - disc.radius * disc.radius;
-  double roots[2];
-  int count = 0;
-  if (std::abs(qa) < 1e-14) {
-    if (qb != 0) roots[count++] = -qc / qb;
-  } else {
-    const double disc2 = qb * qb - 4 * qa * qc;
-    if (disc2 < 0) return std::nullopt;
-    const double r = -0.5 * (qb + std::copysign(std::sqrt(disc2), qb));
-    if (r != 0) roots[count++] = qc / r;
-    roots[count++] = r / qa;
-  }
-  std::optional<double> best;
-  double bestS = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < count; ++i) {
-    const double s = roots[i];
-    const Vec3d centre = disc.center + w * s;
-    const double t = dot(centre - from, u) / len;
-    const Vec3d touch = from + D * t;
-    if (dot(touch - disc.center, w) > 0 && s < bestS) {
-      bestS = s;
-      best = t;
-    }
-  }
-  return best;
+  auto touch = [&](double s) { return from + u * dot(disc.center + w * s - from, u); };
+  const std::optional<double> s = smallestSphereInFront(
+      disc,
+      solveQuadratic(-wu * wu, 2 * (qw - qu * wu), dot(q, q) - qu * qu - disc.radius * disc.radius),
+      touch);
+  if (!s) return std::nullopt;
+  return dot(disc.center + w * *s - from, u) / len;
 }
 
 std::optional<double> geometricPeakGuess(const LineFunction& f, std::size_t emitter) {

@@ -14,33 +14,14 @@ std::optional<Vec3d> discIsoluxTangency(const DiscEmitter& disc, const Plane& re
   const double a = disc.radius;
   const double d0 = receiver.signedDistance(disc.center);
   const double mu = dot(n, w);
-  const double qa = mu * mu - 1, qb = 2 * d0 * mu, qc = d0 * d0 - a * a;
-  double roots[2];
-  int count = 0;
-  if (std::abs(qa) < 1e-14) {
-    if (qb != 0) roots[count++] = -qc / qb;
-  } else {
-    const double disc2 = qb * qb - 4 * qa * qc;
-    if (disc2 < 0) return std::nullopt;
-    // Stable quadratic roots.
-    const double q = -0.5 * (qb + std::copysign(std::sqrt(disc2), qb));
-    if (q != 0) roots[count++] = qc / q;
-    roots[count++] = q != 0 ? q / qa : -qb / (2 * qa);
-  }
-  std::optional<Vec3d> best;
-  double bestS = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < count; ++i) {
-    const double s = roots[i];
+  auto touch = [&](double s) {
     const Vec3d centre = disc.center + w * s;
-    const Vec3d touch = centre - n * receiver.signedDistance(centre);
-    // Only the part of a sphere in front of the disc carries its light; the
-    // smallest such sphere (smallest s) has the highest E_w.
-    if (dot(touch - disc.center, w) > 0 && s < bestS) {
-      bestS = s;
-      best = touch;
-    }
-  }
-  return best;
+    return centre - n * receiver.signedDistance(centre);
+  };
+  const std::optional<double> s =
+      smallestSphereInFront(disc, solveQuadratic(mu * mu - 1, 2 * d0 * mu, d0 * d0 - a * a), touch);
+  if (!s) return std::nullopt;
+  return touch(*s);
 }
 
 std::optional<PlaneMaximum> discMaximumOnPlane(const DiscEmitter& disc, const Plane& receiver,

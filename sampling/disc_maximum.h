@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/geometry.h"
+#include "core/quadratic.h"
 #include "sampling/emitter.h"
 #include "sampling/irradiance.h"
 
@@ -21,6 +22,22 @@ namespace isolux {
 // receiver's cosine keeps the function unimodal, not that the maximum stays
 // put).
 std::optional<Vec3d> discIsoluxTangency(const DiscEmitter& disc, const Plane& receiver);
+
+// The shared last step of the tangency constructions: of the spheres through
+// the rim with centres c + s w (s among `candidates`), the smallest whose
+// point of contact `touch(s)` lies in front of the disc, as its s.
+template <class Touch>
+std::optional<double> smallestSphereInFront(const DiscEmitter& disc,
+                                            const QuadraticRoots& candidates, Touch touch) {
+  std::optional<double> best;
+  for (int i = 0; i < candidates.count; ++i) {
+    const double s = candidates.root[i];
+    // Only the part of a sphere in front of the disc carries its light; the
+    // smallest such sphere (smallest s) has the highest E_w.
+    if (dot(touch(s) - disc.center, disc.normal) > 0 && (!best || s < *best)) best = s;
+  }
+  return best;
+}
 
 struct PlaneMaximum {
   Vec3d point;        // position of the maximum of E on the plane

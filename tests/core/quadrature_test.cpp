@@ -32,3 +32,27 @@ TEST(GaussLegendre, ConvergesForSmoothFunctions) {
 
 }  // namespace
 }  // namespace isolux
+
+#include "core/quadratic.h"
+
+namespace isolux {
+namespace {
+
+TEST(Quadratic, RootsWithoutCancellation) {
+  // (x - 1e8)(x - 1e-8): the naive formula loses the small root entirely.
+  const QuadraticRoots r = solveQuadratic(1, -(1e8 + 1e-8), 1);
+  ASSERT_EQ(r.count, 2);
+  const double lo = std::min(r.root[0], r.root[1]), hi = std::max(r.root[0], r.root[1]);
+  EXPECT_NEAR(lo, 1e-8, 1e-22);
+  EXPECT_NEAR(hi, 1e8, 1e-6);
+  EXPECT_EQ(solveQuadratic(1, 0, 1).count, 0);  // no real roots
+  const QuadraticRoots linear = solveQuadratic(0, 2, -1);
+  ASSERT_EQ(linear.count, 1);
+  EXPECT_DOUBLE_EQ(linear.root[0], 0.5);
+  const QuadraticRoots zero = solveQuadratic(3, 0, 0);
+  ASSERT_GE(zero.count, 1);
+  EXPECT_EQ(zero.root[0], 0.0);
+}
+
+}  // namespace
+}  // namespace isolux
