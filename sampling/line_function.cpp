@@ -2,6 +2,8 @@
 
 #include "core/polygon.h"
 
+#include <cmath>
+
 namespace isolux {
 
 LineFunction::LineFunction(std::span<const Emitter> emitters, const Vec3d& from, const Vec3d& to,
@@ -37,6 +39,15 @@ LineSample LineSampler::at(double t) {
   maxValue_ = std::max(maxValue_, s.value);
   cache_.insert(it, s);
   return s;
+}
+
+std::optional<LineSample> LineSampler::nearest(double target, double lo, double hi) const {
+  auto it = std::lower_bound(cache_.begin(), cache_.end(), lo,
+                             [](const LineSample& s, double x) { return s.t < x; });
+  std::optional<LineSample> best;
+  for (; it != cache_.end() && it->t <= hi; ++it)
+    if (!best || std::abs(it->t - target) < std::abs(best->t - target)) best = *it;
+  return best;
 }
 
 std::vector<LineSample> LineSampler::samples() const {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -60,6 +61,8 @@ class LineSampler {
   LineFunction& function() { return f_; }
   // All samples, sorted by t.
   std::vector<LineSample> samples() const;
+  // The sample already taken in [lo, hi] closest to `target`, if any.
+  std::optional<LineSample> nearest(double target, double lo, double hi) const;
   double maxValue() const { return maxValue_; }
 
  private:

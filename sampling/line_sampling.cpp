@@ -41,7 +41,11 @@ class Subdivider {
         }
       }
     }
-    const LineSample m = sampler_.at(0.5 * (a.t + b.t));
+    // A sample the critical-point search already took near the middle
+    // serves as well as the midpoint (seed Sec. 5: every value is reused).
+    const double mid = 0.5 * (a.t + b.t), quarter = 0.25 * (b.t - a.t);
+    const std::optional<LineSample> cached = sampler_.nearest(mid, mid - quarter, mid + quarter);
+    const LineSample m = cached ? *cached : sampler_.at(mid);
     if (mode == Mode::kGeneric) {
       curvature = curvatureOf(a, m, b);
       if (!consistent(a, m) || !consistent(m, b) || !shapeHolds(a, m, curvature) ||
