@@ -7,13 +7,13 @@
 #include <stdlib.h>
 #include <sys/wait.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <vector>
+
+#include "tests/support/test_support.h"
 
 namespace isolux::cli_testing {
 
@@ -56,16 +56,7 @@ class CliFixture : public ::testing::Test {
   }
   bool exists(const std::string& name) const { return std::filesystem::exists(dir / name); }
   // The files in dir, sorted ("a.json b.csv"): no temporaries left behind.
-  std::string listing() const {
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-      names.push_back(entry.path().filename());
-    std::sort(names.begin(), names.end());
-    std::string out;
-    for (const auto& n : names)
-      out += (out.empty() ? "" : " ") + n;
-    return out;
-  }
+  std::string listing() const { return isolux::testing::listDirectory(dir); }
 
   std::filesystem::path dir;
 };

@@ -5,15 +5,14 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "core/error.h"
+#include "tests/support/test_support.h"
 
 namespace isolux {
 namespace {
@@ -39,16 +38,7 @@ class IoAtomicFile : public ::testing::Test {
     std::ofstream(path, std::ios::binary) << text;
   }
   // Names of the files in dir, sorted, as "a b c".
-  std::string listing() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir))
-      names.push_back(entry.path().filename());
-    std::sort(names.begin(), names.end());
-    std::string out;
-    for (const auto& n : names)
-      out += (out.empty() ? "" : " ") + n;
-    return out;
-  }
+  std::string listing() const { return testing::listDirectory(dir); }
 
   fs::path dir;
 };

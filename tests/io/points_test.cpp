@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "tests/support/test_support.h"
 
 namespace isolux {
 namespace {
@@ -18,17 +19,12 @@ namespace {
 constexpr const char* kFile = "points.csv";
 constexpr const char* kHeader = "x,y,z,nx,ny,nz\n";
 
+// Parsing `text` throws an InputError naming kFile, exactly `place`, and
+// a message containing `fragment`.
 void expectRejected(const std::string& text, const std::string& place,
                     const std::string& fragment) {
-  try {
-    parsePoints(text, kFile);
-    ADD_FAILURE() << "accepted: " << text;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), kFile);
-    EXPECT_EQ(e.where(), place) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)
-        << "message '" << e.what() << "' lacks '" << fragment << "'";
-  }
+  SCOPED_TRACE("input: " + text);
+  testing::expectInputError([&] { parsePoints(text, kFile); }, kFile, place, fragment);
 }
 
 TEST(CsvPointsParse, AcceptsSpacesCrCommentsBlankLinesAndBom) {

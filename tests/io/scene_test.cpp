@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "io/json_input.h"
+#include "tests/support/test_support.h"
 
 namespace isolux {
 namespace {
@@ -26,19 +27,20 @@ std::string withSurface(const std::string& surface) {
 const std::string kSquare = R"([[0,0,0],[1,0,0],[1,1,0],[0,1,0]])";
 
 // Parsing `text` throws an InputError whose place is exactly `place` and
-// whose message contains `fragment`.
+// whose message contains `fragment`; the message also opens with the file
+// name, as `isolux` prints it.
 void expectRejected(const std::string& text, const std::string& place,
                     const std::string& fragment) {
-  try {
-    parseScene(text, kFile);
-    ADD_FAILURE() << "accepted: " << text;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), kFile);
-    EXPECT_EQ(e.where(), place) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)
-        << "message '" << e.what() << "' lacks '" << fragment << "'";
-    EXPECT_EQ(std::string(e.what()).rfind(std::string(kFile) + ": ", 0), 0u) << e.what();
-  }
+  SCOPED_TRACE("input: " + text);
+  const auto parse = [&] {
+    try {
+      parseScene(text, kFile);
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string(kFile) + ": ", 0), 0u) << e.what();
+      throw;
+    }
+  };
+  testing::expectInputError(parse, kFile, place, fragment);
 }
 
 TEST(SceneLineColumn, CountsLinesAndColumnsFromOne) {
