@@ -14,7 +14,9 @@ std::vector<Vec3d> unitSquare() {
 TEST(Polygon, NewellNormalFollowsVertexOrder) {
   const Vec3d n = newellNormal(unitSquare());
   EXPECT_DOUBLE_EQ(n.z, 2.0);  // twice the area, pointing to the front (+z for CCW)
-  std::vector<Vec3d> reversed(unitSquare().rbegin(), unitSquare().rend());
+  // (Regression, found by AddressSanitizer: the iterators must come from one vector.)
+  const std::vector<Vec3d> square = unitSquare();
+  const std::vector<Vec3d> reversed(square.rbegin(), square.rend());
   EXPECT_DOUBLE_EQ(newellNormal(reversed).z, -2.0);
 }
 
