@@ -122,6 +122,8 @@ CriticalPoints findCriticalPoints(LineSampler& sampler) {
   // above both ends proves a maximum inside.
   LineSample lo = s0, hi = s1;
   std::optional<LineSample> probe;
+  // Evaluations spent on the maximum: the probe and the Newton steps.
+  const int before = static_cast<int>(sampler.samples().size());
   if (sampler.function().emitters().size() == 1) {
     if (const std::optional<double> t = geometricPeakGuess(sampler.function(), 0)) {
       probe = sampler.at(*t);
@@ -152,7 +154,6 @@ CriticalPoints findCriticalPoints(LineSampler& sampler) {
     double guess = lo.first / (lo.first - hi.first);  // secant of E'
     guess = lo.t + (hi.t - lo.t) * (std::isfinite(guess) ? guess : 0.5);
     if (probe) guess = probe->t;
-    const int before = static_cast<int>(sampler.samples().size());
     const double tm = probe && probe->first == 0 ? probe->t : maximumIn(sampler, lo, hi, guess);
     cp.maximumIterations = static_cast<int>(sampler.samples().size()) - before;
     cp.tMax = tm;

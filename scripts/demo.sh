@@ -41,3 +41,12 @@ awk -F, 'NR > 1 {
            printf "  mean E:  %.6g W/m^2\n", sum / n
          }' "$out"
 echo "  output:  $out (columns x,y,z,nx,ny,nz,E)"
+
+# The seed's structured sampling along a line across the floor, under the lamp.
+line_out=out/demo/line.json
+"$isolux" line "$scene" --from -2,0.1,0 --to 2,0.1,0 --normal 0,0,1 --unoccluded \
+  --tolerance 0.01 --out "$line_out"
+segments=$(grep -c '"degree"' "$line_out")
+echo "isolux demo: structured sampling along y = 0.1 across the floor, tolerance 1%"
+echo "  segments: $segments, $(tr -d ' \n' < "$line_out" | grep -o '"evaluations":{[^}]*}')"
+echo "  output:   $line_out (JSON: critical points, regions, segments with bounds)"
