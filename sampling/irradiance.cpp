@@ -9,6 +9,7 @@
 #include "core/polygon.h"
 #include "core/target.h"
 #include "sampling/irradiance_kernel.h"
+#include "sampling/polygon_lanes.h"
 
 namespace isolux {
 
@@ -90,7 +91,31 @@ ISOLUX_HOT void evaluateRange(const Emitter& emitter, std::span<const Vec3d> poi
   const double L = radianceOf(emitter);
   if (const auto* p = std::get_if<PolygonEmitter>(&emitter)) {
     const std::span<const Vec3d> v(p->vertices);
-    for (std::size_t i = begin; i != end; ++i)
+    std::size_t i = begin;
+    // Four points at a time where the lane kernel applies (convex, few
+    // vertices); its leftover lanes and the tail go through the scalar one.
+    if (v.size() <= kernel::kMaxLaneVertices && isConvex(v)) {
+      for (; i + kernel::kLanes <= end; i += kernel::kLanes) {
+        const Vec3d* q = &points[i];
+        const Vec3d* m = oneNormal ? nullptr : &normals[i];
+        auto normal = [&](int l) -> const Vec3d& { return m ? m[l] : normals[0]; };
+        const kernel::V4Vec x{{q[0].x, q[1].x, q[2].x, q[3].x},
+                              {q[0].y, q[1].y, q[2].y, q[3].y},
+                              {q[0].z, q[1].z, q[2].z, q[3].z}};
+        const kernel::V4Vec n{{normal(0).x, normal(1).x, normal(2).x, normal(3).x},
+                              {normal(0).y, normal(1).y, normal(2).y, normal(3).y},
+                              {normal(0).z, normal(1).z, normal(2).z, normal(3).z}};
+        double g[kernel::kLanes];
+        const unsigned done = kernel::polygonFactorLanes(v, p->normal, x, n, g);
+        for (int l = 0; l < kernel::kLanes; ++l) {
+          const std::size_t k = i + l;
+          out[k] = L * ((done >> l) & 1u ? g[l]
+                                         : kernel::polygonFactor(v, p->normal, points[k],
+                                                                 normals[oneNormal ? 0 : k]));
+        }
+      }
+    }
+    for (; i != end; ++i)
       out[i] = L * kernel::polygonFactor(v, p->normal, points[i], normals[oneNormal ? 0 : i]);
   } else {
     const DiscEmitter& d = std::get<DiscEmitter>(emitter);

@@ -25,7 +25,9 @@
 //    (that is, eps kappa <= 1.1e-11), and
 //  - everywhere, backward stability: relative error <= 64 eps kappa;
 // and print the worst case of each family, with its kappa, for
-// BENCHMARKS.md.
+// BENCHMARKS.md. Both the scalar kernel and the batch entry point's
+// four-lane kernel (sampling/polygon_lanes.h) are checked; the figures are
+// the worse of the two.
 #include <gtest/gtest.h>
 
 #include <boost/multiprecision/float128.hpp>
@@ -174,10 +176,18 @@ TEST(Stress, DoubleKernelAgainstQuadruplePrecision) {
     for (int i = 0; i < perFamily; ++i) {
       const Config c = makeConfig(f, rng);
       const double g = polygonFactor(c.vertices, c.normal, c.x, c.n);
+      // The batch entry point evaluates four points at a time in its lane
+      // kernel (sampling/polygon_lanes.h): it is held to the same standard.
+      const Emitter emitter = PolygonEmitter{c.vertices, c.normal, 1.0};
+      const Vec3d points[4] = {c.x, c.x, c.x, c.x};
+      double batch[4];
+      EvaluationCounter counter;
+      irradianceBatch(emitter, points, std::span<const Vec3d>(&c.n, 1), batch, counter);
       const Reference ref = referenceFactor(c, rng);
-      ASSERT_TRUE(std::isfinite(g)) << familyName(f) << " config " << i;
+      ASSERT_TRUE(std::isfinite(g) && std::isfinite(batch[0])) << familyName(f) << " config " << i;
       ASSERT_GE(g, 0.0) << familyName(f) << " config " << i;
-      const double diff = std::abs(g - ref.g);
+      ASSERT_GE(batch[0], 0.0) << familyName(f) << " config " << i;
+      const double diff = std::max(std::abs(g - ref.g), std::abs(batch[0] - ref.g));
       if (!(ref.g > 1e-9 * std::numbers::pi)) {
         familyAbs = std::max(familyAbs, diff / std::numbers::pi);
         continue;
