@@ -1,0 +1,199 @@
+#include "sampling/face_reconstruction.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/polygon.h"
+#include "sampling/irradiance.h"
+
+namespace isolux {
+
+FaceFrame faceFrame(std::span<const Vec3d> polygon) {
+  const std::size_t n = polygon.size();
+  ISOLUX_CHECK_GE(n, 3u);
+  std::size_t longest = 0;
+  double longestLength = -1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double l = lengthSquared(polygon[(i + 1) % n] - polygon[i]);
+    if (l > longestLength) {
+      longestLength = l;
+      longest = i;
+    }
+  }
+  FaceFrame f;
+  f.normal = normalize(newellNormal(polygon));
+  f.u = normalize(polygon[(longest + 1) % n] - polygon[longest]);
+  f.v = cross(f.normal, f.u);
+  const Vec3d& base = polygon[longest];
+  double s0 = 0, s1 = 0, t0 = 0, t1 = 0;
+  for (const Vec3d& p : polygon) {
+    const double s = dot(p - base, f.u), t = dot(p - base, f.v);
+    s0 = std::min(s0, s);
+    s1 = std::max(s1, s);
+    t0 = std::min(t0, t);
+    t1 = std::max(t1, t);
+  }
+  f.origin = base + f.u * s0 + f.v * t0;
+  f.width = s1 - s0;
+  f.height = t1 - t0;
+  return f;
+}
+
+namespace {
+
+// The nodes of a line's segmentation: each segment's start, its midpoint
+// when quadratic, and the last end.
+void nodesOf(const PiecewisePolynomial& p, std::vector<double>& knots, std::vector<int>& degree,
+             std::vector<int>& firstNode, std::vector<double>& nodes) {
+  for (const Segment& s : p.segments()) {
+    knots.push_back(s.t0);
+    degree.push_back(s.degree);
+    firstNode.push_back(static_cast<int>(nodes.size()));
+    nodes.push_back(s.t0);
+    if (s.degree == 2) nodes.push_back(0.5 * (s.t0 + s.t1));
+  }
+  knots.push_back(p.segments().back().t1);
+  nodes.push_back(p.segments().back().t1);
+}
+
+// Lagrange weights on the nodes 0, 1 (degree 1) or 0, 1/2, 1 (degree 2).
+void weights(int degree, double x, double (&w)[3]) {
+  if (degree == 1) {
+    w[0] = 1 - x;
+    w[1] = x;
+    w[2] = 0;
+  } else {
+    w[0] = 2 * (x - 0.5) * (x - 1);
+    w[1] = -4 * x * (x - 1);
+    w[2] = 2 * x * (x - 0.5);
+  }
+}
+
+// The largest value of a segment's polynomial at its nodes.
+double segmentPeak(const Segment& s) {
+  double m = std::max(s(s.t0), s(s.t1));
+  if (s.degree == 2) m = std::max(m, s(0.5 * (s.t0 + s.t1)));
+  return m;
+}
+
+}  // namespace
+
+int FaceReconstruction::locate(const std::vector<double>& knots, double x) {
+  const auto it = std::upper_bound(knots.begin() + 1, knots.end() - 1, x);
+  return static_cast<int>(it - knots.begin()) - 1;
+}
+
+double FaceReconstruction::operator()(double s, double t) const {
+  s = std::clamp(s, 0.0, 1.0);
+  t = std::clamp(t, 0.0, 1.0);
+  const int i = locate(knotsU_, s), j = locate(knotsV_, t);
+  double wu[3], wv[3];
+  weights(degreeU_[i], (s - knotsU_[i]) / (knotsU_[i + 1] - knotsU_[i]), wu);
+  weights(degreeV_[j], (t - knotsV_[j]) / (knotsV_[j + 1] - knotsV_[j]), wv);
+  const std::size_t a0 = firstNodeU_[i], b0 = firstNodeV_[j], stride = nodesU_.size();
+  double sum = 0;
+  for (int b = 0; b <= degreeV_[j]; ++b) {
+    double row = 0;
+    for (int a = 0; a <= degreeU_[i]; ++a)
+      row += wu[a] * values_[(b0 + b) * stride + a0 + a];
+    sum += wv[b] * row;
+  }
+  return sum;
+}
+
+double FaceReconstruction::at(const Vec3d& p) const {
+  double s, t;
+  frame_.local(p, s, t);
+  return (*this)(s, t);
+}
+
+void FaceReconstruction::evaluateGrid(std::span<const Emitter> emitters) {
+  const std::size_t nu = nodesU_.size(), nv = nodesV_.size();
+  std::vector<Vec3d> points;
+  points.reserve(nu * nv);
+  for (std::size_t b = 0; b < nv; ++b)
+    for (std::size_t a = 0; a < nu; ++a)
+      points.push_back(frame_.point(nodesU_[a], nodesV_[b]));
+  values_.assign(points.size(), 0.0);
+  std::vector<double> one(points.size());
+  EvaluationCounter grid;
+  const Vec3d normals[1] = {frame_.normal};
+  for (const Emitter& e : emitters) {
+    irradianceBatch(e, points, normals, one, grid);
+    for (std::size_t k = 0; k < one.size(); ++k)
+      values_[k] += one[k];
+  }
+  evaluations_ += grid.counts();
+}
+
+void FaceReconstruction::makeCells(const std::vector<Segment>* segU,
+                                   const std::vector<Segment>* segV) {
+  cells_.clear();
+  for (std::size_t j = 0; j + 1 < knotsV_.size(); ++j) {
+    for (std::size_t i = 0; i + 1 < knotsU_.size(); ++i) {
+      FaceCell c;
+      c.i = static_cast<int>(i);
+      c.j = static_cast<int>(j);
+      c.degreeU = degreeU_[i];
+      c.degreeV = degreeV_[j];
+      if (segU && segV) {
+        double peak = 0;
+        for (int b = 0; b <= c.degreeV; ++b)
+          for (int a = 0; a <= c.degreeU; ++a)
+            peak = std::max(peak, node(firstNodeU_[i] + a, firstNodeV_[j] + b));
+        const Segment &su = (*segU)[i], &sv = (*segV)[j];
+        const double pu = segmentPeak(su), pv = segmentPeak(sv);
+        c.bound =
+            (pu > 0 ? su.bound * peak / pu : su.bound) + (pv > 0 ? sv.bound * peak / pv : sv.bound);
+      }
+      cells_.push_back(c);
+    }
+  }
+}
+
+FaceReconstruction reconstructFace(std::span<const Emitter> emitters,
+                                   std::span<const Vec3d> polygon, const LineOptions& options) {
+  FaceReconstruction r;
+  const FaceFrame& f = r.frame_ = faceFrame(polygon);
+
+  // One-dimensional analysis along the two midlines (Fig. 5b).
+  LineFunction lineU(emitters, f.point(0, 0.5), f.point(1, 0.5), f.normal);
+  LineFunction lineV(emitters, f.point(0.5, 0), f.point(0.5, 1), f.normal);
+  r.lineU_ = reconstructLine(lineU, options);
+  r.lineV_ = reconstructLine(lineV, options);
+  nodesOf(r.lineU_.poly, r.knotsU_, r.degreeU_, r.firstNodeU_, r.nodesU_);
+  nodesOf(r.lineV_.poly, r.knotsV_, r.degreeV_, r.firstNodeV_, r.nodesV_);
+  r.evaluations_ = r.lineU_.evaluations;
+  r.evaluations_ += r.lineV_.evaluations;
+  // The tensor grid of nodes, then the cells with their bound estimates.
+  r.evaluateGrid(emitters);
+  r.makeCells(&r.lineU_.poly.segments(), &r.lineV_.poly.segments());
+  return r;
+}
+
+FaceReconstruction uniformFace(std::span<const Emitter> emitters, std::span<const Vec3d> polygon,
+                               int cellsU, int cellsV, int degree) {
+  ISOLUX_CHECK(cellsU >= 1 && cellsV >= 1 && (degree == 1 || degree == 2));
+  FaceReconstruction r;
+  r.frame_ = faceFrame(polygon);
+  auto axis = [degree](int cells, std::vector<double>& knots, std::vector<int>& degrees,
+                       std::vector<int>& first, std::vector<double>& nodes) {
+    for (int k = 0; k <= cells; ++k)
+      knots.push_back(static_cast<double>(k) / cells);
+    for (int k = 0; k < cells; ++k) {
+      degrees.push_back(degree);
+      first.push_back(static_cast<int>(nodes.size()));
+      nodes.push_back(knots[k]);
+      if (degree == 2) nodes.push_back(0.5 * (knots[k] + knots[k + 1]));
+    }
+    nodes.push_back(1.0);
+  };
+  axis(cellsU, r.knotsU_, r.degreeU_, r.firstNodeU_, r.nodesU_);
+  axis(cellsV, r.knotsV_, r.degreeV_, r.firstNodeV_, r.nodesV_);
+  r.evaluateGrid(emitters);
+  r.makeCells(nullptr, nullptr);
+  return r;
+}
+
+}  // namespace isolux

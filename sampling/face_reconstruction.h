@@ -1,0 +1,103 @@
+// Tensor-product reconstruction of the irradiance over a planar receiver
+// face (seed Sec. 4.2): one-dimensional structured sampling along the two
+// midlines of a bounding rectangle aligned with the face's longest edge,
+// then the tensor product of the two final segmentations, with bilinear,
+// biquadratic or mixed quadratic/linear cells.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/vecmath.h"
+#include "sampling/emitter.h"
+#include "sampling/line_sampling.h"
+
+namespace isolux {
+
+// The face's bounding rectangle: origin at a corner, u along the longest
+// edge, v = normal x u, extents in metres. Local coordinates (s, t) in
+// [0, 1]^2 map to origin + s width u + t height v.
+struct FaceFrame {
+  Vec3d origin, u, v, normal;
+  double width = 0, height = 0;
+
+  Vec3d point(double s, double t) const { return origin + u * (s * width) + v * (t * height); }
+  // (s, t) of a point of the face's plane.
+  void local(const Vec3d& p, double& s, double& t) const {
+    const Vec3d d = p - origin;
+    s = dot(d, u) / width;
+    t = dot(d, v) / height;
+  }
+};
+
+// The frame of a valid planar polygon (counter-clockwise seen from its
+// front; core/polygon.h).
+FaceFrame faceFrame(std::span<const Vec3d> polygon);
+
+// One cell of the tensor product: [knotsU[i], knotsU[i + 1]] x
+// [knotsV[j], knotsV[j + 1]] with 2 or 3 nodes per axis.
+struct FaceCell {
+  int i = 0, j = 0;
+  int degreeU = 1, degreeV = 1;
+  // Estimated bound on |P - E| in the cell, W/m^2: the two midline
+  // segments' bounds, each scaled by the cell's largest node value over its
+  // segment's. The seed notes that the tensor-product bound is not fully
+  // reliable; tests/sampling/face_reconstruction_test.cpp measures how often
+  // and how far it fails.
+  double bound = 0;
+};
+
+class FaceReconstruction {
+ public:
+  // P at local (s, t), clamped to [0, 1]^2. A few multiplies after a binary
+  // search per axis.
+  double operator()(double s, double t) const;
+  // P at a point of the face's plane.
+  double at(const Vec3d& p) const;
+
+  const FaceFrame& frame() const { return frame_; }
+  const std::vector<double>& knotsU() const { return knotsU_; }
+  const std::vector<double>& knotsV() const { return knotsV_; }
+  const std::vector<FaceCell>& cells() const { return cells_; }
+  // The one-dimensional analyses along the midlines.
+  const LineReconstruction& lineU() const { return lineU_; }
+  const LineReconstruction& lineV() const { return lineV_; }
+  // Everything spent: both midlines (critical points included, as in the
+  // seed) and the tensor grid.
+  const EvaluationCounts& evaluations() const { return evaluations_; }
+  // The node grid: nodesU x nodesV values, row-major in v.
+  const std::vector<double>& nodesU() const { return nodesU_; }
+  const std::vector<double>& nodesV() const { return nodesV_; }
+  double node(std::size_t a, std::size_t b) const { return values_[b * nodesU_.size() + a]; }
+
+ private:
+  friend FaceReconstruction reconstructFace(std::span<const Emitter>, std::span<const Vec3d>,
+                                            const LineOptions&);
+  friend FaceReconstruction uniformFace(std::span<const Emitter>, std::span<const Vec3d>, int, int,
+                                        int);
+  void evaluateGrid(std::span<const Emitter> emitters);
+  // Cells of the knot grid; with the midlines' segments, their bound estimates.
+  void makeCells(const std::vector<Segment>* segU, const std::vector<Segment>* segV);
+  static int locate(const std::vector<double>& knots, double x);
+
+  FaceFrame frame_;
+  std::vector<double> knotsU_, knotsV_, nodesU_, nodesV_, values_;
+  std::vector<int> degreeU_, degreeV_, firstNodeU_, firstNodeV_;
+  std::vector<FaceCell> cells_;
+  LineReconstruction lineU_, lineV_;
+  EvaluationCounts evaluations_;
+};
+
+// The structured reconstruction over a face, for the given emitters (their
+// irradiance summed). options.tolerance applies to the midlines.
+FaceReconstruction reconstructFace(std::span<const Emitter> emitters,
+                                   std::span<const Vec3d> polygon, const LineOptions& options);
+
+// The uniform baseline: cellsU x cellsV equal cells, bilinear (degree 1) or
+// biquadratic (degree 2); (cellsU d + 1)(cellsV d + 1) value evaluations.
+// Cells carry no bound (0).
+FaceReconstruction uniformFace(std::span<const Emitter> emitters, std::span<const Vec3d> polygon,
+                               int cellsU, int cellsV, int degree);
+
+}  // namespace isolux
