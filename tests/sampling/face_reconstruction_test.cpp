@@ -9,7 +9,9 @@
 #include <random>
 
 #include "helpers.h"
+#include "sampling/face_error.h"
 #include "sampling/face_reconstruction.h"
+#include "sampling/gradient_field.h"
 #include "sampling/irradiance.h"
 
 namespace isolux {
@@ -23,34 +25,6 @@ double exactAt(std::span<const Emitter> emitters, const Vec3d& p, const Vec3d& n
   double e = 0;
   for (const Emitter& em : emitters)
     e += irradiance(em, p, n);
-  return e;
-}
-
-struct RasterError {
-  double maxRelative = 0, rms = 0;
-};
-
-// |P - E| / max(E, floor E_max) over an n x n raster of the frame's
-// rectangle (the face is the rectangle in these tests).
-RasterError rasterError(const FaceReconstruction& r, std::span<const Emitter> emitters, int n,
-                        double floor) {
-  std::vector<double> exact(n * n), approx(n * n);
-  double peak = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double s = (i + 0.5) / n, t = (j + 0.5) / n;
-      exact[j * n + i] = exactAt(emitters, r.frame().point(s, t), r.frame().normal);
-      approx[j * n + i] = r(s, t);
-      peak = std::max(peak, exact[j * n + i]);
-    }
-  RasterError e;
-  double sum = 0;
-  for (int k = 0; k < n * n; ++k) {
-    const double rel = std::abs(approx[k] - exact[k]) / std::max(exact[k], floor * peak);
-    e.maxRelative = std::max(e.maxRelative, rel);
-    sum += rel * rel;
-  }
-  e.rms = std::sqrt(sum / (n * n));
   return e;
 }
 
@@ -85,32 +59,62 @@ TEST(FaceReconstruction, ReproducesItsNodes) {
   EXPECT_GT(r.evaluations().total(), r.nodesU().size() * r.nodesV().size());
 }
 
-TEST(FaceReconstruction, AccurateAndBetterThanUniformAtEqualCost) {
+TEST(FaceReconstruction, AccurateAndBetterThanTheBaselinesAtEqualCost) {
   // A lamp over a floor, as in the seed's first test suite.
   const std::vector<Emitter> lamp = {
       PolygonEmitter::fromVertices(testing::rectangleDown(1.0, 2.0, 0.6, 1.4, 1.2), 10)};
   const std::vector<Vec3d> floor = floorRectangle(4, 3);
+  const FaceRaster raster = exactRaster(lamp, floor, 512);
   for (double tol : {0.05, 0.01}) {
     LineOptions options;
     options.tolerance = tol;
     const FaceReconstruction s = reconstructFace(lamp, floor, options);
-    const RasterError es = rasterError(s, lamp, 512, options.floor);
-    // Uniform bilinear with at least as many evaluations (seed Sec. 6).
+    const FaceError es = measureFaceError(s, raster);
+    // The baselines get at least as many evaluations (seed Sec. 6: the
+    // structured method's samples plus what it spent placing them).
     const auto n = static_cast<double>(s.evaluations().total());
-    const int cells = static_cast<int>(std::ceil(std::sqrt(n * 4.0 / 3.0) - 1));
-    const int cellsV = static_cast<int>(std::ceil(cells * 0.75));
-    const FaceReconstruction u = uniformFace(lamp, floor, cells, cellsV, 1);
-    const RasterError eu = rasterError(u, lamp, 512, options.floor);
+    const int cellsU = static_cast<int>(std::ceil(std::sqrt(n * 4.0 / 3.0) - 1));
+    const int cellsV = static_cast<int>(std::ceil(cellsU * 0.75));
+    const FaceReconstruction ul = uniformFace(lamp, floor, cellsU, cellsV, 1);
+    const FaceReconstruction uq = uniformFace(lamp, floor, (cellsU + 1) / 2, (cellsV + 1) / 2, 2);
+    const GradientField gr = gradientFace(lamp, floor, static_cast<int>(n));
+    const FaceError el = measureFaceError(ul, raster), eq = measureFaceError(uq, raster),
+                    eg = measureFaceError(gr, raster);
     std::printf(
-        "[face] tolerance %g: structured %llu evaluations, %zu cells, max rel %.3g, rms "
-        "%.3g; uniform bilinear %llu evaluations, max rel %.3g, rms %.3g\n",
-        tol, static_cast<unsigned long long>(s.evaluations().total()), s.cells().size(),
-        es.maxRelative, es.rms, static_cast<unsigned long long>(u.evaluations().total()),
-        eu.maxRelative, eu.rms);
-    EXPECT_GE(u.evaluations().total(), s.evaluations().total());
+        "[face] tolerance %g, %d pixels: structured %llu evaluations: >10%% %.2f%%, max "
+        "%.3g, rms %.3g, peak %.3g m | uniform bilinear %llu: >10%% %.2f%%, max %.3g, rms "
+        "%.3g | uniform biquadratic %llu: max %.3g, rms %.3g | gradient %llu (%zu "
+        "elements): >10%% %.2f%%, max %.3g, rms %.3g\n",
+        tol, es.pixels, static_cast<unsigned long long>(s.evaluations().total()), es.percentOver10,
+        es.maxRelative, es.rmsRelative, es.peakPositionError,
+        static_cast<unsigned long long>(ul.evaluations().total()), el.percentOver10, el.maxRelative,
+        el.rmsRelative, static_cast<unsigned long long>(uq.evaluations().total()), eq.maxRelative,
+        eq.rmsRelative, static_cast<unsigned long long>(gr.evaluations().total()), gr.leaves(),
+        eg.percentOver10, eg.maxRelative, eg.rmsRelative);
+    EXPECT_GE(ul.evaluations().total(), s.evaluations().total());
+    EXPECT_LE(gr.evaluations().total(), s.evaluations().total());
     EXPECT_LE(es.maxRelative, 2 * tol);
-    EXPECT_LT(es.maxRelative, eu.maxRelative);
+    EXPECT_LT(es.maxRelative, el.maxRelative);
+    EXPECT_LT(es.rmsRelative, el.rmsRelative);
+    EXPECT_LT(es.maxRelative, eg.maxRelative);
+    EXPECT_LT(es.peakPositionError, 0.02);  // the maximum is sampled exactly
   }
+}
+
+TEST(GradientField, SpendsItsBudgetWhereTheValuesChange) {
+  const std::vector<Emitter> lamp = {
+      PolygonEmitter::fromVertices(testing::rectangleDown(0.2, 0.6, 0.2, 0.6, 0.5), 10)};
+  const std::vector<Vec3d> floor = floorRectangle(4, 4);
+  const GradientField g = gradientFace(lamp, floor, 400);
+  EXPECT_LE(g.evaluations().values, 400u);
+  EXPECT_GE(g.evaluations().values, 390u);
+  // Corners reproduce the exact values; the lamp's corner of the floor is
+  // refined more finely than the far one.
+  EXPECT_NEAR(g(0, 0), exactAt(lamp, g.frame().point(0, 0), {0, 0, 1}), 1e-12);
+  const double h = 1e-3;
+  auto localSlope = [&](double s, double t) { return std::abs(g(s + h, t) - g(s, t)); };
+  EXPECT_GT(localSlope(0.1, 0.1), 0.0);
+  EXPECT_GT(g.leaves(), 50u);
 }
 
 TEST(FaceReconstruction, HowOftenTheCellBoundEstimatesFail) {
