@@ -20,6 +20,11 @@ isolux_test_binary(sampling_tests SOURCES ${SAMPLING_TEST_SOURCES} LIBS isolux_s
 target_compile_options(sampling_tests PRIVATE -fext-numeric-literals)
 target_link_libraries(sampling_tests PRIVATE quadmath)
 
+file(GLOB SOLVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp)
+if(SOLVER_TEST_SOURCES)
+  isolux_test_binary(solver_tests SOURCES ${SOLVER_TEST_SOURCES} LIBS isolux_solver)
+endif()
+
 file(GLOB IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 if(IO_TEST_SOURCES)
   isolux_test_binary(io_tests SOURCES ${IO_TEST_SOURCES} LIBS isolux_io)

@@ -1,0 +1,148 @@
+// Direct light over receiving surfaces: solveDirect agrees with the face
+// reconstruction it forwards to, sums its emitters, keeps the receivers'
+// order, and spends at most its budget; the uniform grid's cells follow the
+// face's aspect ratio within the budget.
+#include "solver/direct.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sampling/irradiance.h"
+
+namespace isolux {
+namespace {
+
+std::vector<Vec3d> squareDown(double half, double z) {
+  return {{-half, -half, z}, {-half, half, z}, {half, half, z}, {half, -half, z}};
+}
+
+const std::vector<Emitter> kLamp = {PolygonEmitter::fromVertices(squareDown(0.5, 2.5), 100)};
+
+SurfaceInput floorOf(double x0, double y0, double x1, double y1, std::string name = "floor") {
+  return {std::move(name), {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}}, 0.5};
+}
+
+double exact(std::span<const Emitter> emitters, const Vec3d& p, const Vec3d& n) {
+  double e = 0;
+  for (const Emitter& emitter : emitters)
+    e += irradiance(emitter, p, n);
+  return e;
+}
+
+TEST(SolveDirect, StructuredIsTheFaceReconstruction) {
+  const std::vector<SurfaceInput> receivers = {floorOf(-2, -2, 2, 2)};
+  DirectOptions options;
+  options.tolerance = 0.02;
+  const std::vector<SurfaceSolution> solved = solveDirect(kLamp, receivers, options);
+  ASSERT_EQ(solved.size(), 1u);
+  LineOptions line;
+  line.tolerance = 0.02;
+  const FaceReconstruction direct = reconstructFace(kLamp, receivers[0].vertices, line);
+  const FaceReconstruction& field = solved[0].field;
+  EXPECT_EQ(field.knotsU(), direct.knotsU());
+  EXPECT_EQ(field.knotsV(), direct.knotsV());
+  EXPECT_EQ(field.evaluations().total(), direct.evaluations().total());
+  for (double s : {0.0, 0.13, 0.5, 0.77, 1.0})
+    for (double t : {0.0, 0.31, 0.5, 0.9})
+      EXPECT_EQ(field(s, t), direct(s, t));
+  EXPECT_GE(solved[0].seconds, 0);
+}
+
+TEST(SolveDirect, SumsEveryEmitterAndKeepsTheReceiversOrder) {
+  const std::vector<Emitter> lamps = {
+      PolygonEmitter::fromVertices(squareDown(0.5, 2.5), 100),
+      DiscEmitter{{1.5, 0.5, 2}, {0, 0, -1}, 0.3, 400},
+  };
+  std::vector<SurfaceInput> receivers;
+  for (int k = 0; k < 12; ++k)
+    receivers.push_back(floorOf(-2 + 0.25 * k, -2, 1 + 0.25 * k, 2 + 0.1 * k, std::to_string(k)));
+  for (DirectOptions::Method method : {DirectOptions::kStructured, DirectOptions::kUniformLinear,
+                                       DirectOptions::kUniformQuadratic}) {
+    DirectOptions options;
+    options.method = method;
+    options.budget = 200;
+    const std::vector<SurfaceSolution> solved = solveDirect(lamps, receivers, options);
+    ASSERT_EQ(solved.size(), receivers.size());
+    for (std::size_t k = 0; k < receivers.size(); ++k) {
+      const FaceReconstruction& f = solved[k].field;
+      // The frame is the k-th receiver's, and every node holds the exact sum.
+      EXPECT_EQ(f.frame().origin, faceFrame(receivers[k].vertices).origin);
+      for (std::size_t b = 0; b < f.nodesV().size(); b += 3)
+        for (std::size_t a = 0; a < f.nodesU().size(); a += 3) {
+          const double e = exact(lamps, f.frame().point(f.nodesU()[a], f.nodesV()[b]), {0, 0, 1});
+          EXPECT_NEAR(f.node(a, b), e, 1e-12 * e);
+        }
+    }
+  }
+}
+
+TEST(SolveDirect, UniformMethodsStayWithinTheBudget) {
+  const std::vector<SurfaceInput> receivers = {floorOf(-2, -2, 2, 2), floorOf(-3, -1, 3, 1),
+                                               floorOf(0, 0, 0.05, 4)};
+  for (int budget : {9, 50, 99, 100, 1001}) {
+    for (DirectOptions::Method method :
+         {DirectOptions::kUniformLinear, DirectOptions::kUniformQuadratic}) {
+      DirectOptions options;
+      options.method = method;
+      options.budget = budget;
+      const int degree = method == DirectOptions::kUniformLinear ? 1 : 2;
+      for (const SurfaceSolution& s : solveDirect(kLamp, receivers, options)) {
+        const EvaluationCounts& e = s.field.evaluations();
+        EXPECT_EQ(e.derivatives, 0u);
+        EXPECT_EQ(e.values, s.field.nodesU().size() * s.field.nodesV().size());
+        EXPECT_LE(e.values, static_cast<std::uint64_t>(budget));
+        for (const FaceCell& c : s.field.cells()) {
+          EXPECT_EQ(c.degreeU, degree);
+          EXPECT_EQ(c.degreeV, degree);
+        }
+      }
+    }
+  }
+}
+
+TEST(UniformGrid, SquareCellsWithinTheSamples) {
+  // A square face: the largest n x n grid that fits.
+  UniformGrid g = uniformGrid(4, 4, 1, 100);
+  EXPECT_EQ(g.cellsU, 9);
+  EXPECT_EQ(g.cellsV, 9);
+  g = uniformGrid(4, 4, 2, 100);  // (2n + 1)^2 <= 100: n = 4
+  EXPECT_EQ(g.cellsU, 4);
+  EXPECT_EQ(g.cellsV, 4);
+  // 3 : 1, either way round.
+  g = uniformGrid(6, 2, 1, 100);
+  EXPECT_EQ(g.cellsU, 15);
+  EXPECT_EQ(g.cellsV, 5);
+  g = uniformGrid(2, 6, 1, 100);
+  EXPECT_EQ(g.cellsU, 5);
+  EXPECT_EQ(g.cellsV, 15);
+  // The smallest budget: one cell.
+  g = uniformGrid(1, 1, 2, 9);
+  EXPECT_EQ(g.cellsU * g.cellsV, 1);
+  // Too thin for square cells: one row, as many cells as fit.
+  g = uniformGrid(1000, 1, 1, 100);
+  EXPECT_EQ(g.cellsV, 1);
+  EXPECT_EQ(g.cellsU, 49);
+  g = uniformGrid(1, 1e300, 2, 21);
+  EXPECT_EQ(g.cellsU, 1);
+  EXPECT_EQ(g.cellsV, 3);
+}
+
+TEST(UniformGrid, NeverExceedsTheSamplesAndFollowsTheAspect) {
+  for (double aspect : {1.0, 1.3, 2.0, 7.5, 40.0}) {
+    for (int degree : {1, 2}) {
+      for (long long samples : {9LL, 10LL, 64LL, 500LL, 4097LL, 1000000LL}) {
+        const UniformGrid g = uniformGrid(aspect, 1, degree, samples);
+        const long long nodes = (g.cellsU * degree + 1LL) * (g.cellsV * degree + 1LL);
+        EXPECT_LE(nodes, samples) << aspect << " " << degree << " " << samples;
+        if (g.cellsV > 1) {
+          // Cells within rounding of square: cellsU = round(aspect cellsV).
+          EXPECT_EQ(g.cellsU, std::max(1L, std::lround(aspect * g.cellsV)));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace isolux
