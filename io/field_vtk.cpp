@@ -1,0 +1,352 @@
+// Field files through VTK's XML writer and reader (io/field_vtk.h). The only
+// file that includes VTK, so that nothing else pays for its headers.
+#include "io/field_vtk.h"
+
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkGenericCell.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkLogger.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkStaticCellLocator.h>
+#include <vtkStringArray.h>
+#include <vtkStringOutputWindow.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "solver/face_mesh.h"
+
+namespace isolux {
+
+namespace {
+
+// VTK reports problems as text on stderr; isolux reports each error in one
+// line of its own. So VTK's output window is replaced, once, by one that
+// keeps the text, and a failed call quotes the first line VTK wrote.
+class VtkMessages {
+ public:
+  VtkMessages() : start_(window()->GetOutput().size()) {}
+  // The first message VTK wrote since construction, or "". VTK writes
+  // "ERROR: In FILE, line N" then "vtkClass (0x...): MESSAGE"; only MESSAGE
+  // is kept.
+  std::string first() const {
+    const std::string all = window()->GetOutput();
+    std::istringstream text(all.size() > start_ ? all.substr(start_) : std::string());
+    std::string line;
+    while (std::getline(text, line)) {
+      while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+        line.pop_back();
+      if (line.empty() || line.rfind("ERROR: In ", 0) == 0 || line.rfind("Warning: In ", 0) == 0)
+        continue;
+      const std::size_t colon = line.find("): ");
+      return colon == std::string::npos ? line : line.substr(colon + 3);
+    }
+    return {};
+  }
+
+ private:
+  static vtkStringOutputWindow* window() {
+    static vtkStringOutputWindow* const instance = [] {
+      vtkStringOutputWindow* w = vtkStringOutputWindow::New();
+      vtkOutputWindow::SetInstance(w);
+      vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+      return w;
+    }();
+    return instance;
+  }
+  std::size_t start_;
+};
+
+std::string withReason(const std::string& what, const VtkMessages& messages) {
+  const std::string reason = messages.first();
+  return reason.empty() ? what : what + " (VTK: " + reason + ")";
+}
+
+template <class Array>
+vtkSmartPointer<Array> namedArray(const char* name, vtkIdType tuples) {
+  auto a = vtkSmartPointer<Array>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(1);
+  a->SetNumberOfTuples(tuples);
+  return a;
+}
+
+// The grid of every surface's cells, with the documented arrays (docs/outputs.md).
+vtkSmartPointer<vtkUnstructuredGrid> buildGrid(const std::vector<FieldSurface>& surfaces,
+                                               std::string_view irradianceUnit) {
+  std::vector<FaceMesh> meshes;
+  meshes.reserve(surfaces.size());
+  vtkIdType pointCount = 0, cellCount = 0;
+  for (const FieldSurface& s : surfaces) {
+    meshes.push_back(faceMesh(s.field, s.polygon));
+    pointCount += static_cast<vtkIdType>(meshes.back().positions.size());
+    cellCount += static_cast<vtkIdType>(meshes.back().cells.size());
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(pointCount);
+  auto irradiance = namedArray<vtkDoubleArray>("irradiance", pointCount);
+  auto radiosity = namedArray<vtkDoubleArray>("radiosity", pointCount);
+  auto surfaceId = namedArray<vtkIntArray>("surface_id", cellCount);
+  auto degreeU = namedArray<vtkIntArray>("degree_u", cellCount);
+  auto degreeV = namedArray<vtkIntArray>("degree_v", cellCount);
+  auto inside = namedArray<vtkIntArray>("inside", cellCount);
+  auto errorBound = namedArray<vtkDoubleArray>("error_bound", cellCount);
+  auto evaluations = namedArray<vtkTypeInt64Array>("face_evaluations", cellCount);
+
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->Allocate(cellCount);
+  vtkIdType firstPoint = 0, cell = 0;
+  for (std::size_t k = 0; k < surfaces.size(); ++k) {
+    const FieldSurface& s = surfaces[k];
+    const FaceMesh& mesh = meshes[k];
+    // Points, then cells whose node indices are offset past earlier surfaces.
+    for (std::size_t n = 0; n < mesh.positions.size(); ++n) {
+      const vtkIdType id = firstPoint + static_cast<vtkIdType>(n);
+      const Vec3d& p = mesh.positions[n];
+      points->SetPoint(id, p.x, p.y, p.z);
+      irradiance->SetValue(id, mesh.irradiance[n]);
+      radiosity->SetValue(id, s.reflectance * mesh.irradiance[n]);
+    }
+    const auto faceTotal = static_cast<vtkTypeInt64>(s.field.evaluations().total());
+    for (const FaceMeshCell& c : mesh.cells) {
+      vtkIdType ids[9];
+      for (int n = 0; n < c.nodeCount; ++n)
+        ids[n] = firstPoint + c.nodes[n];
+      grid->InsertNextCell(c.nodeCount == 4 ? VTK_QUAD : VTK_BIQUADRATIC_QUAD, c.nodeCount, ids);
+      surfaceId->SetValue(cell, s.id);
+      degreeU->SetValue(cell, c.degreeU);
+      degreeV->SetValue(cell, c.degreeV);
+      inside->SetValue(cell, c.inside ? 1 : 0);
+      errorBound->SetValue(cell, c.bound);
+      evaluations->SetValue(cell, faceTotal);
+      ++cell;
+    }
+    firstPoint += static_cast<vtkIdType>(mesh.positions.size());
+  }
+  grid->SetPoints(points);
+  grid->GetPointData()->AddArray(irradiance);
+  grid->GetPointData()->AddArray(radiosity);
+  grid->GetPointData()->SetActiveScalars("irradiance");
+  for (vtkDataArray* a :
+       {static_cast<vtkDataArray*>(surfaceId), static_cast<vtkDataArray*>(degreeU),
+        static_cast<vtkDataArray*>(degreeV), static_cast<vtkDataArray*>(inside),
+        static_cast<vtkDataArray*>(errorBound), static_cast<vtkDataArray*>(evaluations)})
+    grid->GetCellData()->AddArray(a);
+
+  // Field data: a table of the surfaces, and the unit.
+  const auto n = static_cast<vtkIdType>(surfaces.size());
+  auto ids = namedArray<vtkIntArray>("surface_ids", n);
+  auto reflectances = namedArray<vtkDoubleArray>("surface_reflectance", n);
+  vtkNew<vtkStringArray> names;
+  names->SetName("surface_name");
+  names->SetNumberOfValues(n);
+  for (vtkIdType k = 0; k < n; ++k) {
+    ids->SetValue(k, surfaces[k].id);
+    reflectances->SetValue(k, surfaces[k].reflectance);
+    names->SetValue(k, surfaces[k].name);
+  }
+  vtkNew<vtkStringArray> unit;
+  unit->SetName("irradiance_unit");
+  unit->InsertNextValue(std::string(irradianceUnit));
+  vtkFieldData* field = grid->GetFieldData();
+  field->AddArray(ids);
+  field->AddArray(names);
+  field->AddArray(reflectances);
+  field->AddArray(unit);
+  return grid;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> readGrid(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory");
+  if (!std::ifstream(path, std::ios::binary)) throw InputError(path, "", "cannot be read");
+  const VtkMessages messages;
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  if (!reader->CanReadFile(path.c_str())) {
+    throw InputError(path, "", "is not a VTK unstructured grid (.vtu) file");
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkUnstructuredGrid> grid = reader->GetOutput();
+  if (!messages.first().empty() || reader->GetErrorCode() != 0 || !grid) {
+    throw InputError(path, "", withReason("cannot be read as a VTK unstructured grid", messages));
+  }
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+    const int type = grid->GetCellType(c);
+    if (type != VTK_QUAD && type != VTK_BIQUADRATIC_QUAD) {
+      throw InputError(path, "cell " + std::to_string(c),
+                       "has VTK cell type " + std::to_string(type) +
+                           "; isolux fields hold only quads (9) and biquadratic quads (28)");
+    }
+  }
+  return grid;
+}
+
+// A one-component array of the grid's point, cell or field data.
+vtkDataArray* requireArray(vtkFieldData* data, const char* name, vtkIdType tuples,
+                           const std::string& path, const char* kind) {
+  vtkDataArray* a = data->GetArray(name);
+  if (!a || a->GetNumberOfComponents() != 1 || (tuples >= 0 && a->GetNumberOfTuples() != tuples)) {
+    throw InputError(path, "",
+                     std::string("has no ") + kind + " array '" + name + "' of one value per " +
+                         (tuples >= 0 ? kind : "surface") + ": not an isolux field file");
+  }
+  return a;
+}
+
+}  // namespace
+
+void writeFieldVtu(const std::string& path, const std::vector<FieldSurface>& surfaces,
+                   std::string_view irradianceUnit) {
+  // The temporary first: a path that cannot be written fails before any work.
+  AtomicFile file(path);
+  const vtkSmartPointer<vtkUnstructuredGrid> grid = buildGrid(surfaces, irradianceUnit);
+  const VtkMessages messages;
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(file.temporaryPath().c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();  // raw binary after the XML header
+  writer->SetCompressorTypeToZLib();
+  writer->SetHeaderTypeToUInt64();
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+    throw InputError(path, "", withReason("cannot be written", messages));
+  // VTK wrote through its own stream to the temporary's path (the same
+  // file); commit flushes it to disk and renames it into place.
+  file.commit();
+}
+
+FieldFile readFieldVtu(const std::string& path) {
+  const vtkSmartPointer<vtkUnstructuredGrid> grid = readGrid(path);
+  const vtkIdType points = grid->GetNumberOfPoints(), cells = grid->GetNumberOfCells();
+  vtkDataArray* irradiance =
+      requireArray(grid->GetPointData(), "irradiance", points, path, "point");
+  vtkDataArray* radiosity = requireArray(grid->GetPointData(), "radiosity", points, path, "point");
+  vtkCellData* cd = grid->GetCellData();
+  vtkDataArray* surfaceId = requireArray(cd, "surface_id", cells, path, "cell");
+  vtkDataArray* degreeU = requireArray(cd, "degree_u", cells, path, "cell");
+  vtkDataArray* degreeV = requireArray(cd, "degree_v", cells, path, "cell");
+  vtkDataArray* inside = requireArray(cd, "inside", cells, path, "cell");
+  vtkDataArray* errorBound = requireArray(cd, "error_bound", cells, path, "cell");
+  vtkDataArray* evaluations = requireArray(cd, "face_evaluations", cells, path, "cell");
+
+  FieldFile out;
+  out.points.reserve(points);
+  for (vtkIdType p = 0; p < points; ++p) {
+    double x[3];
+    grid->GetPoint(p, x);
+    out.points.push_back({x[0], x[1], x[2]});
+    out.irradiance.push_back(irradiance->GetTuple1(p));
+    out.radiosity.push_back(radiosity->GetTuple1(p));
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < cells; ++c) {
+    FieldFile::Cell cell;
+    cell.type = grid->GetCellType(c);
+    grid->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      cell.nodes.push_back(ids->GetId(k));
+    cell.surfaceId = static_cast<int>(surfaceId->GetTuple1(c));
+    cell.degreeU = static_cast<int>(degreeU->GetTuple1(c));
+    cell.degreeV = static_cast<int>(degreeV->GetTuple1(c));
+    cell.inside = static_cast<int>(inside->GetTuple1(c));
+    cell.errorBound = errorBound->GetTuple1(c);
+    auto* evaluations64 = vtkTypeInt64Array::SafeDownCast(evaluations);
+    cell.faceEvaluations = evaluations64 ? evaluations64->GetValue(c)
+                                         : static_cast<long long>(evaluations->GetTuple1(c));
+    out.cells.push_back(std::move(cell));
+  }
+
+  vtkFieldData* field = grid->GetFieldData();
+  vtkDataArray* surfaceIds = requireArray(field, "surface_ids", -1, path, "field");
+  vtkDataArray* reflectances = requireArray(field, "surface_reflectance", -1, path, "field");
+  auto* names = vtkStringArray::SafeDownCast(field->GetAbstractArray("surface_name"));
+  auto* unit = vtkStringArray::SafeDownCast(field->GetAbstractArray("irradiance_unit"));
+  const vtkIdType surfaces = surfaceIds->GetNumberOfTuples();
+  if (!names || names->GetNumberOfValues() != surfaces ||
+      reflectances->GetNumberOfTuples() != surfaces || !unit || unit->GetNumberOfValues() != 1)
+    throw InputError(path, "", "has incomplete surface field data: not an isolux field file");
+  for (vtkIdType k = 0; k < surfaces; ++k) {
+    out.surfaceIds.push_back(static_cast<int>(surfaceIds->GetTuple1(k)));
+    out.surfaceNames.push_back(names->GetValue(k));
+    out.surfaceReflectances.push_back(reflectances->GetTuple1(k));
+  }
+  out.irradianceUnit = unit->GetValue(0);
+  return out;
+}
+
+std::vector<double> probeFieldVtu(const std::string& path, std::span<const Vec3d> points,
+                                  std::span<const Vec3d> normals) {
+  ISOLUX_CHECK(normals.empty() || normals.size() == points.size());
+  const vtkSmartPointer<vtkUnstructuredGrid> grid = readGrid(path);
+  vtkDataArray* irradiance =
+      requireArray(grid->GetPointData(), "irradiance", grid->GetNumberOfPoints(), path, "point");
+  std::vector<double> out(points.size(), std::numeric_limits<double>::quiet_NaN());
+  if (grid->GetNumberOfCells() == 0) return out;
+
+  const double tolerance = 1e-6 * grid->GetLength();  // m: the bounding box's diagonal
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(grid);
+  locator->BuildLocator();
+  vtkNew<vtkIdList> candidates;
+  vtkNew<vtkGenericCell> cell;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double x[3] = {points[i].x, points[i].y, points[i].z};
+    double box[6] = {x[0] - tolerance, x[0] + tolerance, x[1] - tolerance,
+                     x[1] + tolerance, x[2] - tolerance, x[2] + tolerance};
+    locator->FindCellsWithinBounds(box, candidates);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (vtkIdType k = 0; k < candidates->GetNumberOfIds(); ++k) {
+      grid->GetCell(candidates->GetId(k), cell);
+      if (!normals.empty()) {
+        // The cell's front normal from its corners (counter-clockwise from the front).
+        double p0[3], p1[3], p3[3];
+        cell->GetPoints()->GetPoint(0, p0);
+        cell->GetPoints()->GetPoint(1, p1);
+        cell->GetPoints()->GetPoint(3, p3);
+        const Vec3d n = normalize(cross(Vec3d{p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]},
+                                        Vec3d{p3[0] - p0[0], p3[1] - p0[1], p3[2] - p0[2]}));
+        if (dot(n, normals[i]) < 1 - 1e-6) continue;
+      }
+      // VTK's parametric coordinates of the point, kept within the cell, and
+      // its shape functions there.
+      double closest[3], pcoords[3], dist2, weights[9], at[3];
+      int subId = 0;
+      if (cell->EvaluatePosition(x, closest, subId, pcoords, dist2, weights) < 0) continue;
+      pcoords[0] = std::clamp(pcoords[0], 0.0, 1.0);
+      pcoords[1] = std::clamp(pcoords[1], 0.0, 1.0);
+      pcoords[2] = 0;
+      cell->EvaluateLocation(subId, pcoords, at, weights);
+      const double d = std::hypot(x[0] - at[0], x[1] - at[1], x[2] - at[2]);
+      if (d > tolerance || d >= nearest) continue;
+      nearest = d;
+      double value = 0;
+      for (int n = 0; n < static_cast<int>(cell->GetNumberOfPoints()); ++n)
+        value += weights[n] * irradiance->GetTuple1(cell->GetPointId(n));
+      out[i] = value;
+    }
+  }
+  return out;
+}
+
+}  // namespace isolux

@@ -1,0 +1,74 @@
+// Reconstructed irradiance fields as VTK unstructured grids (.vtu, VTK's
+// XML format, read by ParaView and VisIt): written from face
+// reconstructions, read back, and probed at points with VTK's own shape
+// functions. The file's layout, arrays and units are documented in
+// docs/outputs.md; keep the two in step.
+//
+// Each cell of a reconstruction is one VTK cell whose own interpolation is
+// the reconstruction (solver/face_mesh.h): bilinear cells are VTK_QUAD,
+// biquadratic and mixed cells VTK_BIQUADRATIC_QUAD.
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/vecmath.h"
+#include "sampling/face_reconstruction.h"
+
+namespace isolux {
+
+// One receiving surface's reconstruction, and what the file says about it.
+struct FieldSurface {
+  int id = 0;                      // cell data surface_id (the scene's surface index)
+  std::string name;                // field data surface_name
+  double reflectance = 0;          // radiosity = reflectance x irradiance
+  std::span<const Vec3d> polygon;  // the surface itself: decides each cell's `inside`
+  const FaceReconstruction& field;
+};
+
+// Writes every surface's cells into one .vtu file (binary, appended,
+// zlib-compressed), atomically (io/atomic_file.h): an earlier file at
+// `path` is replaced only by a complete new one. `irradianceUnit` ("W/m^2",
+// or "lx" for a photometric scene) is stored as field data. Throws
+// InputError(path, ...) if the file cannot be written.
+void writeFieldVtu(const std::string& path, const std::vector<FieldSurface>& surfaces,
+                   std::string_view irradianceUnit = "W/m^2");
+
+// A field file's contents as plain arrays (the inverse of writeFieldVtu).
+struct FieldFile {
+  struct Cell {
+    int type = 0;                  // the VTK cell type: 9 (VTK_QUAD) or 28 (VTK_BIQUADRATIC_QUAD)
+    std::vector<long long> nodes;  // point indices, in VTK's order
+    int surfaceId = 0, degreeU = 0, degreeV = 0, inside = 0;
+    double errorBound = 0;  // W/m^2
+    long long faceEvaluations = 0;
+  };
+  std::vector<Vec3d> points;                  // m
+  std::vector<double> irradiance, radiosity;  // per point
+  std::vector<Cell> cells;
+  // Field data, one entry per surface, in the order written.
+  std::vector<int> surfaceIds;
+  std::vector<std::string> surfaceNames;
+  std::vector<double> surfaceReflectances;
+  std::string irradianceUnit;
+};
+
+// Reads a file written by writeFieldVtu. Throws InputError(path, "", ...) if
+// it is missing, is not a VTK unstructured grid, or lacks an array.
+FieldFile readFieldVtu(const std::string& path);
+
+// The irradiance stored in the field file at each point, interpolated with
+// VTK's own shape functions (vtkCell::EvaluatePosition / EvaluateLocation)
+// in the cell that holds the point. A point is on a cell when it lies within
+// 1e-6 of the field's bounding-box diagonal of it (off its plane or beyond
+// its edges); of several such cells the nearest wins. With normals (one per
+// point, unit), only cells facing the same way count (cosine at least
+// 1 - 1e-6), so that a point on an edge shared by two surfaces takes the
+// value of the surface it faces with. A point on no cell gets NaN.
+// Throws as readFieldVtu.
+std::vector<double> probeFieldVtu(const std::string& path, std::span<const Vec3d> points,
+                                  std::span<const Vec3d> normals = {});
+
+}  // namespace isolux
