@@ -11,3 +11,7 @@ target_compile_options(isolux_bench_kernel PRIVATE -Wno-psabi)  # see sampling/C
 add_executable(isolux_bench_line line_bench.cpp)
 target_link_libraries(isolux_bench_line PRIVATE isolux_sampling benchmark::benchmark)
 isolux_warnings(isolux_bench_line)
+
+add_executable(isolux_bench_table1 table1_bench.cpp)
+target_link_libraries(isolux_bench_table1 PRIVATE isolux_io isolux_sampling)
+isolux_warnings(isolux_bench_table1)

@@ -74,9 +74,14 @@ GradientField gradientFace(std::span<const Emitter> emitters, std::span<const Ve
   split(0);
   // Each split costs at most 5 new vertices.
   const auto limit = static_cast<std::uint64_t>(budget) * std::max<std::size_t>(emitters.size(), 1);
+  // Elements narrower than 2^-30 of the face are not split: at a true
+  // discontinuity (an emitter piercing the receiver's plane) the corner
+  // difference never shrinks, and splitting would go on forever.
   while (!queue.empty() && g.evaluations_.values + 5 * emitters.size() <= limit) {
     const int index = queue.top().second;
     queue.pop();
+    const GradientField::Element& e = g.elements_[index];
+    if (e.s1 - e.s0 < 0x1p-30 || e.t1 - e.t0 < 0x1p-30) continue;
     split(index);
   }
   return g;

@@ -59,9 +59,10 @@ def suites():
         for x in t
     ]
     # 3: a vertical receiver (facing +x, in the plane x = 0) and a horizontal
-    # source moving away from it in one direction.
+    # source moving away from it in one direction (never crossing its plane:
+    # the source's near edge starts 5 cm in front of the wall).
     wall = rect((0.0, 0.0, 1.5), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), 2.0, 1.5)
-    yield "suite3", [scene("s3", source((0.15 + 4.0 * x, 0.3, 2.6)), wall) for x in t]
+    yield "suite3", [scene("s3", source((0.55 + 4.0 * x, 0.3, 2.6)), wall) for x in t]
     # 4: the receiver slowly rotates towards the source (which stands off to
     # the side): from facing away to facing it.
     yield "suite4", [

@@ -155,3 +155,22 @@ TEST(FaceReconstruction, HowOftenTheCellBoundEstimatesFail) {
 
 }  // namespace
 }  // namespace isolux
+
+namespace isolux {
+namespace {
+
+// Regression: an emitter piercing the receiver's plane makes E jump along a
+// line; the gradient scheme refined that line without end (67 million
+// elements) instead of stopping at its budget.
+TEST(GradientField, StopsAtADiscontinuity) {
+  const std::vector<Emitter> lamp = {PolygonEmitter::fromVertices(
+      {{-0.35, 0.0, 2.6}, {-0.35, 0.6, 2.6}, {0.65, 0.6, 2.6}, {0.65, 0.0, 2.6}}, 100)};
+  // A wall in the plane x = 0, facing +x: the lamp crosses it.
+  const std::vector<Vec3d> wall = {{0, -2, 0}, {0, 2, 0}, {0, 2, 3}, {0, -2, 3}};
+  const GradientField g = gradientFace(lamp, wall, 200);
+  EXPECT_LE(g.evaluations().values, 200u);
+  EXPECT_LT(g.leaves(), 1000u);
+}
+
+}  // namespace
+}  // namespace isolux
