@@ -11,4 +11,11 @@ namespace isolux {
 // user passes --unoccluded. Emitters are light sources, never blockers.
 void refuseOccluders(const Scene& scene);
 
+// The rule of `isolux solve`, which reconstructs light over the non-emitting
+// surfaces themselves: a scene is accepted when no surface can block light
+// between two others, that is, every surface (emitters included) lies in
+// front of every other's plane (solver/enclosure.h). Throws InputError
+// naming the first surface that could block, and one that lies behind it.
+void refuseBlockers(const Scene& scene);
+
 }  // namespace isolux

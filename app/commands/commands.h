@@ -17,11 +17,16 @@ struct Command {
 
 int runIrradiance(std::span<const std::string> args);
 int runLine(std::span<const std::string> args);
+int runSolve(std::span<const std::string> args);
+int runProbe(std::span<const std::string> args);
 
 inline constexpr Command kCommands[] = {
     {"irradiance", "direct irradiance at receiver points (exact, per emitter)", &runIrradiance},
     {"line", "direct irradiance along a receiver segment: polynomial pieces, error-bounded",
      &runLine},
+    {"solve", "direct irradiance over every receiving surface: a field file and a report",
+     &runSolve},
+    {"probe", "the irradiance a field file holds at receiver points", &runProbe},
 };
 
 }  // namespace isolux

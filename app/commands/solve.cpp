@@ -1,0 +1,279 @@
+// `isolux solve SCENE.json --out DIR [...]`: the direct irradiance over every
+// receiving surface of a scene, reconstructed once and for all (seed Sec.
+// 4.2, solver/direct.h), written as DIR/field.vtu (io/field_vtk.h, for
+// ParaView and `isolux probe`) and DIR/report.json. See docs/cli.md and
+// docs/outputs.md.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/arguments.h"
+#include "app/commands/commands.h"
+#include "app/occlusion.h"
+#include "app/option_values.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/field_vtk.h"
+#include "io/scene.h"
+#include "solver/direct.h"
+
+namespace isolux {
+
+namespace {
+
+constexpr const char* kHelp =
+    R"(Usage: isolux solve SCENE.json --out DIR
+                    [--method structured|uniform-linear|uniform-quadratic]
+                    [--tolerance 0.05] [--budget N] [--unoccluded]
+
+The direct irradiance over every non-emitting polygon of the scene, from all
+its emitters, reconstructed as bilinear, biquadratic and mixed cells (the
+seed's structured sampling along each face's midlines, Sec. 4.2). Direct
+light only: no interreflection.
+
+  SCENE.json        the scene (see docs/scene-format.md)
+  --out DIR         the output directory, created if needed. Writes
+                    DIR/field.vtu (the field, for ParaView and 'isolux probe')
+                    and DIR/report.json (costs and bounds), each atomically.
+  --method M        structured (default): error-bounded midline sampling.
+                    uniform-linear, uniform-quadratic: the baselines, equal
+                    cells near square, at most N samples per face; no bound.
+  --tolerance TOL   structured only: relative error, in (0, 1); default 0.05
+  --budget N        uniform methods only, required: samples (grid nodes) per
+                    face, at most; >= 4 for uniform-linear, >= 9 for
+                    uniform-quadratic, at most 1000000
+  --unoccluded      assert that nothing blocks the light. Without it, a scene
+                    is refused unless every surface lies in front of every
+                    other surface's plane (then none can block light).
+  -h, --help        show this help
+
+Exit status: 0 on success, 2 for bad input or usage (no output written),
+1 for an internal error.
+)";
+
+constexpr OptionSpec kOptions[] = {
+    {"out", true}, {"method", true}, {"tolerance", true}, {"budget", true}, {"unoccluded", false}};
+
+constexpr long long kMaxBudget = 1000000;  // samples per face
+
+[[noreturn]] void usage(const std::string& problem) {
+  throw UsageError("solve: " + problem);
+}
+
+const char* methodName(DirectOptions::Method method) {
+  switch (method) {
+    case DirectOptions::kUniformLinear:
+      return "uniform-linear";
+    case DirectOptions::kUniformQuadratic:
+      return "uniform-quadratic";
+    case DirectOptions::kStructured:
+      break;
+  }
+  return "structured";
+}
+
+// The method and its parameters; each option is refused where it has no
+// meaning rather than silently ignored.
+DirectOptions parseOptions(const Arguments& arguments) {
+  DirectOptions options;
+  const std::optional<std::string> method = arguments.value("method");
+  if (!method || *method == "structured") {
+    options.method = DirectOptions::kStructured;
+  } else if (*method == "uniform-linear") {
+    options.method = DirectOptions::kUniformLinear;
+  } else if (*method == "uniform-quadratic") {
+    options.method = DirectOptions::kUniformQuadratic;
+  } else {
+    usage("--method: expected structured, uniform-linear or uniform-quadratic, got '" + *method +
+          "'");
+  }
+  const std::optional<std::string> tolerance = arguments.value("tolerance");
+  const std::optional<std::string> budget = arguments.value("budget");
+  if (options.method == DirectOptions::kStructured) {
+    if (budget) {
+      usage(
+          "--budget applies only to the uniform methods: the structured method chooses its own "
+          "samples (report.json counts them)");
+    }
+    if (tolerance) {
+      options.tolerance = numberOption("solve", "tolerance", *tolerance);
+      if (!(options.tolerance > 0 && options.tolerance < 1))
+        usage("--tolerance: must be in (0, 1) (0.05 is 5%), got " + *tolerance);
+    }
+    return options;
+  }
+  if (tolerance) {
+    usage(
+        "--tolerance applies only to the structured method: the uniform methods take a fixed "
+        "--budget and claim no error bound");
+  }
+  const std::string name = methodName(options.method);
+  if (!budget) usage("--method " + name + " needs --budget N, the samples per face");
+  const long long n = integerOption("solve", "budget", *budget);
+  const long long least = options.method == DirectOptions::kUniformLinear ? 4 : 9;
+  if (n < least) {
+    usage("--budget: " + name + " needs at least " + std::to_string(least) +
+          " samples per face (one cell), got " + *budget);
+  }
+  if (n > kMaxBudget)
+    usage("--budget: at most " + std::to_string(kMaxBudget) + " samples per face, got " + *budget);
+  options.budget = static_cast<int>(n);
+  return options;
+}
+
+// The receivers: every non-emitting surface, which must be a polygon.
+std::vector<SurfaceInput> receiversOf(const Scene& scene, std::vector<int>& ids) {
+  std::vector<SurfaceInput> out;
+  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+    const Surface& s = scene.surfaces[i];
+    if (s.isEmitter()) continue;
+    if (s.disc) {
+      throw InputError(scene.path, surfacePlace(s, i),
+                       "is a disc that does not emit: 'isolux solve' reconstructs light over "
+                       "polygons only; give this surface as a polygon");
+    }
+    out.push_back({s.name, s.vertices, s.reflectance});
+    ids.push_back(static_cast<int>(i));
+  }
+  if (out.empty()) {
+    throw InputError(scene.path, "",
+                     "has no receiving surface (every surface emits): nothing to solve");
+  }
+  return out;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+using Json = nlohmann::ordered_json;  // keys in the documented order
+
+Json evaluationsJson(const EvaluationCounts& e) {
+  return {{"value", e.values}, {"derivative", e.derivatives}};
+}
+
+struct Phases {
+  double read = 0, solve = 0, write = 0;  // s
+};
+
+// The documented report (docs/outputs.md).
+Json reportJson(const Scene& scene, const DirectOptions& options,
+                const std::vector<SurfaceInput>& receivers, const std::vector<int>& ids,
+                const std::vector<SurfaceSolution>& solved, const Phases& phases) {
+  const bool bounded = options.method == DirectOptions::kStructured;
+  Json surfaces = Json::array();
+  EvaluationCounts total;
+  std::size_t cells = 0;
+  double maxBound = 0, seconds = 0;
+  for (std::size_t k = 0; k < solved.size(); ++k) {
+    const FaceReconstruction& field = solved[k].field;
+    double bound = 0;
+    for (const FaceCell& c : field.cells())
+      bound = std::max(bound, c.bound);
+    surfaces.push_back({{"id", ids[k]},
+                        {"name", receivers[k].name},
+                        {"evaluations", evaluationsJson(field.evaluations())},
+                        {"cells", field.cells().size()},
+                        {"max_error_bound", bounded ? Json(bound) : Json(nullptr)},
+                        {"seconds", solved[k].seconds}});
+    total += field.evaluations();
+    cells += field.cells().size();
+    maxBound = std::max(maxBound, bound);
+    seconds += solved[k].seconds;
+  }
+  Json out;
+  out["method"] = methodName(options.method);
+  out["tolerance"] = bounded ? Json(options.tolerance) : Json(nullptr);
+  out["budget"] = bounded ? Json(nullptr) : Json(options.budget);
+  out["unit"] = irradianceUnit(scene.units);
+  out["scene"] = scene.path;
+  out["field"] = "field.vtu";
+  out["emitters"] = scene.surfaces.size() - receivers.size();
+  out["surfaces"] = std::move(surfaces);
+  out["totals"] = {{"surfaces", solved.size()},
+                   {"evaluations", evaluationsJson(total)},
+                   {"cells", cells},
+                   {"max_error_bound", bounded ? Json(maxBound) : Json(nullptr)},
+                   {"seconds", seconds}};
+  out["phases"] = {{"read", phases.read}, {"solve", phases.solve}, {"write", phases.write}};
+  return out;
+}
+
+// DIR, created if needed (with its parents); an existing non-directory is an error.
+void makeDirectory(const std::string& dir) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec)) return;
+  if (std::filesystem::exists(dir, ec)) throw InputError(dir, "", "exists and is not a directory");
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "", "cannot create the directory: " + ec.message());
+}
+
+}  // namespace
+
+int runSolve(std::span<const std::string> args) {
+  const Arguments arguments = parseArguments(args, kOptions, "solve");
+  if (arguments.help) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (arguments.positional.size() != 1) {
+    usage("expected one SCENE.json, got " + std::to_string(arguments.positional.size()) +
+          " arguments (see 'isolux solve --help')");
+  }
+  const std::optional<std::string> outDir = arguments.value("out");
+  if (!outDir) usage("missing --out DIR, the output directory (see 'isolux solve --help')");
+  const DirectOptions options = parseOptions(arguments);
+  const std::string& scenePath = arguments.positional[0];
+  const std::string fieldPath = (std::filesystem::path(*outDir) / "field.vtu").string();
+  const std::string reportPath = (std::filesystem::path(*outDir) / "report.json").string();
+
+  // Read and validate everything before touching the output directory.
+  Phases phases;
+  auto start = std::chrono::steady_clock::now();
+  const std::string inputs[] = {scenePath};
+  checkNotAnInput(fieldPath, inputs);
+  checkNotAnInput(reportPath, inputs);
+  const Scene scene = readScene(scenePath);
+  std::vector<int> ids;
+  const std::vector<SurfaceInput> receivers = receiversOf(scene, ids);
+  if (!arguments.flag("unoccluded")) refuseBlockers(scene);
+  const std::vector<Emitter> emitters = scene.emitters();
+  phases.read = secondsSince(start);
+
+  // The report's temporary first, so that an unwritable directory fails
+  // before the computation.
+  makeDirectory(*outDir);
+  AtomicFile report(reportPath);
+
+  start = std::chrono::steady_clock::now();
+  const std::vector<SurfaceSolution> solved = solveDirect(emitters, receivers, options);
+  phases.solve = secondsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  std::vector<FieldSurface> surfaces;
+  surfaces.reserve(receivers.size());
+  for (std::size_t k = 0; k < receivers.size(); ++k) {
+    surfaces.push_back({ids[k], receivers[k].name, receivers[k].reflectance, receivers[k].vertices,
+                        solved[k].field});
+  }
+  writeFieldVtu(fieldPath, surfaces, irradianceUnit(scene.units));
+  phases.write = secondsSince(start);
+
+  const Json json = reportJson(scene, options, receivers, ids, solved, phases);
+  report.write(json.dump(2) + "\n");
+  report.commit();
+  std::printf(
+      "isolux solve: %zu surface%s, %llu cells, %llu evaluations in %.3g s; wrote %s and %s\n",
+      solved.size(), solved.size() == 1 ? "" : "s",
+      json["totals"]["cells"].get<unsigned long long>(),
+      json["totals"]["evaluations"]["value"].get<unsigned long long>() +
+          json["totals"]["evaluations"]["derivative"].get<unsigned long long>(),
+      phases.solve, fieldPath.c_str(), reportPath.c_str());
+  return 0;
+}
+
+}  // namespace isolux

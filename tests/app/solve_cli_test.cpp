@@ -1,0 +1,263 @@
+// `isolux solve` and `isolux probe`, run as a user would: the two files
+// appear (and nothing else), the report's totals add up, probing the field
+// gives the in-memory reconstruction back and stays within twice the
+// tolerance of the exact irradiance, bad input leaves no file behind, and a
+// scene where a surface could block light is refused.
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sampling/face_reconstruction.h"
+#include "sampling/irradiance.h"
+#include "tests/app/cli_fixture.h"
+
+namespace isolux {
+namespace {
+
+using cli_testing::expectOneLineError;
+using cli_testing::Result;
+using nlohmann::json;
+
+const std::string kData = ISOLUX_SOURCE_DIR "/data/scenes/";
+const std::string kSquareLamp = "'" + kData + "square_lamp.json'";
+const std::string kFloorGrid = "'" + kData + "floor_grid.csv'";
+
+// data/scenes/square_lamp.json: a 1 m square lamp at 2.5 m facing down,
+// over a 4 m x 4 m floor.
+const std::vector<Emitter> kLamp = {PolygonEmitter::fromVertices(
+    {{-0.5, -0.5, 2.5}, {-0.5, 0.5, 2.5}, {0.5, 0.5, 2.5}, {0.5, -0.5, 2.5}}, 100.0)};
+const std::vector<Vec3d> kFloor = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
+
+// The rows of an x,y,z,nx,ny,nz,E CSV ("nan" allowed in E).
+std::vector<std::vector<double>> parseCsv(const std::string& csv) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(csv);
+  std::string line;
+  EXPECT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "x,y,z,nx,ny,nz,E");
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) {
+      if (field == "nan") {
+        row.push_back(std::nan(""));
+        continue;
+      }
+      double v = 0;
+      const auto result = std::from_chars(field.data(), field.data() + field.size(), v);
+      EXPECT_EQ(result.ec, std::errc()) << line;
+      row.push_back(v);
+    }
+    EXPECT_EQ(row.size(), 7u) << line;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class SolveCli : public cli_testing::CliFixture {
+ protected:
+  // Runs `isolux solve ARGS --out out`, expects success, parses the report.
+  json solve(const std::string& args) const {
+    const Result r = run("solve " + args + " --out out");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu report.json");
+    return json::parse(read("out/report.json"));
+  }
+  // A failed run: status 2, one line on stderr starting with `start`, and
+  // the test directory as it was (no output directory, no temporary).
+  void expectRefused(const std::string& args, const std::string& start) const {
+    const std::string before = listing();
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    expectOneLineError(r, start);
+    EXPECT_EQ(listing(), before) << args;
+  }
+};
+
+TEST_F(SolveCli, WritesTheFieldAndAReportWhoseTotalsAddUp) {
+  const json report = solve(kSquareLamp);
+  EXPECT_EQ(report["method"], "structured");
+  EXPECT_EQ(report["tolerance"], 0.05);
+  EXPECT_TRUE(report["budget"].is_null());
+  EXPECT_EQ(report["unit"], "W/m^2");
+  EXPECT_EQ(report["field"], "field.vtu");
+  EXPECT_EQ(report["emitters"], 1);
+  ASSERT_EQ(report["surfaces"].size(), 1u);
+  const json& floor = report["surfaces"][0];
+  EXPECT_EQ(floor["id"], 1);
+  EXPECT_EQ(floor["name"], "floor");
+
+  // The floor's figures are those of the reconstruction in memory.
+  LineOptions options;
+  options.tolerance = 0.05;
+  const FaceReconstruction field = reconstructFace(kLamp, kFloor, options);
+  EXPECT_EQ(floor["evaluations"]["value"], field.evaluations().values);
+  EXPECT_EQ(floor["evaluations"]["derivative"], field.evaluations().derivatives);
+  EXPECT_EQ(floor["cells"], field.cells().size());
+  double bound = 0;
+  for (const FaceCell& c : field.cells())
+    bound = std::max(bound, c.bound);
+  EXPECT_EQ(floor["max_error_bound"], bound);
+
+  // Totals are the sums (and the largest bound) over the surfaces.
+  const json& totals = report["totals"];
+  std::uint64_t values = 0, derivatives = 0, cells = 0;
+  double seconds = 0, largest = 0;
+  for (const json& s : report["surfaces"]) {
+    values += s["evaluations"]["value"].get<std::uint64_t>();
+    derivatives += s["evaluations"]["derivative"].get<std::uint64_t>();
+    cells += s["cells"].get<std::uint64_t>();
+    seconds += s["seconds"].get<double>();
+    largest = std::max(largest, s["max_error_bound"].get<double>());
+  }
+  EXPECT_EQ(totals["surfaces"], report["surfaces"].size());
+  EXPECT_EQ(totals["evaluations"]["value"], values);
+  EXPECT_EQ(totals["evaluations"]["derivative"], derivatives);
+  EXPECT_EQ(totals["cells"], cells);
+  EXPECT_EQ(totals["max_error_bound"], largest);
+  EXPECT_DOUBLE_EQ(totals["seconds"].get<double>(), seconds);
+  for (const char* phase : {"read", "solve", "write"})
+    EXPECT_GE(report["phases"][phase].get<double>(), 0) << phase;
+}
+
+TEST_F(SolveCli, ProbeGivesTheReconstructionBackWithinTheToleranceOfTheExact) {
+  solve(kSquareLamp + " --tolerance 0.02");
+  const Result probed = run("probe out/field.vtu --points " + kFloorGrid);
+  ASSERT_EQ(probed.status, 0) << probed.err;
+  const Result exact = run("irradiance " + kSquareLamp + " --unoccluded --points " + kFloorGrid);
+  ASSERT_EQ(exact.status, 0) << exact.err;
+  const std::vector<std::vector<double>> p = parseCsv(probed.out), e = parseCsv(exact.out);
+  ASSERT_EQ(p.size(), 81u);
+  ASSERT_EQ(e.size(), p.size());
+  LineOptions options;
+  options.tolerance = 0.02;
+  const FaceReconstruction field = reconstructFace(kLamp, kFloor, options);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int c = 0; c < 6; ++c)
+      EXPECT_EQ(p[i][c], e[i][c]);  // the same points and normals
+    const double stored = field.at({p[i][0], p[i][1], p[i][2]});
+    EXPECT_NEAR(p[i][6], stored, 1e-9 * stored) << i;
+    EXPECT_NEAR(p[i][6], e[i][6], 2 * 0.02 * e[i][6]) << i;
+  }
+
+  // --out: the same CSV, written to a file.
+  ASSERT_EQ(run("probe out/field.vtu --points " + kFloorGrid + " --out probed.csv").status, 0);
+  EXPECT_EQ(read("probed.csv"), probed.out);
+}
+
+TEST_F(SolveCli, ProbeOffTheFieldIsNan) {
+  solve(kSquareLamp);
+  write("points.csv",
+        "x,y,z,nx,ny,nz\n"
+        "0,0,0,0,0,1\n"
+        "0,0,0,0,0,-1\n"   // the floor's back
+        "0,0,0.5,0,0,1\n"  // above the floor
+        "3,0,0,0,0,1\n");  // past its edge
+  const Result r = run("probe out/field.vtu --points points.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::vector<double>> rows = parseCsv(r.out);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_GT(rows[0][6], 0);
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    EXPECT_TRUE(std::isnan(rows[i][6])) << i;
+}
+
+TEST_F(SolveCli, UniformMethodsSpendTheirBudget) {
+  for (const char* method : {"uniform-linear", "uniform-quadratic"}) {
+    const json report = solve(kSquareLamp + " --method " + method + " --budget 100");
+    EXPECT_EQ(report["method"], method);
+    EXPECT_TRUE(report["tolerance"].is_null());
+    EXPECT_EQ(report["budget"], 100);
+    const json& floor = report["surfaces"][0];
+    EXPECT_LE(floor["evaluations"]["value"].get<int>(), 100);
+    EXPECT_EQ(floor["evaluations"]["derivative"], 0);
+    EXPECT_TRUE(floor["max_error_bound"].is_null());
+    EXPECT_TRUE(report["totals"]["max_error_bound"].is_null());
+  }
+  // The second run replaced the first's files (solve() checked that no
+  // temporary is left).
+  EXPECT_EQ(json::parse(read("out/report.json"))["method"], "uniform-quadratic");
+}
+
+TEST_F(SolveCli, MakesTheOutputDirectoryWithItsParents) {
+  const Result r = run("solve " + kSquareLamp + " --out a/b/c");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "a/b/c"), "field.vtu report.json");
+}
+
+TEST_F(SolveCli, OccludedScenesAreRefusedUnlessAsserted) {
+  const std::string box = "'" + kData + "occluded_box.json'";
+  expectRefused("solve " + box + " --out out",
+                kData +
+                    "occluded_box.json: surface 'box top' (surfaces[2]) can block light "
+                    "between others");
+  const Result r = run("solve " + box + " --out out");
+  EXPECT_NE(r.err.find("pass --unoccluded to assert nothing blocks the light"), std::string::npos);
+  const json report = solve(box + " --unoccluded");
+  ASSERT_EQ(report["surfaces"].size(), 2u);
+  EXPECT_EQ(report["surfaces"][1]["name"], "box top");
+  EXPECT_EQ(report["surfaces"][1]["id"], 2);
+}
+
+TEST_F(SolveCli, BadInputLeavesNoFiles) {
+  write("disc_floor.json", R"({"isolux": 1, "surfaces": [
+      {"name": "lamp", "disc": {"center": [0, 0, 2], "normal": [0, 0, -1], "radius": 0.2},
+       "emission": 10},
+      {"name": "table", "disc": {"center": [0, 0, 0], "normal": [0, 0, 1], "radius": 1}}]})");
+  write("bad.json", R"({"isolux": 1, "surfaces": [{"name": "floor"}]})");
+  write("file", "not a directory");
+  const std::string two = "'" + kData + "two_lamps.json'";
+  expectRefused("solve missing.json --out out", "missing.json");
+  expectRefused("solve bad.json --out out", "bad.json: surface 'floor'");
+  expectRefused("solve " + kSquareLamp, "solve: missing --out DIR");
+  expectRefused("solve --out out", "solve: expected one SCENE.json, got 0");
+  expectRefused("solve " + kSquareLamp + " --out out --tolerance 2", "solve: --tolerance:");
+  expectRefused("solve " + kSquareLamp + " --out out --tolerance x", "solve: --tolerance:");
+  expectRefused("solve " + kSquareLamp + " --out out --budget 10",
+                "solve: --budget applies only to the uniform methods");
+  expectRefused("solve " + kSquareLamp + " --out out --method uniform-linear",
+                "solve: --method uniform-linear needs --budget N");
+  expectRefused("solve " + kSquareLamp + " --out out --method uniform-quadratic --budget 8",
+                "solve: --budget: uniform-quadratic needs at least 9");
+  expectRefused("solve " + kSquareLamp + " --out out --method uniform-linear --budget 1000001",
+                "solve: --budget: at most 1000000");
+  expectRefused("solve " + kSquareLamp +
+                    " --out out --method uniform-linear --budget 9 "
+                    "--tolerance 0.1",
+                "solve: --tolerance applies only to the structured method");
+  expectRefused("solve " + kSquareLamp + " --out out --method adaptive", "solve: --method:");
+  expectRefused("solve " + kSquareLamp + " --out out --bogus", "solve: unknown option '--bogus'");
+  expectRefused("solve disc_floor.json --out out --unoccluded",
+                "disc_floor.json: surface 'table' (surfaces[1]): is a disc that does not emit");
+  expectRefused("solve " + two + " --out out", kData + "two_lamps.json: has no receiving surface");
+  expectRefused("solve " + kSquareLamp + " --out file", "file: exists and is not a directory");
+  // Probe: a missing field, a file that is not one, bad points.
+  expectRefused("probe missing.vtu --points " + kFloorGrid, "missing.vtu: no such file");
+  expectRefused("probe bad.json --points " + kFloorGrid,
+                "bad.json: is not a VTK unstructured grid (.vtu) file");
+  expectRefused("probe missing.vtu", "probe: missing --points POINTS.csv");
+  expectRefused("probe --points " + kFloorGrid, "probe: expected one FIELD.vtu, got 0");
+}
+
+TEST_F(SolveCli, AFailedRunKeepsAnEarlierResult) {
+  solve(kSquareLamp);
+  const std::string field = read("out/field.vtu"), report = read("out/report.json");
+  const Result r = run("solve " + kSquareLamp + " --out out --tolerance 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(read("out/field.vtu"), field);
+  EXPECT_EQ(read("out/report.json"), report);
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu report.json");
+  // The probe's output may not overwrite its inputs.
+  expectRefused("probe out/field.vtu --points " + kFloorGrid + " --out out/field.vtu",
+                "out/field.vtu: is the same file as the input");
+}
+
+}  // namespace
+}  // namespace isolux
