@@ -3,6 +3,7 @@
 // 4.2, solver/direct.h), written as DIR/field.vtu (io/field_vtk.h, for
 // ParaView and `isolux probe`) and DIR/report.json. See docs/cli.md and
 // docs/outputs.md.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
