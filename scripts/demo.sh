@@ -50,3 +50,10 @@ segments=$(grep -c '"degree"' "$line_out")
 echo "isolux demo: structured sampling along y = 0.1 across the floor, tolerance 1%"
 echo "  segments: $segments, $(tr -d ' \n' < "$line_out" | grep -o '"evaluations":{[^}]*}')"
 echo "  output:   $line_out (JSON: critical points, regions, segments with bounds)"
+
+# The whole floor: structured tensor-product reconstruction, for ParaView.
+solve_out=out/demo/solve
+"$isolux" solve "$scene" --out "$solve_out" --unoccluded --tolerance 0.05
+echo "isolux demo: the floor's irradiance field, structured sampling at 5%"
+echo "  output:   $solve_out/field.vtu (open in ParaView, colour by irradiance; docs/outputs.md)"
+echo "            $solve_out/report.json"
