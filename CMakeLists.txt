@@ -20,6 +20,10 @@ add_compile_options(-fno-math-errno)
 # of the hot kernels (core/target.h) then compute bit for bit what the
 # baseline code does, so results do not depend on the CPU.
 add_compile_options(-ffp-contract=off)
+# core/simd.h's 32-byte vector types are used in inlined code only; GCC's
+# note that their calling convention depends on AVX concerns ABI
+# boundaries, which they never cross.
+add_compile_options(-Wno-psabi)
 
 # Warnings are errors in isolux's own code only; third-party headers are
 # included as SYSTEM by their imported targets.

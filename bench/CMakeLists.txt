@@ -6,7 +6,6 @@ find_package(TBB REQUIRED)
 add_executable(isolux_bench_kernel kernel_bench.cpp)
 target_link_libraries(isolux_bench_kernel PRIVATE isolux_sampling benchmark::benchmark TBB::tbb)
 isolux_warnings(isolux_bench_kernel)
-target_compile_options(isolux_bench_kernel PRIVATE -Wno-psabi)  # see sampling/CMakeLists.txt
 
 add_executable(isolux_bench_line line_bench.cpp)
 target_link_libraries(isolux_bench_line PRIVATE isolux_sampling benchmark::benchmark)

@@ -102,6 +102,22 @@ BENCHMARK(BM_Batch)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// Receiver points and normals as separate coordinate arrays (structure of
+// arrays), the layout a vectorizing loop wants.
+struct ReceiverArrays {
+  std::vector<double> px, py, pz, nx, ny, nz;
+  explicit ReceiverArrays(const Receivers& r) {
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      px.push_back(r.points[i].x);
+      py.push_back(r.points[i].y);
+      pz.push_back(r.points[i].z);
+      nx.push_back(r.normals[i].x);
+      ny.push_back(r.normals[i].y);
+      nz.push_back(r.normals[i].z);
+    }
+  }
+};
+
 // The naive limit: Lambert's formula for an emitter entirely above the
 // horizon, no one-sidedness, no clipping, no compensated arithmetic, with
 // the same inline angle function, in a structure-of-arrays loop the
@@ -129,18 +145,11 @@ ISOLUX_HOT void naiveKernel(const std::vector<Vec3d>& v, const double* px, const
 void BM_NaiveUnclipped(benchmark::State& state) {
   const PolygonEmitter e = PolygonEmitter::fromVertices(quad(), 1.0);
   const Receivers r = receivers(false);
-  std::vector<double> px, py, pz, nx, ny, nz, out(kPoints);
-  for (std::size_t i = 0; i < kPoints; ++i) {
-    px.push_back(r.points[i].x);
-    py.push_back(r.points[i].y);
-    pz.push_back(r.points[i].z);
-    nx.push_back(r.normals[i].x);
-    ny.push_back(r.normals[i].y);
-    nz.push_back(r.normals[i].z);
-  }
+  const ReceiverArrays a(r);
+  std::vector<double> out(kPoints);
   for (auto _ : state) {
-    naiveKernel(e.vertices, px.data(), py.data(), pz.data(), nx.data(), ny.data(), nz.data(),
-                out.data(), kPoints);
+    naiveKernel(e.vertices, a.px.data(), a.py.data(), a.pz.data(), a.nx.data(), a.ny.data(),
+                a.nz.data(), out.data(), kPoints);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));
@@ -150,10 +159,9 @@ BENCHMARK(BM_NaiveUnclipped)->Unit(benchmark::kMillisecond);
 // The same naive limit on four points at a time with the batch's vector
 // types (sampling/polygon_lanes.h): what the lane kernel is held against.
 ISOLUX_HOT void naiveLanes(const std::vector<Vec3d>& v, const double* px, const double* py,
-                           const double* pz, const double* nx, const double* ny,
-                           const double* nz, double* out, std::size_t n) {
+                           const double* pz, const double* nx, const double* ny, const double* nz,
+                           double* out, std::size_t n) {
   using kernel::V4Vec;
-  using kernel::v4d;
   const std::size_t k = v.size();
   for (std::size_t i = 0; i + kernel::kLanes <= n; i += kernel::kLanes) {
     const V4Vec x{{px[i], px[i + 1], px[i + 2], px[i + 3]},
@@ -163,32 +171,26 @@ ISOLUX_HOT void naiveLanes(const std::vector<Vec3d>& v, const double* px, const 
                    {ny[i], ny[i + 1], ny[i + 2], ny[i + 3]},
                    {nz[i], nz[i + 1], nz[i + 2], nz[i + 3]}};
     v4d sum = kernel::splat(0.0);
-    kernel::v4m ignored = {0, 0, 0, 0};
+    v4m ignored = {0, 0, 0, 0};
     for (std::size_t e = 0; e < k; ++e) {
       const Vec3d& a = v[(e + 1) % k];
       const Vec3d& b = v[e];
       const V4Vec ra{a.x - x.x, a.y - x.y, a.z - x.z}, rb{b.x - x.x, b.y - x.y, b.z - x.z};
       sum += kernel::lanes::edgeTerms(ra, rb, nn, false, ignored);
     }
-    for (int l = 0; l < kernel::kLanes; ++l) out[i + l] = 0.5 * sum[l];
+    for (int l = 0; l < kernel::kLanes; ++l)
+      out[i + l] = 0.5 * sum[l];
   }
 }
 
 void BM_NaiveLanes(benchmark::State& state) {
   const PolygonEmitter e = PolygonEmitter::fromVertices(quad(), 1.0);
   const Receivers r = receivers(false);
-  std::vector<double> px, py, pz, nx, ny, nz, out(kPoints);
-  for (std::size_t i = 0; i < kPoints; ++i) {
-    px.push_back(r.points[i].x);
-    py.push_back(r.points[i].y);
-    pz.push_back(r.points[i].z);
-    nx.push_back(r.normals[i].x);
-    ny.push_back(r.normals[i].y);
-    nz.push_back(r.normals[i].z);
-  }
+  const ReceiverArrays a(r);
+  std::vector<double> out(kPoints);
   for (auto _ : state) {
-    naiveLanes(e.vertices, px.data(), py.data(), pz.data(), nx.data(), ny.data(), nz.data(),
-               out.data(), kPoints);
+    naiveLanes(e.vertices, a.px.data(), a.py.data(), a.pz.data(), a.nx.data(), a.ny.data(),
+               a.nz.data(), out.data(), kPoints);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));

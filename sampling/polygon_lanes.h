@@ -21,6 +21,8 @@
 #include <numbers>
 #include <span>
 
+#include "core/fastmath.h"
+#include "core/simd.h"
 #include "core/vecmath.h"
 
 namespace isolux::kernel {
@@ -28,11 +30,8 @@ namespace isolux::kernel {
 inline constexpr int kLanes = 4;
 inline constexpr std::size_t kMaxLaneVertices = 8;
 
-using v4d = double __attribute__((vector_size(32)));
-using v4m = long long __attribute__((vector_size(32)));  // lane masks: -1 or 0
-
 [[gnu::always_inline]] inline v4d splat(double x) {
-  return v4d{x, x, x, x};
+  return broadcast<v4d>(x);
 }
 
 struct V4Vec {
@@ -51,38 +50,6 @@ namespace lanes {
   return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
 }
 
-// core/fastmath.h's angleOf, lane by lane, the same operations in the same
-// order (so each lane's value is the scalar one's).
-[[gnu::always_inline]] inline v4d angleOf(v4d s, v4d d) {
-  constexpr double kPi = std::numbers::pi;
-  constexpr double kTan3Pi8 = 2.41421356237309504880;
-  constexpr double kMoreBits = 6.123233995736765886130e-17;
-  const v4d ad = d < 0 ? -d : d;
-  const v4m steep = s > kTan3Pi8 * ad;
-  const v4m middle = ~steep & (s > 0.66 * ad);
-  const v4d num = steep ? -ad : (middle ? s - ad : s);
-  v4d den = steep ? s : (middle ? s + ad : ad);
-  den = den > 0 ? den : splat(1.0);
-  const v4d base = steep ? splat(kPi / 2) : (middle ? splat(kPi / 4) : splat(0.0));
-  const v4d correction = steep ? splat(kMoreBits) : (middle ? splat(0.5 * kMoreBits) : splat(0.0));
-  const v4d z = num / den;
-  const v4d z2 = z * z;
-  const v4d p = (((-8.750608600031904122785e-1 * z2 - 1.615753718733365076637e1) * z2 -
-                  7.500855792314704667340e1) *
-                     z2 -
-                 1.228866684490136173410e2) *
-                    z2 -
-                6.485021904942025371773e1;
-  const v4d q = ((((z2 + 2.485846490142306297962e1) * z2 + 1.650270098316988542046e2) * z2 +
-                  4.328810604912902668951e2) *
-                     z2 +
-                 4.853903996359136964868e2) *
-                    z2 +
-                1.945506571482613964425e2;
-  const v4d angle = base + (z + z * (z2 * p / q) + correction);
-  return d < 0 ? kPi - angle : angle;
-}
-
 // edgeTerm's common path per lane; `scalar` collects the lanes where it
 // does not apply (beta > 150 degrees).
 [[gnu::always_inline]] inline v4d edgeTerms(const V4Vec& a, const V4Vec& b, const V4Vec& n,
@@ -95,7 +62,7 @@ namespace lanes {
   const v4d d = dot(a, b);
   scalar |= (d < 0) & (c2 < (1.0 / 3.0) * (d * d));
   const v4d len = lanes::sqrt(c2);
-  const v4d beta = angleOf(len, d);
+  const v4d beta = angleOfLanes(len, d);
   const v4d nc = dot(n, c);
   const v4m positive = c2 > 0;
   const v4d t = alongHorizon ? (nc > 0 ? beta : -beta) : beta * nc / (positive ? len : splat(1.0));

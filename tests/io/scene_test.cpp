@@ -262,7 +262,7 @@ TEST(SceneRead, FileErrorsNameTheFile) {
 // The scenes shipped in data/scenes read and have the content their names say.
 TEST(SceneRead, ShippedScenes) {
   const char* root = std::getenv("ISOLUX_SOURCE_DIR");
-  if (!root) GTEST_SKIP() << "ISOLUX_SOURCE_DIR not set";
+  ASSERT_NE(root, nullptr) << "ISOLUX_SOURCE_DIR not set (ctest sets it)";
   const std::string dir = std::string(root) + "/data/scenes/";
   const Scene square = readScene(dir + "square_lamp.json");
   EXPECT_EQ(square.emitters().size(), 1u);
