@@ -3,6 +3,12 @@
 // inputs, read outputs and list what a run left behind.
 #pragma once
 
+#include <vector>
+
+#include <cmath>
+
+#include <charconv>
+
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/wait.h>
@@ -66,6 +72,35 @@ inline void expectOneLineError(const Result& r, const std::string& start) {
   EXPECT_EQ(r.err.rfind("isolux: " + start, 0), 0u) << r.err;
   ASSERT_FALSE(r.err.empty());
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+}
+
+// The rows of an x,y,z,nx,ny,nz,E result CSV, checking its header; "nan" is
+// accepted in E only when allowNan (probe output off the field).
+inline std::vector<std::vector<double>> parseResultCsv(bool allowNan, const std::string& csv) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(csv);
+  std::string line;
+  EXPECT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "x,y,z,nx,ny,nz,E");
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) {
+      if (allowNan && field == "nan") {
+        row.push_back(std::nan(""));
+        continue;
+      }
+      double v = 0;
+      const auto result = std::from_chars(field.data(), field.data() + field.size(), v);
+      EXPECT_EQ(result.ec, std::errc()) << line;
+      EXPECT_EQ(result.ptr, field.data() + field.size()) << line;
+      row.push_back(v);
+    }
+    EXPECT_EQ(row.size(), 7u) << line;
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 }  // namespace isolux::cli_testing

@@ -29,30 +29,6 @@ using cli_testing::Result;
 
 class Cli : public cli_testing::CliFixture {};
 
-// The rows of an output CSV, checking its header.
-std::vector<std::vector<double>> parseCsv(const std::string& csv) {
-  std::vector<std::vector<double>> rows;
-  std::istringstream in(csv);
-  std::string line;
-  EXPECT_TRUE(std::getline(in, line));
-  EXPECT_EQ(line, "x,y,z,nx,ny,nz,E");
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    const char* p = line.data();
-    const char* end = p + line.size();
-    while (p <= end) {
-      double v = 0;
-      const auto result = std::from_chars(p, end, v);
-      EXPECT_EQ(result.ec, std::errc()) << line;
-      row.push_back(v);
-      p = result.ptr + 1;  // past the comma
-    }
-    EXPECT_EQ(row.size(), 7u) << line;
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 constexpr const char* kPoints =
     "x,y,z,nx,ny,nz\n"
     "0,0,0,0,0,1\n"
@@ -130,7 +106,7 @@ TEST_F(Cli, OutputMatchesTheKernelToTheLastDigit) {
   const Result r = run("irradiance scene.json --points points.csv");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty());
-  const auto rows = parseCsv(r.out);
+  const auto rows = cli_testing::parseResultCsv(/*allowNan=*/false, r.out);
   ASSERT_EQ(rows.size(), 5u);
   for (const auto& row : rows) {
     // The printed position and (normalized) normal are exact doubles, so
@@ -172,7 +148,7 @@ TEST_F(Cli, UnitSquareMatchesTheClosedForm) {
   write("under.csv", points);
   const Result r = run("irradiance square.json --points under.csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto rows = parseCsv(r.out);
+  const auto rows = cli_testing::parseResultCsv(/*allowNan=*/false, r.out);
   ASSERT_EQ(rows.size(), std::size(heights));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i][0], cx);
@@ -200,7 +176,7 @@ TEST_F(Cli, NonEmittingSurfacesNeedUnoccluded) {
 
   r = run("irradiance room.json --points p.csv --out e.csv --unoccluded");
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto rows = parseCsv(read("e.csv"));
+  const auto rows = cli_testing::parseResultCsv(/*allowNan=*/false, read("e.csv"));
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_NEAR(rows[0][6], squareClosedForm(10, 0.5, 0.5, 2.5), 1e-14 * rows[0][6]);
 }
@@ -254,14 +230,14 @@ TEST_F(Cli, ShippedScenesRun) {
   EXPECT_EQ(r.status, 2);  // it has a floor
   r = run("irradiance '" + data + "square_lamp.json'" + grid + " --unoccluded");
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto rows = parseCsv(r.out);
+  const auto rows = cli_testing::parseResultCsv(/*allowNan=*/false, r.out);
   ASSERT_EQ(rows.size(), 81u);
   for (const auto& row : rows)
     EXPECT_GT(row[6], 0);
   for (const char* scene : {"two_lamps.json", "disc_lamp.json"}) {
     r = run("irradiance '" + data + scene + "'" + grid);
     EXPECT_EQ(r.status, 0) << scene << ": " << r.err;
-    EXPECT_EQ(parseCsv(r.out).size(), 81u);
+    EXPECT_EQ(cli_testing::parseResultCsv(/*allowNan=*/false, r.out).size(), 81u);
   }
 }
 

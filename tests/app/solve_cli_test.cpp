@@ -33,33 +33,6 @@ const std::vector<Emitter> kLamp = {PolygonEmitter::fromVertices(
     {{-0.5, -0.5, 2.5}, {-0.5, 0.5, 2.5}, {0.5, 0.5, 2.5}, {0.5, -0.5, 2.5}}, 100.0)};
 const std::vector<Vec3d> kFloor = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
 
-// The rows of an x,y,z,nx,ny,nz,E CSV ("nan" allowed in E).
-std::vector<std::vector<double>> parseCsv(const std::string& csv) {
-  std::vector<std::vector<double>> rows;
-  std::istringstream in(csv);
-  std::string line;
-  EXPECT_TRUE(std::getline(in, line));
-  EXPECT_EQ(line, "x,y,z,nx,ny,nz,E");
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::istringstream fields(line);
-    std::string field;
-    while (std::getline(fields, field, ',')) {
-      if (field == "nan") {
-        row.push_back(std::nan(""));
-        continue;
-      }
-      double v = 0;
-      const auto result = std::from_chars(field.data(), field.data() + field.size(), v);
-      EXPECT_EQ(result.ec, std::errc()) << line;
-      row.push_back(v);
-    }
-    EXPECT_EQ(row.size(), 7u) << line;
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 class SolveCli : public cli_testing::CliFixture {
  protected:
   // Runs `isolux solve ARGS --out out`, expects success, parses the report.
@@ -133,7 +106,10 @@ TEST_F(SolveCli, ProbeGivesTheReconstructionBackWithinTheToleranceOfTheExact) {
   ASSERT_EQ(probed.status, 0) << probed.err;
   const Result exact = run("irradiance " + kSquareLamp + " --unoccluded --points " + kFloorGrid);
   ASSERT_EQ(exact.status, 0) << exact.err;
-  const std::vector<std::vector<double>> p = parseCsv(probed.out), e = parseCsv(exact.out);
+  const std::vector<std::vector<double>> p = cli_testing::parseResultCsv(/*allowNan=*/true,
+                                                                         probed.out),
+                                         e = cli_testing::parseResultCsv(/*allowNan=*/true,
+                                                                         exact.out);
   ASSERT_EQ(p.size(), 81u);
   ASSERT_EQ(e.size(), p.size());
   LineOptions options;
@@ -162,7 +138,8 @@ TEST_F(SolveCli, ProbeOffTheFieldIsNan) {
         "3,0,0,0,0,1\n");  // past its edge
   const Result r = run("probe out/field.vtu --points points.csv");
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<std::vector<double>> rows = parseCsv(r.out);
+  const std::vector<std::vector<double>> rows =
+      cli_testing::parseResultCsv(/*allowNan=*/true, r.out);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_GT(rows[0][6], 0);
   for (std::size_t i = 1; i < rows.size(); ++i)
