@@ -19,6 +19,7 @@ int runIrradiance(std::span<const std::string> args);
 int runLine(std::span<const std::string> args);
 int runSolve(std::span<const std::string> args);
 int runProbe(std::span<const std::string> args);
+int runReproduce(std::span<const std::string> args);
 
 inline constexpr Command kCommands[] = {
     {"irradiance", "direct irradiance at receiver points (exact, per emitter)", &runIrradiance},
@@ -27,6 +28,8 @@ inline constexpr Command kCommands[] = {
     {"solve", "direct irradiance over every receiving surface: a field file and a report",
      &runSolve},
     {"probe", "the irradiance a field file holds at receiver points", &runProbe},
+    {"reproduce", "the seed's Table 1 on data/reproduce: structured vs uniform at equal cost",
+     &runReproduce},
 };
 
 }  // namespace isolux

@@ -16,6 +16,7 @@
 #include "app/commands/commands.h"
 #include "app/occlusion.h"
 #include "app/option_values.h"
+#include "app/output.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/field_vtk.h"
@@ -204,15 +205,6 @@ Json reportJson(const Scene& scene, const DirectOptions& options,
   return out;
 }
 
-// DIR, created if needed (with its parents); an existing non-directory is an error.
-void makeDirectory(const std::string& dir) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(dir, ec)) return;
-  if (std::filesystem::exists(dir, ec)) throw InputError(dir, "", "exists and is not a directory");
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir, "", "cannot create the directory: " + ec.message());
-}
-
 }  // namespace
 
 int runSolve(std::span<const std::string> args) {
@@ -247,7 +239,7 @@ int runSolve(std::span<const std::string> args) {
 
   // The report's temporary first, so that an unwritable directory fails
   // before the computation.
-  makeDirectory(*outDir);
+  makeOutputDirectory(*outDir);
   AtomicFile report(reportPath);
 
   start = std::chrono::steady_clock::now();
