@@ -27,13 +27,14 @@ endif()
 
 file(GLOB IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 if(IO_TEST_SOURCES)
-  isolux_test_binary(io_tests SOURCES ${IO_TEST_SOURCES} LIBS isolux_io)
+  # The image tests read files back with OpenEXR and libpng.
+  isolux_test_binary(io_tests SOURCES ${IO_TEST_SOURCES} LIBS isolux_io OpenEXR::OpenEXR PNG::PNG)
 endif()
 
 # Command-line tests run the real `isolux` executable.
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 if(APP_TEST_SOURCES)
-  isolux_test_binary(app_tests SOURCES ${APP_TEST_SOURCES} LIBS isolux_sampling nlohmann_json::nlohmann_json)
+  isolux_test_binary(app_tests SOURCES ${APP_TEST_SOURCES} LIBS isolux_sampling nlohmann_json::nlohmann_json PNG::PNG)
   add_dependencies(app_tests isolux)
   target_compile_definitions(app_tests PRIVATE ISOLUX_EXECUTABLE="$<TARGET_FILE:isolux>"
                                                ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,7 +4,10 @@
 // structured reconstruction against uniform bilinear, uniform biquadratic
 // and radiosity-gradient baselines at equal cost (sampling/
 // face_comparison.h), written as DIR/table1.md and DIR/table1.json
-// (app/reproduce_tables.h). See docs/cli.md.
+// (app/reproduce_tables.h); with --images, colour plates of the first,
+// middle and last configuration of each suite (app/reproduce_images.h).
+// See docs/cli.md.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +20,7 @@
 #include "app/commands/commands.h"
 #include "app/option_values.h"
 #include "app/output.h"
+#include "app/reproduce_images.h"
 #include "app/reproduce_tables.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -29,7 +33,7 @@ namespace {
 constexpr const char* kHelp =
     R"(Usage: isolux reproduce --out DIR [--data DATA_DIR] [--tolerance 0.05]
                         [--suites 1,2,3,4,5] [--configs N] [--raster 512]
-                        [--quiet]
+                        [--images] [--quiet]
 
 The seed's Table 1: on each configuration of each suite, the percentage of
 the receiver's pixels off by more than 10% for uniform bilinear cells and
@@ -51,6 +55,10 @@ gradient too).
                     default 15
   --raster N        pixels per side of the error raster, 8 to 4096;
                     default 512
+  --images          also write images of the first, middle and last
+                    configuration of each suite into DIR/images: exact,
+                    structured, linear, error_structured, error_linear and
+                    samples, each as .exr (data) and .png (false colour)
   --quiet           print only the output paths, not a line per suite
   -h, --help        show this help
 
@@ -58,9 +66,9 @@ Exit status: 0 on success, 2 for bad input or usage (no output written),
 1 for an internal error.
 )";
 
-constexpr OptionSpec kOptions[] = {{"out", true},    {"data", true},    {"tolerance", true},
-                                   {"suites", true}, {"configs", true}, {"raster", true},
-                                   {"quiet", false}};
+constexpr OptionSpec kOptions[] = {{"out", true},     {"data", true},    {"tolerance", true},
+                                   {"suites", true},  {"configs", true}, {"raster", true},
+                                   {"images", false}, {"quiet", false}};
 
 constexpr int kSuites = 5, kConfigurations = 15;
 constexpr int kMinRaster = 8, kMaxRaster = 4096;
@@ -75,6 +83,7 @@ struct Request {
   std::vector<int> suites = {1, 2, 3, 4, 5};
   int configurations = kConfigurations;
   int raster = 512;
+  bool images = false;
   bool quiet = false;
 };
 
@@ -126,6 +135,7 @@ Request parseRequest(const Arguments& arguments) {
     }
     r.raster = static_cast<int>(n);
   }
+  r.images = arguments.flag("images");
   r.quiet = arguments.flag("quiet");
   return r;
 }
@@ -204,6 +214,10 @@ int runReproduce(std::span<const std::string> args) {
   // the computation.
   makeOutputDirectory(request.out);
   AtomicFile markdown(markdownPath), json(jsonPath);
+  const std::string imageDirectory = (std::filesystem::path(request.out) / "images").string();
+  if (request.images) makeOutputDirectory(imageDirectory);
+  const std::vector<int> imageConfigs = imageConfigurations(request.configurations);
+  std::size_t images = 0;
 
   // Every configuration, suite by suite.
   LineOptions options;
@@ -218,6 +232,12 @@ int runReproduce(std::span<const std::string> args) {
       suite.configurations.push_back(
           {static_cast<int>(k) + 1, c.path,
            compareOnFace(c.emitters, c.receiver, options, request.raster)});
+      const int config = static_cast<int>(k) + 1;
+      if (request.images && std::ranges::find(imageConfigs, config) != imageConfigs.end()) {
+        images += writeConfigurationImages(imageDirectory, suite.suite, config, c.emitters,
+                                           c.receiver, options, request.raster)
+                      .size();
+      }
     }
     if (!request.quiet) {
       const SuiteSummary s = summarize(suite);
@@ -233,6 +253,8 @@ int runReproduce(std::span<const std::string> args) {
   json.write(table1Json(table));
   markdown.commit();
   json.commit();
+  if (request.images)
+    std::printf("isolux reproduce: wrote %zu images in %s\n", images, imageDirectory.c_str());
   std::printf("isolux reproduce: wrote %s and %s\n", markdownPath.c_str(), jsonPath.c_str());
   return 0;
 }

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include <png.h>
 
 #include "tests/app/cli_fixture.h"
 
@@ -119,6 +122,43 @@ TEST_F(ReproduceCli, QuietPrintsOnlyThePathsAndOneConfigurationHasNoStdDev) {
   ASSERT_EQ(table["suites"].size(), 1u);
   EXPECT_TRUE(table["suites"][0]["std_dev"]["structured"].is_null());
   EXPECT_NE(read("out/table1.md").find("\n| Std. Dev. | n/a | n/a |"), std::string::npos);
+}
+
+// With --images, one configuration at raster 32: six images, each as EXR
+// and PNG, the PNGs decoding to 32 x 32; without it, no images directory.
+TEST_F(ReproduceCli, ImagesWritesSixPlatesPerConfiguration) {
+  const Result r =
+      run("reproduce --suites 2 --configs 1 --raster 32 --images --data " + kData + " --out out");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote 12 images in out/images"), std::string::npos) << r.out;
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "images table1.json table1.md");
+  std::string expected;
+  for (const char* name :
+       {"error_linear", "error_structured", "exact", "linear", "samples", "structured"})
+    for (const char* ext : {".exr", ".png"})
+      expected += std::string(expected.empty() ? "" : " ") + "suite2_config01_" + name + ext;
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out" / "images"), expected);
+  for (const char* name :
+       {"error_linear", "error_structured", "exact", "linear", "samples", "structured"}) {
+    const std::string path =
+        (dir / "out" / "images" / ("suite2_config01_" + std::string(name) + ".png")).string();
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    ASSERT_NE(png_image_begin_read_from_file(&image, path.c_str()), 0) << path;
+    EXPECT_EQ(image.width, 32u) << name;
+    EXPECT_EQ(image.height, 32u) << name;
+    image.format = PNG_FORMAT_RGB;
+    std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(image));
+    EXPECT_NE(png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr), 0) << path;
+  }
+  const std::string exr = read("out/images/suite2_config01_exact.exr");
+  ASSERT_GE(exr.size(), 4u);
+  EXPECT_EQ(exr.substr(0, 4), std::string("\x76\x2f\x31\x01"));  // OpenEXR's magic number
+
+  const Result plain =
+      run("reproduce --suites 2 --configs 1 --raster 32 --data " + kData + " --out plain");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "plain"), "table1.json table1.md");
 }
 
 TEST_F(ReproduceCli, BadInputExitsTwoAndWritesNothing) {

@@ -1,0 +1,135 @@
+// OpenEXR and PNG writers (io/image.h). Both encode into memory, then hand
+// the bytes to AtomicFile, so the atomic-write logic lives in one place.
+#include "io/image.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+#include <ImfStdIO.h>
+#include <png.h>
+
+#include <csetjmp>
+#include <cstring>
+#include <exception>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+
+namespace isolux {
+
+namespace {
+
+void checkSize(int width, int height) {
+  ISOLUX_CHECK(width > 0 && height > 0);
+}
+
+// Where libpng's callbacks leave the encoded bytes or the reason it failed.
+// libpng is C: its error handler must not throw through it, so errors
+// longjmp back to encodePng (libpng's own protocol) and are raised there.
+struct PngSink {
+  std::string bytes;
+  char message[256] = "";
+};
+
+void pngFail(png_structp png, png_const_charp message) {
+  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
+  std::strncpy(sink->message, message, sizeof sink->message - 1);
+  png_longjmp(png, 1);
+}
+
+void pngWarn(png_structp, png_const_charp) {}
+
+void pngWrite(png_structp png, png_bytep data, png_size_t size) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  bool appended = true;
+  try {
+    sink->bytes.append(reinterpret_cast<const char*>(data), size);
+  } catch (const std::exception&) {
+    appended = false;
+  }
+  if (!appended) png_error(png, "out of memory");
+}
+
+void pngFlush(png_structp) {}
+
+// Only trivially destructible locals between setjmp and the calls that may
+// longjmp, as longjmp skips destructors.
+bool encodePng(PngSink& sink, int width, int height, png_bytep* rows) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, pngFail, pngWarn);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, &sink, pngWrite, pngFlush);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+void writeExr(const std::string& path, int width, int height,
+              std::span<const ImageChannel> channels) {
+  checkSize(width, height);
+  ISOLUX_CHECK(!channels.empty());
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  // The temporary first: an unwritable destination fails before encoding.
+  AtomicFile file(path);
+  std::string bytes;
+  try {
+    Imf::Header header(width, height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    Imf::FrameBuffer frame;
+    for (const ImageChannel& c : channels) {
+      ISOLUX_CHECK_OP(c.values.size(), ==, pixels);
+      header.channels().insert(c.name, Imf::Channel(Imf::FLOAT));
+      // OpenEXR's Slice takes a mutable pointer but only reads when writing.
+      frame.insert(
+          c.name,
+          Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(c.values.data())),
+                     sizeof(float), sizeof(float) * static_cast<std::size_t>(width)));
+    }
+    Imf::StdOSStream stream;
+    {
+      // The line offset table is written when the OutputFile is destroyed.
+      Imf::OutputFile out(stream, header);
+      out.setFrameBuffer(frame);
+      out.writePixels(height);
+    }
+    bytes = stream.str();
+  } catch (const std::exception& e) {
+    throw InputError(path, "", std::string("cannot encode OpenEXR: ") + e.what());
+  }
+  file.write(bytes);
+  file.commit();
+}
+
+void writePng(const std::string& path, int width, int height, std::span<const std::uint8_t> rgb8) {
+  checkSize(width, height);
+  const std::size_t stride = static_cast<std::size_t>(width) * 3;
+  ISOLUX_CHECK_OP(rgb8.size(), ==, stride * static_cast<std::size_t>(height));
+  AtomicFile file(path);
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  for (std::size_t y = 0; y < rows.size(); ++y)
+    rows[y] = const_cast<png_bytep>(rgb8.data() + y * stride);  // libpng only reads them
+  PngSink sink;
+  if (!encodePng(sink, width, height, rows.data()))
+    throw InputError(path, "", std::string("cannot encode PNG: ") + sink.message);
+  file.write(sink.bytes);
+  file.commit();
+}
+
+}  // namespace isolux
