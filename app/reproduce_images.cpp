@@ -10,6 +10,7 @@
 
 #include "io/colour_map.h"
 #include "io/image.h"
+#include "sampling/face_comparison.h"
 #include "sampling/face_error.h"
 #include "sampling/face_reconstruction.h"
 
@@ -24,18 +25,6 @@ constexpr double kSaturation = 0.1;  // the seed's 10% metric
 constexpr Rgb8 kGridLine = {24, 24, 24};
 constexpr Rgb8 kNode = {255, 255, 255};
 constexpr float kOutside = std::numeric_limits<float>::quiet_NaN();
-
-// Bilinear cells for the uniform baseline: the smallest grid of near-square
-// cells whose (cu + 1)(cv + 1) nodes are at least `evaluations`, so the
-// baseline never gets fewer evaluations than the structured method. (The
-// table's own grid is face_comparison.cpp's, which is not public; counts
-// can differ from it by a row or column.)
-void bilinearCells(double evaluations, double aspect, int& cu, int& cv) {
-  for (cv = 1;; ++cv) {
-    cu = std::max(1, static_cast<int>(std::lround(aspect * cv)));
-    if ((cu + 1.0) * (cv + 1.0) >= evaluations) return;
-  }
-}
 
 // One raster's pixels, top row first; NaN outside the receiver.
 struct Plane {
@@ -149,8 +138,8 @@ std::vector<std::string> writeConfigurationImages(const std::string& directory, 
   const FaceReconstruction structured = reconstructFace(emitters, receiver, options);
   const FaceFrame& frame = structured.frame();
   int cu, cv;
-  bilinearCells(static_cast<double>(structured.evaluations().total()), frame.width / frame.height,
-                cu, cv);
+  uniformCellsFor(static_cast<double>(structured.evaluations().total()), frame.width, frame.height,
+                  1, cu, cv);
   const FaceReconstruction linear = uniformFace(emitters, receiver, cu, cv, 1);
 
   // Every image's values on the raster, top row first.

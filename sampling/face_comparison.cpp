@@ -18,10 +18,11 @@ auto timed(double& seconds, F f) {
   return result;
 }
 
-// Cells per axis for about `evaluations` nodes of a degree-d uniform grid on
-// a w x h rectangle (square cells), rounded up so the baseline never gets
-// fewer evaluations than the structured method.
-void uniformCells(double evaluations, double w, double h, int degree, int& cu, int& cv) {
+}  // namespace
+
+// Rounded up so the baseline never gets fewer evaluations than the
+// structured method.
+void uniformCellsFor(double evaluations, double w, double h, int degree, int& cu, int& cv) {
   const double aspect = w / h;
   // (d cu + 1)(d cv + 1) >= evaluations with cu / cv ~ aspect.
   double c = std::sqrt(evaluations / aspect) / degree;
@@ -31,8 +32,6 @@ void uniformCells(double evaluations, double w, double h, int degree, int& cu, i
     if ((degree * cu + 1.0) * (degree * cv + 1.0) >= evaluations) return;
   }
 }
-
-}  // namespace
 
 FaceComparison compareOnFace(std::span<const Emitter> emitters, std::span<const Vec3d> polygon,
                              const LineOptions& options, int raster) {
@@ -49,14 +48,14 @@ FaceComparison compareOnFace(std::span<const Emitter> emitters, std::span<const 
   const double n = static_cast<double>(c.structured.evaluations);
   const FaceFrame& f = s.frame();
   int cu, cv;
-  uniformCells(n, f.width, f.height, 1, cu, cv);
+  uniformCellsFor(n, f.width, f.height, 1, cu, cv);
   const FaceReconstruction ul =
       timed(c.uniformLinear.seconds, [&] { return uniformFace(emitters, polygon, cu, cv, 1); });
   c.uniformLinear.evaluations = ul.evaluations().total();
   c.uniformLinear.cells = ul.cells().size();
   c.uniformLinear.error = measureFaceError(ul, exact);
 
-  uniformCells(n, f.width, f.height, 2, cu, cv);
+  uniformCellsFor(n, f.width, f.height, 2, cu, cv);
   const FaceReconstruction uq =
       timed(c.uniformQuadratic.seconds, [&] { return uniformFace(emitters, polygon, cu, cv, 2); });
   c.uniformQuadratic.evaluations = uq.evaluations().total();

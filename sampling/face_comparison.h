@@ -28,6 +28,11 @@ struct FaceComparison {
   bool unimodalU = false, unimodalV = false;  // midlines' structure verified
 };
 
+// Cells per axis (cu along the frame's width w, cv along its height h) of a
+// uniform degree-d grid of near-square cells with at least `evaluations`
+// nodes: the equal-cost baseline's grid.
+void uniformCellsFor(double evaluations, double w, double h, int degree, int& cu, int& cv);
+
 // raster: pixels per side of the error raster (the issue asks >= 512).
 FaceComparison compareOnFace(std::span<const Emitter> emitters, std::span<const Vec3d> polygon,
                              const LineOptions& options, int raster);
