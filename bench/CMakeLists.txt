@@ -14,3 +14,7 @@ isolux_warnings(isolux_bench_line)
 add_executable(isolux_bench_table1 table1_bench.cpp)
 target_link_libraries(isolux_bench_table1 PRIVATE isolux_io isolux_sampling)
 isolux_warnings(isolux_bench_table1)
+
+add_executable(isolux_bench_error_vs_time error_vs_time_bench.cpp)
+target_link_libraries(isolux_bench_error_vs_time PRIVATE isolux_io isolux_sampling)
+isolux_warnings(isolux_bench_error_vs_time)
