@@ -19,7 +19,7 @@ namespace isolux {
 // no mispredicted branches. One template for one double and for four lanes
 // (core/simd.h): each lane computes exactly what the scalar does.
 template <class T>
-T angleOfLanes(T s, T d) {
+[[gnu::always_inline]] inline T angleOfLanes(T s, T d) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kTan3Pi8 = 2.41421356237309504880;
   constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - double(pi/2)

@@ -50,9 +50,15 @@ TEST(FaceReconstruction, ReproducesItsNodes) {
       PolygonEmitter::fromVertices(testing::rectangleDown(0.8, 1.8, 0.7, 1.3, 1.5), 10)};
   const std::vector<Vec3d> floor = floorRectangle(3, 2);
   const FaceReconstruction r = reconstructFace(lamp, floor, LineOptions{});
+  double peak = 0;
   for (std::size_t b = 0; b < r.nodesV().size(); ++b)
     for (std::size_t a = 0; a < r.nodesU().size(); ++a)
-      EXPECT_NEAR(r(r.nodesU()[a], r.nodesV()[b]), r.node(a, b), 1e-12 * r.node(a, b) + 1e-15);
+      peak = std::max(peak, r.node(a, b));
+  for (std::size_t b = 0; b < r.nodesV().size(); ++b)
+    for (std::size_t a = 0; a < r.nodesU().size(); ++a)
+      // A node's local coordinate is recomputed from the knots, so its
+      // Lagrange weights are exact only to rounding: 1e-12 of the largest node.
+      EXPECT_NEAR(r(r.nodesU()[a], r.nodesV()[b]), r.node(a, b), 1e-12 * peak);
   // Nodes hold the exact irradiance.
   EXPECT_NEAR(r.node(0, 0), exactAt(lamp, r.frame().point(r.nodesU()[0], r.nodesV()[0]), {0, 0, 1}),
               1e-12);
