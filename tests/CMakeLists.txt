@@ -31,10 +31,11 @@ if(IO_TEST_SOURCES)
   isolux_test_binary(io_tests SOURCES ${IO_TEST_SOURCES} LIBS isolux_io OpenEXR::OpenEXR PNG::PNG)
 endif()
 
-# Command-line tests run the real `isolux` executable.
+# Command-line tests run the real `isolux` executable, and read its field
+# files back with io/field_vtk.h.
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 if(APP_TEST_SOURCES)
-  isolux_test_binary(app_tests SOURCES ${APP_TEST_SOURCES} LIBS isolux_sampling nlohmann_json::nlohmann_json PNG::PNG)
+  isolux_test_binary(app_tests SOURCES ${APP_TEST_SOURCES} LIBS isolux_io nlohmann_json::nlohmann_json PNG::PNG)
   add_dependencies(app_tests isolux)
   target_compile_definitions(app_tests PRIVATE ISOLUX_EXECUTABLE="$<TARGET_FILE:isolux>"
                                                ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,8 +5,9 @@
 // and radiosity-gradient baselines at equal cost (sampling/
 // face_comparison.h), written as DIR/table1.md and DIR/table1.json
 // (app/reproduce_tables.h); with --images, colour plates of the first,
-// middle and last configuration of each suite (app/reproduce_images.h).
-// See docs/cli.md.
+// middle and last configuration of each suite (app/reproduce_images.h);
+// with --animation, the frame-consistency experiment (app/
+// reproduce_animation.h). See docs/cli.md.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -20,6 +21,7 @@
 #include "app/commands/commands.h"
 #include "app/option_values.h"
 #include "app/output.h"
+#include "app/reproduce_animation.h"
 #include "app/reproduce_images.h"
 #include "app/reproduce_tables.h"
 #include "core/error.h"
@@ -33,7 +35,7 @@ namespace {
 constexpr const char* kHelp =
     R"(Usage: isolux reproduce --out DIR [--data DATA_DIR] [--tolerance 0.05]
                         [--suites 1,2,3,4,5] [--configs N] [--raster 512]
-                        [--images] [--quiet]
+                        [--images] [--animation [--frames 60]] [--quiet]
 
 The seed's Table 1: on each configuration of each suite, the percentage of
 the receiver's pixels off by more than 10% for uniform bilinear cells and
@@ -59,6 +61,12 @@ gradient too).
                     configuration of each suite into DIR/images: exact,
                     structured, linear, error_structured, error_linear and
                     samples, each as .exr (data) and .png (false colour)
+  --animation       also run the frame-consistency experiment: a source
+                    moving across a floor, reconstructed frame by frame;
+                    writes DIR/animation/animation.json, strip.png,
+                    frame_NNN.vtu (structured) and structured.pvd
+  --frames N        the animation's frames, 2 to 1000; default 60
+                    (needs --animation)
   --quiet           print only the output paths, not a line per suite
   -h, --help        show this help
 
@@ -66,12 +74,14 @@ Exit status: 0 on success, 2 for bad input or usage (no output written),
 1 for an internal error.
 )";
 
-constexpr OptionSpec kOptions[] = {{"out", true},     {"data", true},    {"tolerance", true},
-                                   {"suites", true},  {"configs", true}, {"raster", true},
-                                   {"images", false}, {"quiet", false}};
+constexpr OptionSpec kOptions[] = {
+    {"out", true},    {"data", true},    {"tolerance", true},  {"suites", true}, {"configs", true},
+    {"raster", true}, {"images", false}, {"animation", false}, {"frames", true}, {"quiet", false}};
 
 constexpr int kSuites = 5, kConfigurations = 15;
 constexpr int kMinRaster = 8, kMaxRaster = 4096;
+// frame_NNN.vtu: three digits.
+constexpr int kMinFrames = 2, kMaxFrames = 1000;
 
 [[noreturn]] void usage(const std::string& problem) {
   throw UsageError("reproduce: " + problem);
@@ -84,6 +94,8 @@ struct Request {
   int configurations = kConfigurations;
   int raster = 512;
   bool images = false;
+  bool animation = false;
+  int frames = 60;
   bool quiet = false;
 };
 
@@ -136,6 +148,16 @@ Request parseRequest(const Arguments& arguments) {
     r.raster = static_cast<int>(n);
   }
   r.images = arguments.flag("images");
+  r.animation = arguments.flag("animation");
+  if (const auto frames = arguments.value("frames")) {
+    if (!r.animation) usage("--frames: needs --animation");
+    const long long n = integerOption("reproduce", "frames", *frames);
+    if (n < kMinFrames || n > kMaxFrames) {
+      usage("--frames: must be from " + std::to_string(kMinFrames) + " to " +
+            std::to_string(kMaxFrames) + ", got " + *frames);
+    }
+    r.frames = static_cast<int>(n);
+  }
   r.quiet = arguments.flag("quiet");
   return r;
 }
@@ -216,6 +238,9 @@ int runReproduce(std::span<const std::string> args) {
   AtomicFile markdown(markdownPath), json(jsonPath);
   const std::string imageDirectory = (std::filesystem::path(request.out) / "images").string();
   if (request.images) makeOutputDirectory(imageDirectory);
+  const std::string animationDirectory =
+      (std::filesystem::path(request.out) / "animation").string();
+  if (request.animation) makeOutputDirectory(animationDirectory);
   const std::vector<int> imageConfigs = imageConfigurations(request.configurations);
   std::size_t images = 0;
 
@@ -249,12 +274,34 @@ int runReproduce(std::span<const std::string> args) {
     }
   }
 
+  // The animation (seed Sec. 6's frame consistency), before the tables are
+  // committed, so that its failure leaves no table behind.
+  std::optional<AnimationSummary> animation;
+  if (request.animation) {
+    const auto start = std::chrono::steady_clock::now();
+    animation = writeAnimation(animationDirectory, options, request.raster, request.frames);
+    if (!request.quiet) {
+      const AnimationSummary& a = *animation;
+      std::printf(
+          "isolux reproduce: animation, %d frames: temporal error Struct %.4g, Linear %.4g; max "
+          "relative Struct %.4g, Linear %.4g; peak position (m) Struct %.3g, Linear %.3g (%.3g "
+          "s)\n",
+          request.frames, a.structured.temporalError, a.linear.temporalError,
+          a.structured.maxRelative, a.linear.maxRelative, a.structured.peakPositionError,
+          a.linear.peakPositionError, secondsSince(start));
+    }
+  }
+
   markdown.write(table1Markdown(table));
   json.write(table1Json(table));
   markdown.commit();
   json.commit();
   if (request.images)
     std::printf("isolux reproduce: wrote %zu images in %s\n", images, imageDirectory.c_str());
+  if (animation) {
+    std::printf("isolux reproduce: wrote %zu animation files in %s\n", animation->paths.size(),
+                animationDirectory.c_str());
+  }
   std::printf("isolux reproduce: wrote %s and %s\n", markdownPath.c_str(), jsonPath.c_str());
   return 0;
 }
