@@ -1,5 +1,8 @@
 #include "sampling/face_reconstruction.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -106,6 +109,15 @@ double FaceReconstruction::at(const Vec3d& p) const {
   double s, t;
   frame_.local(p, s, t);
   return (*this)(s, t);
+}
+
+void FaceReconstruction::at(std::span<const Vec3d> points, std::span<double> out) const {
+  ISOLUX_CHECK_EQ(points.size(), out.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i)
+                        out[i] = at(points[i]);
+                    });
 }
 
 void FaceReconstruction::evaluateGrid(std::span<const Emitter> emitters) {

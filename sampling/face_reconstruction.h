@@ -55,6 +55,9 @@ class FaceReconstruction {
   double operator()(double s, double t) const;
   // P at a point of the face's plane.
   double at(const Vec3d& p) const;
+  // P at many points of the face's plane (out[i] for points[i]), in
+  // parallel (TBB).
+  void at(std::span<const Vec3d> points, std::span<double> out) const;
 
   const FaceFrame& frame() const { return frame_; }
   const std::vector<double>& knotsU() const { return knotsU_; }

@@ -63,6 +63,14 @@ TEST(FaceReconstruction, ReproducesItsNodes) {
   EXPECT_NEAR(r.node(0, 0), exactAt(lamp, r.frame().point(r.nodesU()[0], r.nodesV()[0]), {0, 0, 1}),
               1e-12);
   EXPECT_GT(r.evaluations().total(), r.nodesU().size() * r.nodesV().size());
+  // Bulk queries equal single ones.
+  std::vector<Vec3d> points;
+  for (int k = 0; k < 10000; ++k)
+    points.push_back(r.frame().point((k % 100) / 99.0, (k / 100) / 99.0));
+  std::vector<double> bulk(points.size());
+  r.at(points, bulk);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    ASSERT_EQ(bulk[k], r.at(points[k])) << k;
 }
 
 TEST(FaceReconstruction, AccurateAndBetterThanTheBaselinesAtEqualCost) {
