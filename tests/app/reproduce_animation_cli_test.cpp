@@ -12,10 +12,9 @@
 #include <string>
 #include <vector>
 
-#include <png.h>
-
 #include "io/field_vtk.h"
 #include "tests/app/cli_fixture.h"
+#include "tests/support/png_read.h"
 
 namespace isolux {
 namespace {
@@ -76,14 +75,10 @@ TEST_F(ReproduceAnimationCli, WritesTheJsonTheStripAndTheTimeSeries) {
 
   // strip.png: fewer than 8 frames, so all 4 side by side, 3 rows.
   const std::string strip = (dir / "out" / "animation" / "strip.png").string();
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  ASSERT_NE(png_image_begin_read_from_file(&image, strip.c_str()), 0);
+  const testing::DecodedPng image = testing::readPng(strip);
+  ASSERT_TRUE(image.ok) << image.message;
   EXPECT_EQ(image.width, 4u * 32u);
   EXPECT_EQ(image.height, 3u * 32u);
-  image.format = PNG_FORMAT_RGB;
-  std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(image));
-  EXPECT_NE(png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr), 0);
 
   // The .pvd lists the four frames with timestep = frame index.
   const std::string pvd = read("out/animation/structured.pvd");
@@ -112,13 +107,11 @@ TEST_F(ReproduceAnimationCli, StripShowsEightEvenlySpacedFrames) {
   ASSERT_EQ(r.status, 0) << r.err;
   const json a = json::parse(read("out/animation/animation.json"));
   EXPECT_EQ(a["strip_frames"], json::array({0, 1, 3, 4, 5, 6, 8, 9}));
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
   const std::string strip = (dir / "out" / "animation" / "strip.png").string();
-  ASSERT_NE(png_image_begin_read_from_file(&image, strip.c_str()), 0);
+  const testing::DecodedPng image = testing::readPng(strip);
+  ASSERT_TRUE(image.ok) << image.message;
   EXPECT_EQ(image.width, 8u * 32u);
   EXPECT_EQ(image.height, 3u * 32u);
-  png_image_free(&image);
 }
 
 TEST_F(ReproduceAnimationCli, BadFramesExitsTwoAndWritesNothing) {

@@ -10,9 +10,8 @@
 #include <string>
 #include <vector>
 
-#include <png.h>
-
 #include "tests/app/cli_fixture.h"
+#include "tests/support/png_read.h"
 
 namespace isolux {
 namespace {
@@ -142,14 +141,10 @@ TEST_F(ReproduceCli, ImagesWritesSixPlatesPerConfiguration) {
        {"error_linear", "error_structured", "exact", "linear", "samples", "structured"}) {
     const std::string path =
         (dir / "out" / "images" / ("suite2_config01_" + std::string(name) + ".png")).string();
-    png_image image{};
-    image.version = PNG_IMAGE_VERSION;
-    ASSERT_NE(png_image_begin_read_from_file(&image, path.c_str()), 0) << path;
+    const testing::DecodedPng image = testing::readPng(path);
+    ASSERT_TRUE(image.ok) << path << ": " << image.message;
     EXPECT_EQ(image.width, 32u) << name;
     EXPECT_EQ(image.height, 32u) << name;
-    image.format = PNG_FORMAT_RGB;
-    std::vector<unsigned char> pixels(PNG_IMAGE_SIZE(image));
-    EXPECT_NE(png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr), 0) << path;
   }
   const std::string exr = read("out/images/suite2_config01_exact.exr");
   ASSERT_GE(exr.size(), 4u);

@@ -3,13 +3,13 @@
 // failed write leaves no file; and the colour maps keep their documented
 // ends, order and saturation.
 #include "io/image.h"
+#include "tests/support/png_read.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <gtest/gtest.h>
-#include <png.h>
 #include <stdlib.h>
 
 #include <cmath>
@@ -91,15 +91,11 @@ TEST_F(IoImage, PngReadsBackEveryByte) {
   writePng(path, w, h, rgb);
   EXPECT_EQ(listing(), "image.png");
 
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  ASSERT_NE(png_image_begin_read_from_file(&image, path.c_str()), 0) << image.message;
-  EXPECT_EQ(image.width, static_cast<png_uint_32>(w));
-  EXPECT_EQ(image.height, static_cast<png_uint_32>(h));
-  image.format = PNG_FORMAT_RGB;
-  std::vector<std::uint8_t> back(PNG_IMAGE_SIZE(image));
-  ASSERT_NE(png_image_finish_read(&image, nullptr, back.data(), 0, nullptr), 0) << image.message;
-  EXPECT_EQ(back, rgb);
+  const testing::DecodedPng back = testing::readPng(path);
+  ASSERT_TRUE(back.ok) << back.message;
+  EXPECT_EQ(back.width, static_cast<unsigned>(w));
+  EXPECT_EQ(back.height, static_cast<unsigned>(h));
+  EXPECT_EQ(back.rgb, rgb);
 }
 
 TEST_F(IoImage, FailedWritesLeaveNoFile) {
