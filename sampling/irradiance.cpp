@@ -56,6 +56,13 @@ ISOLUX_HOT double irradiance(const Emitter& emitter, const Vec3d& x, const Vec3d
   return radianceOf(emitter) * factor<double>(emitter, x, n);
 }
 
+double irradiance(std::span<const Emitter> emitters, const Vec3d& x, const Vec3d& n) {
+  double e = 0;
+  for (const Emitter& emitter : emitters)
+    e += irradiance(emitter, x, n);
+  return e;
+}
+
 LineDerivatives irradianceAlongLine(const Emitter& emitter, const Vec3d& origin,
                                     const Vec3d& direction, const Vec3d& n, double t) {
   using J = Jet<double>;

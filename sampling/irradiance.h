@@ -66,6 +66,9 @@ double discFactor(const DiscEmitter& disc, const Vec3d& x, const Vec3d& n);
 // Irradiance E(x, n) = L G(x, n), W/m^2.
 double irradiance(const Emitter& emitter, const Vec3d& x, const Vec3d& n);
 
+// The sum over emitters: the direct irradiance from all of them (uncounted).
+double irradiance(std::span<const Emitter> emitters, const Vec3d& x, const Vec3d& n);
+
 // E and its first and second derivatives with respect to t of
 // E(origin + t direction, n): exact, by forward-mode differentiation
 // through the kernel (core/jet.h). Units: W/m^2, per metre of t times

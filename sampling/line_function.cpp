@@ -23,12 +23,8 @@ LineSample LineFunction::sample(double t) {
 }
 
 double LineFunction::value(double t) {
-  double e = 0;
-  const Vec3d x = point(t);
-  for (const Emitter& emitter : emitters_)
-    e += irradiance(emitter, x, normal_);
   counts_.values += emitters_.size();
-  return e;
+  return irradiance(emitters_, point(t), normal_);
 }
 
 LineSample LineSampler::at(double t) {
@@ -55,11 +51,7 @@ std::vector<LineSample> LineSampler::samples() const {
 }
 
 double LineFunction::exactValue(double t) const {
-  double e = 0;
-  const Vec3d x = point(t);
-  for (const Emitter& emitter : emitters_)
-    e += irradiance(emitter, x, normal_);
-  return e;
+  return irradiance(emitters_, point(t), normal_);
 }
 
 bool expectUnimodal(std::span<const Emitter> emitters) {

@@ -28,15 +28,8 @@ struct Result {
   std::string out, err;
 };
 
-class CliFixture : public ::testing::Test {
+class CliFixture : public isolux::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (std::filesystem::temp_directory_path() / "isolux_cli_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir = pattern;
-  }
-  void TearDown() override { std::filesystem::remove_all(dir); }
-
   // Runs `isolux ARGS` inside dir (so relative paths land there).
   Result run(const std::string& args) const {
     const std::string command = "cd '" + dir.string() + "' && '" ISOLUX_EXECUTABLE "' " + args +
@@ -63,8 +56,6 @@ class CliFixture : public ::testing::Test {
   bool exists(const std::string& name) const { return std::filesystem::exists(dir / name); }
   // The files in dir, sorted ("a.json b.csv"): no temporaries left behind.
   std::string listing() const { return isolux::testing::listDirectory(dir); }
-
-  std::filesystem::path dir;
 };
 
 // stderr holds exactly one line, "isolux: " + a message starting with `start`.

@@ -53,11 +53,7 @@ Vec3d toVec3(const json& v) {
 double exactIrradiance(const std::vector<Emitter>& emitters, const json& out, double t) {
   const Vec3d from = toVec3(out["line"]["from"]), to = toVec3(out["line"]["to"]);
   const Vec3d normal = toVec3(out["line"]["normal"]);
-  const Vec3d x = from + (to - from) * t;
-  double e = 0;
-  for (const Emitter& emitter : emitters)
-    e += irradiance(emitter, x, normal);
-  return e;
+  return irradiance(emitters, from + (to - from) * t, normal);
 }
 
 double evaluate(const json& segment, double s) {

@@ -19,15 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class IoAtomicFile : public ::testing::Test {
+class IoAtomicFile : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "isolux_atomic_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir); }
-
   static std::string contents(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream s;
@@ -39,8 +32,6 @@ class IoAtomicFile : public ::testing::Test {
   }
   // Names of the files in dir, sorted, as "a b c".
   std::string listing() const { return testing::listDirectory(dir); }
-
-  fs::path dir;
 };
 
 TEST_F(IoAtomicFile, WritesAndReplacesLeavingNoTemporary) {

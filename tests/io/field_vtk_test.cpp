@@ -33,12 +33,10 @@ const std::vector<SurfaceInput> kReceivers = {
     {"west wall", {{-2, -2, 0}, {-2, 2, 0}, {-2, 0, 2.5}}, 0.25},  // facing +x
 };
 
-class FieldVtk : public ::testing::Test {
+class FieldVtk : public testing::TempDirTest {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "isolux_field_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir = pattern;
+    TempDirTest::SetUp();
     DirectOptions options;
     options.tolerance = 0.02;
     solved = solveDirect(kLamp, kReceivers, options);
@@ -47,7 +45,6 @@ class FieldVtk : public ::testing::Test {
                           kReceivers[k].vertices, solved[k].field});
     }
   }
-  void TearDown() override { fs::remove_all(dir); }
 
   // Random points of the k-th receiver's polygon, and their local (s, t).
   std::vector<Vec3d> pointsInside(std::size_t k, int count, std::vector<double>& s,
@@ -66,7 +63,6 @@ class FieldVtk : public ::testing::Test {
     return out;
   }
 
-  fs::path dir;
   std::vector<SurfaceSolution> solved;
   std::vector<FieldSurface> surfaces;
 };

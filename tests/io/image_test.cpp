@@ -27,16 +27,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class IoImage : public ::testing::Test {
+class IoImage : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "isolux_image_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir); }
   std::string listing() const { return testing::listDirectory(dir); }
-  fs::path dir;
 };
 
 // A width x height test pattern, distinct in every pixel and channel.

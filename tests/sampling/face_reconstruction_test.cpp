@@ -21,13 +21,6 @@ std::vector<Vec3d> floorRectangle(double w, double h) {
   return {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}};  // facing up
 }
 
-double exactAt(std::span<const Emitter> emitters, const Vec3d& p, const Vec3d& n) {
-  double e = 0;
-  for (const Emitter& em : emitters)
-    e += irradiance(em, p, n);
-  return e;
-}
-
 TEST(FaceFrame, AlignedWithTheLongestEdge) {
   const std::vector<Vec3d> tri = {{0, 0, 0}, {4, 0, 0}, {1, 2, 0}};
   const FaceFrame f = faceFrame(tri);
@@ -60,8 +53,8 @@ TEST(FaceReconstruction, ReproducesItsNodes) {
       // Lagrange weights are exact only to rounding: 1e-12 of the largest node.
       EXPECT_NEAR(r(r.nodesU()[a], r.nodesV()[b]), r.node(a, b), 1e-12 * peak);
   // Nodes hold the exact irradiance.
-  EXPECT_NEAR(r.node(0, 0), exactAt(lamp, r.frame().point(r.nodesU()[0], r.nodesV()[0]), {0, 0, 1}),
-              1e-12);
+  EXPECT_NEAR(r.node(0, 0),
+              irradiance(lamp, r.frame().point(r.nodesU()[0], r.nodesV()[0]), {0, 0, 1}), 1e-12);
   EXPECT_GT(r.evaluations().total(), r.nodesU().size() * r.nodesV().size());
   // Bulk queries equal single ones.
   std::vector<Vec3d> points;
@@ -124,7 +117,7 @@ TEST(GradientField, SpendsItsBudgetWhereTheValuesChange) {
   EXPECT_GE(g.evaluations().values, 390u);
   // Corners reproduce the exact values; the lamp's corner of the floor is
   // refined more finely than the far one.
-  EXPECT_NEAR(g(0, 0), exactAt(lamp, g.frame().point(0, 0), {0, 0, 1}), 1e-12);
+  EXPECT_NEAR(g(0, 0), irradiance(lamp, g.frame().point(0, 0), {0, 0, 1}), 1e-12);
   const double h = 1e-3;
   auto localSlope = [&](double s, double t) { return std::abs(g(s + h, t) - g(s, t)); };
   EXPECT_GT(localSlope(0.1, 0.1), 0.0);
@@ -149,7 +142,8 @@ TEST(FaceReconstruction, HowOftenTheCellBoundEstimatesFail) {
         for (int a = 0; a <= 6; ++a) {
           const double s = r.knotsU()[c.i] + (r.knotsU()[c.i + 1] - r.knotsU()[c.i]) * a / 6;
           const double t = r.knotsV()[c.j] + (r.knotsV()[c.j + 1] - r.knotsV()[c.j]) * b / 6;
-          err = std::max(err, std::abs(r(s, t) - exactAt(lamp, r.frame().point(s, t), {0, 0, 1})));
+          err =
+              std::max(err, std::abs(r(s, t) - irradiance(lamp, r.frame().point(s, t), {0, 0, 1})));
         }
       ++cells;
       if (err > c.bound + 1e-12) {

@@ -23,13 +23,6 @@ SurfaceInput floorOf(double x0, double y0, double x1, double y1, std::string nam
   return {std::move(name), {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}}, 0.5};
 }
 
-double exact(std::span<const Emitter> emitters, const Vec3d& p, const Vec3d& n) {
-  double e = 0;
-  for (const Emitter& emitter : emitters)
-    e += irradiance(emitter, p, n);
-  return e;
-}
-
 TEST(SolveDirect, StructuredIsTheFaceReconstruction) {
   const std::vector<SurfaceInput> receivers = {floorOf(-2, -2, 2, 2)};
   DirectOptions options;
@@ -70,7 +63,8 @@ TEST(SolveDirect, SumsEveryEmitterAndKeepsTheReceiversOrder) {
       EXPECT_EQ(f.frame().origin, faceFrame(receivers[k].vertices).origin);
       for (std::size_t b = 0; b < f.nodesV().size(); b += 3)
         for (std::size_t a = 0; a < f.nodesU().size(); a += 3) {
-          const double e = exact(lamps, f.frame().point(f.nodesU()[a], f.nodesV()[b]), {0, 0, 1});
+          const double e =
+              irradiance(lamps, f.frame().point(f.nodesU()[a], f.nodesV()[b]), {0, 0, 1});
           EXPECT_NEAR(f.node(a, b), e, 1e-12 * e);
         }
     }

@@ -3,6 +3,8 @@
 // listing what a run left in a directory.
 #pragma once
 
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,5 +43,17 @@ inline std::string listDirectory(const std::filesystem::path& dir) {
     out += (out.empty() ? "" : " ") + name;
   return out;
 }
+
+// A fresh temporary directory per test, removed afterwards.
+class TempDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (std::filesystem::temp_directory_path() / "isolux_test_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    dir = pattern;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::filesystem::path dir;
+};
 
 }  // namespace isolux::testing
