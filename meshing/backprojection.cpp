@@ -13,6 +13,7 @@
 #include "core/clip.h"
 #include "core/polygon.h"
 #include "core/triangulate.h"
+#include "meshing/projection.h"
 #include "sampling/irradiance.h"
 
 namespace isolux {
@@ -81,11 +82,6 @@ std::vector<Vec2d> convexHull(std::vector<Vec2d> p) {
   return h;
 }
 
-Vec2d local2(const Frame& frame, const Vec3d& p) {
-  const Vec3d l = frame.toLocal(p);
-  return {l.x, l.y};
-}
-
 bool makeBase(const PolygonEmitter& emitter, const Frame& frame, const Vec3d& x, const Vec3d& n,
               Base& base) {
   const Plane horizon = Plane::throughPoint(n, x);
@@ -117,76 +113,15 @@ bool makeBase(const PolygonEmitter& emitter, const Frame& frame, const Vec3d& x,
   return base.hull.size() >= 3;
 }
 
-// The occluders' parts inside the pyramid from x to the base, projected from
-// x onto the emitter's plane.
+// The blockers (meshing/projection.h) as exact polygons.
 std::vector<Polygon> projectedBlockers(const Frame& frame, const Base& base, const Vec3d& x,
                                        const OccluderSet& occluders,
                                        std::span<const int> candidates) {
-  const Vec3d xl = frame.toLocal(x);
-  const double h = xl.z;  // x's height in front of the emitter's plane
-  // The pyramid: the emitter's plane and one plane through x and each hull
-  // edge, oriented towards the hull's inside.
-  std::vector<Plane> pyramid;
-  pyramid.push_back(Plane::throughPoint(frame.w, frame.origin));
-  Vec3d centre{0, 0, 0};
-  for (const Vec3d& v : base.hull)
-    centre += v;
-  centre = centre / static_cast<double>(base.hull.size());
-  // The side planes go through a copy of the hull scaled by 1.01 about its
-  // centre: the clipped occluders' projections then reach past the base,
-  // and the base's own edges are cut from them exactly by the Boolean
-  // operation, not by rounded clipping (an umbra stays exactly dark).
-  std::vector<Vec3d> grown;
-  for (const Vec3d& v : base.hull)
-    grown.push_back(centre + 1.01 * (v - centre));
-  for (std::size_t i = 0; i < grown.size(); ++i) {
-    const Vec3d& a = grown[i];
-    const Vec3d& b = grown[(i + 1) % grown.size()];
-    Vec3d normal = cross(a - x, b - x);
-    const double size = length(normal);
-    if (!(size > 0)) continue;
-    normal = normal / size;
-    if (dot(normal, centre - x) < 0) normal = -normal;
-    pyramid.push_back(Plane::throughPoint(normal, x));
-  }
-  Bounds box = Bounds::of(grown);
-  box.extend(x);
-
   std::vector<Polygon> out;
-  for (int k : candidates) {
-    if (!occluders.bounds(k).overlaps(box)) continue;
-    const Plane& plane = occluders.plane(k);
-    const Bounds& ob = occluders.bounds(k);
-    const double scale = ob.diagonal() + length(x - ob.lower);
-    // Edge-on from x (x lies in its plane): no solid angle, blocks nothing.
-    if (std::abs(plane.signedDistance(x)) <= 1e-10 * scale) continue;
-    // In the emitter's plane: at the emitter's depth, blocks nothing.
-    if (std::abs(dot(plane.normal, frame.w)) >= 1 - 1e-14 &&
-        std::abs(dot(frame.w, ob.lower - frame.origin)) <= 1e-10 * scale &&
-        std::abs(dot(frame.w, ob.upper - frame.origin)) <= 1e-10 * scale)
-      continue;
-    const auto [first, last] = occluders.piecesOf(k);
-    for (int p = first; p < last; ++p) {
-      const OccluderPiece& piece = occluders.pieces()[static_cast<std::size_t>(p)];
-      if (!piece.bounds.overlaps(box)) continue;
-      std::vector<Vec3d> part(piece.vertices.begin(), piece.vertices.end());
-      for (const Plane& side : pyramid) {
-        part = clipConvexPolygon(part, side);
-        if (part.size() < 3) break;
-      }
-      if (part.size() < 3) continue;
-      std::vector<Vec2d> flat;
-      flat.reserve(part.size());
-      for (const Vec3d& q : part) {
-        const Vec3d ql = frame.toLocal(q);
-        const double depth = h - ql.z;  // > 0 inside the pyramid, but at x itself
-        if (!(depth > 0)) continue;
-        const double t = h / depth;
-        flat.push_back({xl.x + t * (ql.x - xl.x), xl.y + t * (ql.y - xl.y)});
-      }
-      Polygon polygon;
-      if (toPolygon(flat, polygon)) out.push_back(std::move(polygon));
-    }
+  for (const std::vector<Vec2d>& flat :
+       projectBlockers(frame, base.hull, x, occluders, candidates)) {
+    Polygon polygon;
+    if (toPolygon(flat, polygon)) out.push_back(std::move(polygon));
   }
   return out;
 }
@@ -262,10 +197,6 @@ Analysis analyse(const PolygonEmitter& emitter, const Frame& frame, const Vec3d&
   return a;
 }
 
-Frame emitterFrame(const PolygonEmitter& emitter) {
-  return Frame::fromNormal(polygonCentroid(emitter.vertices), emitter.normal);
-}
-
 }  // namespace
 
 VisibleRegion visibleRegion(const PolygonEmitter& emitter, const Vec3d& x, const Vec3d& n,
@@ -287,8 +218,8 @@ VisibleRegion visibleRegion(const PolygonEmitter& emitter, const Vec3d& x, const
   return out;
 }
 
-OccludedFactor occludedFactor(const PolygonEmitter& emitter, const Vec3d& x, const Vec3d& n,
-                              const OccluderSet& occluders, std::span<const int> candidates) {
+OccludedFactor occludedFactorExact(const PolygonEmitter& emitter, const Vec3d& x, const Vec3d& n,
+                                   const OccluderSet& occluders, std::span<const int> candidates) {
   const Frame frame = emitterFrame(emitter);
   const Analysis a = analyse(emitter, frame, x, n, occluders, candidates, true);
   switch (a.visibility) {

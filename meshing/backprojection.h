@@ -57,7 +57,17 @@ struct OccludedFactor {
   double factor = 0;
   Visibility visibility = Visibility::kFull;
 };
+//
+// occludedFactor clips the boundaries of the emitter and the projected
+// blockers against each other in doubles (meshing/fragment_backprojection.cpp)
+// and sums Lambert's formula over the surviving fragments, 10-100x faster
+// than the exact Boolean operations and equal to them to rounding (tests);
+// a non-convex emitter takes the exact path. Visibility kNone and kFull are
+// decided on areas below 1e-12 of the emitter's visible base.
+// occludedFactorExact is the CGAL computation, the oracle.
 OccludedFactor occludedFactor(const PolygonEmitter& emitter, const Vec3d& x, const Vec3d& n,
                               const OccluderSet& occluders, std::span<const int> candidates);
+OccludedFactor occludedFactorExact(const PolygonEmitter& emitter, const Vec3d& x, const Vec3d& n,
+                                   const OccluderSet& occluders, std::span<const int> candidates);
 
 }  // namespace isolux

@@ -165,6 +165,132 @@ bool silhouetteFrom(const OccluderEdge& e, const Plane& wedge, double tol) {
   return true;
 }
 
+// The parts of a trace (from, to on the receiver's plane, receiver frame)
+// that are real visual events: where the generating line - from the
+// emitter's plane through the apex (the emitter vertex of an EV event, the
+// occluder vertex of a VE event) to the trace point - meets no occluder
+// other than those owning the event's feature (`excluded`). Where another
+// occluder crosses that line, the feature's view of the emitter is hidden
+// and nothing changes across the trace.
+//
+// All generating lines lie in the wedge plane W through the apex and the
+// trace. Each candidate's (convex) parts are cut by W; the cut is kept in
+// front of the emitter's plane and of the receiver's, and inside the cone
+// of lines from the apex to the trace (both nappes for VE: the line passes
+// the apex between the emitter and the receiver); its ends, projected from
+// the apex onto the trace, bound the hidden parameter interval. Hidden
+// intervals are shrunk by 1e-7 of the trace at each end (a trace is kept
+// a little too long rather than too short: a short one could leave a
+// face's boundary open), and cuts shorter than 1e-9 of the scale are
+// ignored (an occluder touching the line blocks nothing).
+std::vector<std::pair<Vec2d, Vec2d>> visibleParts(const Frame& frame, const Vec2d& from,
+                                                  const Vec2d& to, const Vec3d& apex,
+                                                  bool bothNappes, const Plane& emitterPlane,
+                                                  const OccluderSet& occluders,
+                                                  std::span<const int> candidates,
+                                                  std::span<const int> excluded, double scale) {
+  const Vec3d q0 = frame.toWorld({from.x, from.y, 0}), q1 = frame.toWorld({to.x, to.y, 0});
+  const Vec3d axis1 = normalize(q0 - apex);
+  Vec3d axis2 = (q1 - apex) - dot(q1 - apex, axis1) * axis1;
+  const double width = length(axis2);
+  if (!(width > 1e-12 * scale)) return {{from, to}};
+  axis2 = axis2 / width;
+  const Vec3d wn = cross(axis1, axis2);
+  auto flat = [&](const Vec3d& p) { return Vec2d{dot(p - apex, axis1), dot(p - apex, axis2)}; };
+  const Vec2d f0 = flat(q0), f1 = flat(q1), d{f1.x - f0.x, f1.y - f0.y};
+  auto cross2 = [](const Vec2d& a, const Vec2d& b) { return a.x * b.y - a.y * b.x; };
+  const double tol = 1e-9 * scale;
+  Bounds region = Bounds::of(std::vector<Vec3d>{apex, q0, q1});
+  if (bothNappes) {
+    // The emitter side of the apex: the lines continue up to the emitter's plane.
+    for (const Vec3d& q : {q0, q1}) {
+      const double a = emitterPlane.signedDistance(apex), b = emitterPlane.signedDistance(q);
+      if (a - b != 0) region.extend(apex + (a / (a - b)) * (q - apex));
+    }
+  }
+  std::vector<std::pair<double, double>> hidden;
+  auto cutBy = [&](std::span<const Vec3d> polygon) {
+    // The polygon's crossing of W: the points where its boundary changes side.
+    std::vector<Vec3d> ends;
+    double near = 0;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const Vec3d& a = polygon[i];
+      const Vec3d& b = polygon[(i + 1) % polygon.size()];
+      const double da = dot(a - apex, wn), db = dot(b - apex, wn);
+      near = std::max(near, std::abs(da));
+      if ((da > 0) != (db > 0)) ends.push_back(a + (da / (da - db)) * (b - a));
+    }
+    if (ends.size() != 2 || !(near > tol)) return;  // misses W, touches it, or lies in it
+    Vec3d a = ends[0], b = ends[1];
+    // In front of the emitter's plane and of the receiver's.
+    auto keep = [&](double sa, double sb) {
+      if (sa <= tol && sb <= tol) return false;
+      if (sa < tol) a = a + ((tol - sa) / (sb - sa)) * (b - a);
+      if (sb < tol) b = b + ((tol - sb) / (sa - sb)) * (a - b);
+      return true;
+    };
+    if (!keep(emitterPlane.signedDistance(a), emitterPlane.signedDistance(b))) return;
+    if (!keep(frame.toLocal(a).z, frame.toLocal(b).z)) return;
+    // Inside the cone (or the double cone) of lines from the apex to the trace.
+    const Vec2d fa = flat(a), fb = flat(b);
+    const double sign = cross2(f0, f1) > 0 ? 1 : -1;
+    std::vector<std::pair<double, double>> pieces;  // parameter along a -> b
+    for (double nappe : {1.0, -1.0}) {
+      if (nappe < 0 && !bothNappes) break;
+      double t0 = 0, t1 = 1;
+      for (const auto& [u, v] : {std::pair{f0, 1.0}, std::pair{f1, -1.0}}) {
+        const double ga = sign * v * nappe * cross2(u, fa), gb = sign * v * nappe * cross2(u, fb);
+        if (ga < 0 && gb < 0)
+          t1 = -1;
+        else if (ga < 0)
+          t0 = std::max(t0, ga / (ga - gb));
+        else if (gb < 0)
+          t1 = std::min(t1, ga / (ga - gb));
+      }
+      if (t1 - t0 > 0) pieces.push_back({t0, t1});
+    }
+    for (const auto& [t0, t1] : pieces) {
+      const Vec2d pa{fa.x + t0 * (fb.x - fa.x), fa.y + t0 * (fb.y - fa.y)};
+      const Vec2d pb{fa.x + t1 * (fb.x - fa.x), fa.y + t1 * (fb.y - fa.y)};
+      if (std::hypot(pb.x - pa.x, pb.y - pa.y) <= tol) continue;
+      // Central projection from the apex onto the trace: cross(r, f0 + l d) = 0.
+      auto lambda = [&](const Vec2d& r) { return -cross2(r, f0) / cross2(r, d); };
+      double l0 = lambda(pa), l1 = lambda(pb);
+      if (!std::isfinite(l0) || !std::isfinite(l1)) continue;
+      if (l0 > l1) std::swap(l0, l1);
+      l0 = std::max(l0, 0.0) + 1e-7;
+      l1 = std::min(l1, 1.0) - 1e-7;
+      if (l1 > l0) hidden.push_back({l0, l1});
+    }
+  };
+  for (int k : candidates) {
+    if (std::find(excluded.begin(), excluded.end(), k) != excluded.end()) continue;
+    if (!occluders.bounds(k).overlaps(region)) continue;
+    if (occluders.convex(k)) {
+      cutBy(occluders.occluders()[static_cast<std::size_t>(k)].vertices);
+      continue;
+    }
+    const auto [first, last] = occluders.piecesOf(k);
+    for (int p = first; p < last; ++p) {
+      const OccluderPiece& piece = occluders.pieces()[static_cast<std::size_t>(p)];
+      if (piece.bounds.overlaps(region)) cutBy(piece.vertices);
+    }
+  }
+  if (hidden.empty()) return {{from, to}};
+  std::sort(hidden.begin(), hidden.end());
+  std::vector<std::pair<Vec2d, Vec2d>> out;
+  double start = 0;
+  auto at = [&](double l) {
+    return Vec2d{from.x + l * (to.x - from.x), from.y + l * (to.y - from.y)};
+  };
+  for (const auto& [h0, h1] : hidden) {
+    if (h0 > start) out.push_back({at(start), at(h0)});
+    start = std::max(start, h1);
+  }
+  if (start < 1) out.push_back({at(start), to});
+  return out;
+}
+
 }  // namespace
 
 std::vector<DiscontinuitySegment> discontinuitySegments(const ReceiverPlane& receiver,
@@ -184,10 +310,16 @@ std::vector<DiscontinuitySegment> discontinuitySegments(const ReceiverPlane& rec
       polygonDiameter(ev) + std::hypot(window.x1 - window.x0, window.y1 - window.y0);
   const double tol = 1e-12 * scale;
   auto add = [&](const std::optional<std::pair<Vec2d, Vec2d>>& t, EventType type, bool extremal,
-                 int occluder) {
+                 int occluder, const Vec3d& apex, std::span<const int> excluded) {
     if (!t) return;
     if (!extremal && !options.interiorEvents) return;
-    out.push_back({t->first, t->second, type, extremal, emitterIndex, occluder});
+    if (!options.visibleOnly) {
+      out.push_back({t->first, t->second, type, extremal, emitterIndex, occluder});
+      return;
+    }
+    for (const auto& [a, b] : visibleParts(frame, t->first, t->second, apex, type == EventType::kVE,
+                                           emitterPlane, occluders, candidates, excluded, scale))
+      out.push_back({a, b, type, extremal, emitterIndex, occluder});
   };
 
   // EV: each emitter vertex with each silhouette edge of the candidates.
@@ -200,7 +332,10 @@ std::vector<DiscontinuitySegment> discontinuitySegments(const ReceiverPlane& rec
         const std::optional<Plane> wedge = planeThrough(v, e.a, e.b);
         if (!wedge || !silhouetteFrom(e, *wedge, tol)) continue;
         const bool extremal = allOnOneSide(*wedge, ev, tol);
-        add(trace(frame, window, v, e.a, e.b, true, emitterPlane), EventType::kEV, extremal, k);
+        std::vector<int> owners = e.across;
+        owners.push_back(k);
+        add(trace(frame, window, v, e.a, e.b, true, emitterPlane), EventType::kEV, extremal, k, v,
+            owners);
       }
     }
   }
@@ -212,6 +347,16 @@ std::vector<DiscontinuitySegment> discontinuitySegments(const ReceiverPlane& rec
       if (!(emitterPlane.signedDistance(w) > tol) || !(frame.toLocal(w).z > 0)) continue;
       const bool free = occluders.onFreeEdge(w);
       const std::vector<Vec3d> around = occluders.neighbours(w);
+      std::vector<int> owners;  // the candidates with this vertex
+      for (int other : candidates) {
+        const std::vector<Vec3d>& vs =
+            occluders.occluders()[static_cast<std::size_t>(other)].vertices;
+        for (const Vec3d& u : vs)
+          if (u.x == w.x && u.y == w.y && u.z == w.z) {
+            owners.push_back(other);
+            break;
+          }
+      }
       for (std::size_t i = 0; i < ev.size(); ++i) {
         const Vec3d& e1 = ev[i];
         const Vec3d& e2 = ev[(i + 1) % ev.size()];
@@ -220,7 +365,8 @@ std::vector<DiscontinuitySegment> discontinuitySegments(const ReceiverPlane& rec
         const bool tangent = allOnOneSide(*wedge, around, tol);
         if (!free && !tangent) continue;
         const bool extremal = tangent && allOnOneSide(*wedge, ev, tol);
-        add(trace(frame, window, w, e1, e2, false, std::nullopt), EventType::kVE, extremal, k);
+        add(trace(frame, window, w, e1, e2, false, std::nullopt), EventType::kVE, extremal, k, w,
+            owners);
       }
     }
   }

@@ -50,6 +50,11 @@ struct DiscontinuityOptions {
   // False: only the extremal events and the D0 lines (fewer faces; the
   // penumbra's refinement then finds the interior derivative jumps itself).
   bool interiorEvents = true;
+  // True: only the parts of each trace that are real visual events, where
+  // the line from the emitter through the event's feature to the receiver
+  // meets no other occluder (discontinuities.cpp visibleParts). False:
+  // every trace whole (more segments, the same regions).
+  bool visibleOnly = true;
 };
 
 // The receiver: a planar polygon (outer loop counter-clockwise from its

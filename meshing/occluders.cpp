@@ -15,6 +15,7 @@ OccluderSet::OccluderSet(std::vector<Occluder> occluders) : occluders_(std::move
     const Plane plane = Plane::throughPoint(normalize(newellNormal(v)), polygonCentroid(v));
     planes_.push_back(plane);
     bounds_.push_back(Bounds::of(v));
+    convex_.push_back(isConvex(v));
     for (const std::array<int, 3>& t : triangulatePolygon(v)) {
       OccluderPiece piece;
       piece.vertices = {v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])],

@@ -55,6 +55,10 @@ class OccluderSet {
             firstPiece_[static_cast<std::size_t>(occluder) + 1]};
   }
 
+  // True if the occluder's polygon is convex (its pieces then tile it, and
+  // it can be clipped whole).
+  bool convex(int occluder) const { return convex_[static_cast<std::size_t>(occluder)]; }
+
   // Boundary edges, occluder by occluder, in vertex order.
   std::span<const OccluderEdge> edges() const { return edges_; }
   std::pair<int, int> edgesOf(int occluder) const {
@@ -82,6 +86,7 @@ class OccluderSet {
   std::vector<OccluderPiece> pieces_;
   std::vector<Plane> planes_;
   std::vector<Bounds> bounds_;
+  std::vector<bool> convex_;
   std::vector<int> firstPiece_{0};
   std::vector<OccluderEdge> edges_;
   struct VertexInfo {

@@ -89,19 +89,42 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
     const double step = std::min(nudge, 0.5 * distance) / distance;
     return Vec2d{p.x + step * dx, p.y + step * dy};
   };
+  // Only across a D0 line does the function jump; elsewhere a node has one
+  // value, whichever face asks first (the faces' values agree there, up to
+  // the structured reconstruction's error where a lit face meets another).
+  std::vector<std::pair<Vec2d, Vec2d>> contacts;
+  for (const DiscontinuitySegment& segment : m.segments)
+    if (segment.type == EventType::kD0) contacts.push_back({segment.a, segment.b});
+  const double onLine = 1e-9 * diameter;
+  auto onContact = [&](const Vec2d& p) {
+    for (const auto& [a, b] : contacts) {
+      const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+      const double t =
+          l2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
+      if (std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy) <= onLine) return true;
+    }
+    return false;
+  };
+  std::vector<signed char> vertexOnContact;  // per point: -1 unknown, 0, 1
+  auto sideOf = [&](Cdt::Vertex_handle v, int face) {
+    const std::size_t id = static_cast<std::size_t>(v->info());
+    if (vertexOnContact.size() <= id) vertexOnContact.resize(id + 1, -1);
+    if (vertexOnContact[id] < 0) vertexOnContact[id] = onContact(toVec(v->point())) ? 1 : 0;
+    return vertexOnContact[id] ? face : -1;
+  };
   auto atVertex = [&](Cdt::Vertex_handle v, int face, const Vec2d& centroid) {
-    const auto key = std::make_pair(v->info(), face);
+    const auto key = std::make_pair(v->info(), sideOf(v, face));
     const auto it = vertexValues.find(key);
     if (it != vertexValues.end()) return it->second;
     return vertexValues[key] = evaluate(face, inward(toVec(v->point()), centroid));
   };
   auto atMidpoint = [&](Cdt::Vertex_handle a, Cdt::Vertex_handle b, int face,
                         const Vec2d& centroid) {
-    const auto key =
-        std::make_tuple(std::min(a->info(), b->info()), std::max(a->info(), b->info()), face);
+    const Vec2d p = toVec(CGAL::midpoint(a->point(), b->point()));
+    const auto key = std::make_tuple(std::min(a->info(), b->info()), std::max(a->info(), b->info()),
+                                     onContact(p) ? face : -1);
     const auto it = midpointValues.find(key);
     if (it != midpointValues.end()) return it->second;
-    const Vec2d p = toVec(CGAL::midpoint(a->point(), b->point()));
     return midpointValues[key] = evaluate(face, inward(p, centroid));
   };
   auto allowed = [&](double v) {

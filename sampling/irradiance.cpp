@@ -19,6 +19,11 @@ PolygonEmitter PolygonEmitter::fromVertices(std::vector<Vec3d> vertices, double 
   return {std::move(vertices), normalize(n), radiance};
 }
 
+double edgeFactor(const Vec3d& a, const Vec3d& b, const Vec3d& x, const Vec3d& n) {
+  using Rel = kernel::RelativeVertex<double>;
+  return 0.5 * kernel::edgeTerm(Rel::make(b, x), Rel::make(a, x), n);
+}
+
 ISOLUX_HOT double polygonFactor(std::span<const Vec3d> vertices, const Vec3d& frontNormal,
                                 const Vec3d& x, const Vec3d& n) {
   return kernel::polygonFactor(vertices, frontNormal, x, n);

@@ -62,6 +62,12 @@ class EvaluationCounter {
 double polygonFactor(std::span<const Vec3d> vertices, const Vec3d& frontNormal, const Vec3d& x,
                      const Vec3d& n);
 double discFactor(const DiscEmitter& disc, const Vec3d& x, const Vec3d& n);
+// One directed edge's share of Lambert's formula: polygonFactor of a
+// polygon wholly above x's horizon is the sum of edgeFactor(v_i, v_{i+1})
+// over its edges (counter-clockwise seen from the front). Sums over edge
+// fragments that close into loops (the boundary of a visible region, holes
+// clockwise) give that region's G, whatever the order of the fragments.
+double edgeFactor(const Vec3d& a, const Vec3d& b, const Vec3d& x, const Vec3d& n);
 
 // Irradiance E(x, n) = L G(x, n), W/m^2.
 double irradiance(const Emitter& emitter, const Vec3d& x, const Vec3d& n);

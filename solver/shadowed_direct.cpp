@@ -1,6 +1,7 @@
 #include "solver/shadowed_direct.h"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <numeric>
 
@@ -29,6 +30,14 @@ int groupCount(const OccluderSet& occluders, std::span<const int> members) {
     roots.push_back(find(k));
   std::sort(roots.begin(), roots.end());
   return static_cast<int>(std::unique(roots.begin(), roots.end()) - roots.begin());
+}
+
+// Seconds since `start`, restarting it.
+double lap(std::chrono::steady_clock::time_point& start) {
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - start).count();
+  start = now;
+  return s;
 }
 
 }  // namespace
@@ -131,7 +140,8 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, std::span<const
 ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedInput& receiver,
                                        FaceReconstruction unoccluded,
                                        const ShadowedOptions& options) {
-  ShadowedReceiver out{std::move(unoccluded), false, {}, {}, {}, {}, 0, {}, {}};
+  ShadowedReceiver out{std::move(unoccluded), false, {}, {}, {}, {}, 0, {}, {}, {}};
+  auto clock = std::chrono::steady_clock::now();
 
   const std::size_t emitterCount = light.emitters().size();
   out.candidates.resize(emitterCount);
@@ -141,6 +151,7 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
     out.singleGroup[e] = groupCount(light.occluders(), out.candidates[e]) <= 1;
     if (!out.candidates[e].empty()) out.shadowingEmitters.push_back(static_cast<int>(e));
   }
+  out.seconds.candidates = lap(clock);
   if (out.shadowingEmitters.empty()) return out;
   out.shadowed = true;
 
@@ -158,7 +169,9 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
             : contactSegments(plane, light.occluders(), near);
     out.segments.insert(out.segments.end(), s.begin(), s.end());
   }
+  out.seconds.segments = lap(clock);
   out.mesh.emplace(plane, out.segments, static_cast<int>(emitterCount));
+  out.seconds.mesh = lap(clock);
   DiscontinuityMesh& mesh = *out.mesh;
   const Vec3d n = plane.frame.w;
   mesh.classify([&](int e, const Vec3d& p) {
@@ -169,6 +182,8 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
       return visibleRegion(*polygon, p, n, light.occluders(), near).visibility;
     return light.factor(e, p, n).visibility;  // throws for a shadowed disc
   });
+
+  out.seconds.classify = lap(clock);
 
   const std::vector<double> ones(emitterCount, 1.0);
   auto value = [&](int face, const Vec2d& q) {
@@ -191,6 +206,7 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
       peak = std::max(peak, out.unoccluded.node(a, b));
   fieldOptions.referenceMax = peak;
   out.field = reconstructShadowField(mesh, value, umbra, fieldOptions);
+  out.seconds.field = lap(clock);
   return out;
 }
 

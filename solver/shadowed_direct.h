@@ -47,6 +47,10 @@ struct ShadowedReceiver {
   std::uint64_t exactEvaluations = 0;        // kernel or backprojection calls in shadowed faces
   std::vector<std::vector<int>> candidates;  // per emitter, the occluders in its shaft
   std::vector<bool> singleGroup;             // per emitter: one connected occluder at most
+  // Wall-clock seconds of each phase (for report.json and profiling).
+  struct Timings {
+    double candidates = 0, segments = 0, mesh = 0, classify = 0, field = 0;
+  } seconds;
 
   // The irradiance at a point of the receiver (W/m^2).
   double at(const Vec3d& p) const;

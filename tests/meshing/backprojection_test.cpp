@@ -149,3 +149,62 @@ TEST(Backprojection, NoCandidatesGivesTheUnoccludedKernel) {
 
 }  // namespace
 }  // namespace isolux
+
+namespace isolux {
+namespace {
+
+// A box standing on the receiver (top and four sides, open at the bottom):
+// its silhouette edges are where a front face and a back face project onto
+// one line, the case the fragment method must rule on by orientation.
+OccluderSet boxOnFloor(double x0, double x1, double y0, double y1, double h) {
+  return OccluderSet({{rectangleUp(x0, x1, y0, y1, h), 0},
+                      {{{x0, y0, 0}, {x1, y0, 0}, {x1, y0, h}, {x0, y0, h}}, 1},
+                      {{{x1, y0, 0}, {x1, y1, 0}, {x1, y1, h}, {x1, y0, h}}, 2},
+                      {{{x1, y1, 0}, {x0, y1, 0}, {x0, y1, h}, {x1, y1, h}}, 3},
+                      {{{x0, y1, 0}, {x0, y0, 0}, {x0, y0, h}, {x0, y1, h}}, 4}});
+}
+
+// The fragment method (doubles) against the exact Boolean operations (CGAL)
+// at random points around boxes and panels: equal to rounding, with the
+// same visibility.
+TEST(Backprojection, FragmentsEqualTheExactBooleanOperations) {
+  const PolygonEmitter emitter =
+      PolygonEmitter::fromVertices(rectangleDown(-0.5, 0.5, -0.5, 0.5, 2), 1);
+  std::vector<OccluderSet> scenes;
+  scenes.push_back(boxOnFloor(0.1, 0.5, -0.2, 0.2, 0.6));
+  scenes.push_back(boxOnFloor(-0.3, 0.3, -0.3, 0.3, 1.0));
+  {
+    // Two boxes, one on top of the other's corner, and a tilted panel.
+    std::vector<Occluder> list;
+    const OccluderSet second = boxOnFloor(-0.6, -0.05, 0.0, 0.5, 0.9);
+    for (const OccluderSet* s : {static_cast<const OccluderSet*>(&scenes[0]), &second}) {
+      for (const Occluder& o : s->occluders())
+        list.push_back({o.vertices, static_cast<int>(list.size())});
+    }
+    list.push_back({{{-0.4, -0.6, 1.2}, {0.3, -0.6, 1.5}, {0.3, -0.1, 1.5}, {-0.4, -0.1, 1.2}},
+                    static_cast<int>(list.size())});
+    scenes.push_back(OccluderSet(std::move(list)));
+  }
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  int partial = 0;
+  for (const OccluderSet& occluders : scenes) {
+    for (int i = 0; i < 1500; ++i) {
+      const Vec3d x{u(rng), u(rng), 0};
+      const Vec3d n = i % 3 == 0 ? normalize(Vec3d{0.4, -0.2, 1}) : Vec3d{0, 0, 1};
+      const std::vector<int> all = testing::allOccluders(occluders);
+      const OccludedFactor fast = occludedFactor(emitter, x, n, occluders, all);
+      const OccludedFactor exact = occludedFactorExact(emitter, x, n, occluders, all);
+      const double g0 = polygonFactor(emitter.vertices, emitter.normal, x, n);
+      ASSERT_NEAR(fast.factor, exact.factor, 1e-12 * g0 + 1e-15)
+          << "at " << x.x << " " << x.y << " visibility " << static_cast<int>(fast.visibility)
+          << " exact " << static_cast<int>(exact.visibility);
+      EXPECT_EQ(fast.visibility, exact.visibility) << x.x << " " << x.y;
+      partial += exact.visibility == Visibility::kPartial;
+    }
+  }
+  EXPECT_GT(partial, 500);
+}
+
+}  // namespace
+}  // namespace isolux

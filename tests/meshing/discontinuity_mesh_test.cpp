@@ -43,6 +43,30 @@ DiscontinuityMesh meshOf(const std::vector<Vec3d>& receiver, const PolygonEmitte
   return mesh;
 }
 
+// Triangles of the mesh's triangulation whose face's region differs from
+// the exact visibility at the triangle's centroid.
+int disagreements(const DiscontinuityMesh& mesh, const PolygonEmitter& emitter,
+                  const OccluderSet& occluders) {
+  const DiscontinuityMesh::Triangulation& t = mesh.triangulation();
+  int count = 0;
+  for (std::size_t i = 0; i < t.triangles.size(); ++i) {
+    Vec2d centroid{0, 0};
+    for (int k : t.triangles[i]) {
+      centroid.x += t.points[static_cast<std::size_t>(k)].x / 3;
+      centroid.y += t.points[static_cast<std::size_t>(k)].y / 3;
+    }
+    const Vec3d p = mesh.receiver().toWorld(centroid);
+    const Visibility v = visibleRegion(emitter, p, mesh.receiver().frame.w, occluders,
+                                       testing::allOccluders(occluders))
+                             .visibility;
+    const Region expected = v == Visibility::kFull   ? Region::kLit
+                            : v == Visibility::kNone ? Region::kUmbra
+                                                     : Region::kPenumbra;
+    count += mesh.faces()[static_cast<std::size_t>(t.face[i])].regions[0] != expected;
+  }
+  return count;
+}
+
 TEST(DiscontinuityMesh, ParallelSquaresGiveTheHandComputedUmbraAndPenumbra) {
   const PolygonEmitter emitter =
       PolygonEmitter::fromVertices(rectangleDown(-0.5, 0.5, -0.5, 0.5, 2), 1);
@@ -186,25 +210,68 @@ TEST(DiscontinuityMesh, DegenerateConfigurationsStayValidAndConsistent) {
     for (const MeshFace& f : mesh.faces())
       total += f.area;
     EXPECT_NEAR(total, 16, 1e-9) << c.name;
-    const DiscontinuityMesh::Triangulation& t = mesh.triangulation();
-    int disagreements = 0;
-    for (std::size_t i = 0; i < t.triangles.size(); ++i) {
-      Vec2d centroid{0, 0};
-      for (int k : t.triangles[i]) {
-        centroid.x += t.points[static_cast<std::size_t>(k)].x / 3;
-        centroid.y += t.points[static_cast<std::size_t>(k)].y / 3;
-      }
-      const Vec3d p = mesh.receiver().toWorld(centroid);
-      const Visibility v =
-          visibleRegion(emitter, p, {0, 0, 1}, occluders, testing::allOccluders(occluders))
-              .visibility;
-      const Region expected = v == Visibility::kFull   ? Region::kLit
-                              : v == Visibility::kNone ? Region::kUmbra
-                                                       : Region::kPenumbra;
-      disagreements += mesh.faces()[static_cast<std::size_t>(t.face[i])].regions[0] != expected;
-    }
-    EXPECT_EQ(disagreements, 0) << c.name;
+    EXPECT_EQ(disagreements(mesh, emitter, occluders), 0) << c.name;
   }
+}
+
+// The closed boxes (six faces, outwards) of a table: a top and four legs.
+std::vector<Occluder> table(double x0, double x1, double y0, double y1, double h) {
+  std::vector<Occluder> out;
+  auto box = [&](double a0, double a1, double b0, double b1, double c0, double c1) {
+    const std::vector<std::vector<Vec3d>> faces = {
+        rectangleUp(a0, a1, b0, b1, c1),
+        rectangleDown(a0, a1, b0, b1, c0),
+        {{a0, b0, c0}, {a1, b0, c0}, {a1, b0, c1}, {a0, b0, c1}},
+        {{a1, b0, c0}, {a1, b1, c0}, {a1, b1, c1}, {a1, b0, c1}},
+        {{a1, b1, c0}, {a0, b1, c0}, {a0, b1, c1}, {a1, b1, c1}},
+        {{a0, b1, c0}, {a0, b0, c0}, {a0, b0, c1}, {a0, b1, c1}}};
+    for (const std::vector<Vec3d>& f : faces)
+      out.push_back({f, static_cast<int>(out.size())});
+  };
+  const double leg = 0.05, top = 0.04;
+  box(x0, x1, y0, y1, h - top, h);
+  for (const auto& [a, b] :
+       {std::pair{x0, y0}, {x1 - leg, y0}, {x0, y1 - leg}, {x1 - leg, y1 - leg}})
+    box(a, a + leg, b, b + leg, 0, h - top);
+  return out;
+}
+
+// Only the visible parts of the traces: a table's legs are mostly hidden
+// from the lamp by its top, and their events with them. The regions do not
+// change (the same areas of lit, penumbra and umbra, and agreement with
+// exact visibility at every triangle), with far fewer segments.
+TEST(DiscontinuityMesh, HiddenPartsOfEventsAreDropped) {
+  const PolygonEmitter emitter =
+      PolygonEmitter::fromVertices(rectangleDown(-0.4, 0.6, -0.3, 0.3, 2.5), 1);
+  const OccluderSet occluders(table(-0.5, 0.5, -0.4, 0.4, 0.75));
+  const std::vector<Vec3d> floor = rectangleUp(-2, 2, -2, 2, 0);
+  DiscontinuityOptions whole;
+  whole.visibleOnly = false;
+  const ReceiverPlane plane = ReceiverPlane::of(floor);
+  const std::vector<int> all = testing::allOccluders(occluders);
+  // Total length of the traces on the receiver.
+  auto length = [&](const DiscontinuityOptions& options) {
+    double sum = 0;
+    for (const DiscontinuitySegment& d :
+         discontinuitySegments(plane, emitter, 0, occluders, all, options))
+      sum += std::hypot(d.b.x - d.a.x, d.b.y - d.a.y);
+    return sum;
+  };
+  const double visibleLength = length({}), wholeLength = length(whole);
+  EXPECT_LT(visibleLength, 0.7 * wholeLength) << visibleLength << " of " << wholeLength;
+
+  const DiscontinuityMesh visible = meshOf(floor, emitter, occluders);
+  const DiscontinuityMesh all_ = meshOf(floor, emitter, occluders, whole);
+  ASSERT_TRUE(visible.valid());
+  EXPECT_EQ(disagreements(visible, emitter, occluders), 0);
+  std::array<double, 3> areaVisible{}, areaWhole{};
+  for (const MeshFace& f : visible.faces())
+    areaVisible[static_cast<std::size_t>(f.regions[0])] += f.area;
+  for (const MeshFace& f : all_.faces())
+    areaWhole[static_cast<std::size_t>(f.regions[0])] += f.area;
+  for (std::size_t r = 0; r < 3; ++r)
+    EXPECT_NEAR(areaVisible[r], areaWhole[r], 1e-9) << regionName(static_cast<Region>(r));
+  EXPECT_GT(areaVisible[static_cast<std::size_t>(Region::kUmbra)], 0.1);
 }
 
 }  // namespace
