@@ -6,7 +6,11 @@
 // each phase.
 //
 //   isolux_bench_shadow_profile SCENE.json [--events all|extremal]
-//       [--tolerance T] [--only K]
+//       [--tolerance T] [--only K] [--whole 1]
+//       (--whole 1: every trace whole, DiscontinuityOptions::visibleOnly off)
+//   isolux_bench_shadow_profile --boxes N [--events ...] [--tolerance T]
+//       the floor of bench/box_room.h (N boxes, 4 emitters; issue #6's
+//       goal: 100 boxes at 5% in under 10 s)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +18,7 @@
 #include <string>
 
 #include "app/occlusion.h"
+#include "bench/box_room.h"
 #include "io/receivers.h"
 #include "io/scene.h"
 #include "sampling/face_reconstruction.h"
@@ -31,11 +36,32 @@ int main(int argc, char** argv) {
   }
   ShadowedOptions options;
   int only = -1;
-  for (int i = 2; i + 1 < argc; i += 2) {
+  const int firstFlag = std::string(argv[1]) == "--boxes" ? 3 : 2;
+  for (int i = firstFlag; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--events") options.events.interiorEvents = value != "extremal";
     if (flag == "--tolerance") options.tolerance = std::stod(value);
     if (flag == "--only") only = std::stoi(value);
+    if (flag == "--whole") options.events.visibleOnly = value == "0";
+  }
+  if (std::string(argv[1]) == "--boxes" && argc >= 3) {
+    Room room = makeRoom(std::stoi(argv[2]), false);
+    std::vector<Emitter> emitters(room.emitters.begin(), room.emitters.end());
+    std::vector<int> ids;
+    for (std::size_t e = 0; e < emitters.size(); ++e)
+      ids.push_back(-1 - static_cast<int>(e));  // not in the occluder set
+    const DirectLight light(std::move(emitters), std::move(ids), std::move(room.occluders));
+    const auto start = std::chrono::steady_clock::now();
+    const ShadowedReceiver s = solveShadowedReceiver(light, room.floor, kFloorId, options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf(
+        "boxes %s: segments %zu faces %zu triangles %zu unresolved %zu exact %llu\n"
+        "  seconds: segments %.3f mesh %.3f classify %.3f field %.3f total %.3f\n",
+        argv[2], s.segments.size(), s.mesh->faces().size(), s.field.triangles.size(),
+        s.field.unresolved, static_cast<unsigned long long>(s.exactEvaluations), s.seconds.segments,
+        s.seconds.mesh, s.seconds.classify, s.seconds.field, seconds);
+    return 0;
   }
   try {
     const Scene scene = readScene(argv[1]);

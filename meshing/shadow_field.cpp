@@ -74,58 +74,89 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
     emax = std::max(emax, std::abs(v));
     return v;
   };
-  // A node on the face's boundary takes the limit from inside the face:
-  // across a D0 line (an occluder standing on the receiver) the function
-  // jumps, and the node's value must be this face's side of the jump. The
-  // point is moved towards the triangle's centroid by 1e-8 of the
-  // receiver's diameter (half the way in a smaller triangle): beyond the
-  // edge-on tolerance of backprojection (1e-10), far below any tolerance
-  // of the field where the function is continuous.
+  // Only across a D0 line (an occluder standing on the receiver) does the
+  // function jump. A point closer to one than 1e-8 of the receiver's
+  // diameter is moved off it, perpendicularly, to that distance on the
+  // side of the triangle's centroid (or, for a triangle too thin to tell,
+  // of the face's interior point), and off every other D0 line near it (a
+  // box's corner): 100x the edge-on tolerance of backprojection, so that
+  // the standing occluder is seen on the right side even from a sliver
+  // triangle along it; far below any tolerance of the field. A node on a D0
+  // line has one value per face (each side's limit); elsewhere a node has
+  // one value, whichever face asks first (the faces' values agree there,
+  // up to the structured reconstruction's error where a lit face meets
+  // another).
   const double nudge = 1e-8 * diameter;
-  auto inward = [nudge](const Vec2d& p, const Vec2d& centroid) {
-    const double dx = centroid.x - p.x, dy = centroid.y - p.y;
-    const double distance = std::hypot(dx, dy);
-    if (!(distance > 0)) return p;
-    const double step = std::min(nudge, 0.5 * distance) / distance;
-    return Vec2d{p.x + step * dx, p.y + step * dy};
-  };
-  // Only across a D0 line does the function jump; elsewhere a node has one
-  // value, whichever face asks first (the faces' values agree there, up to
-  // the structured reconstruction's error where a lit face meets another).
+  const double onLine = 1e-9 * diameter;
   std::vector<std::pair<Vec2d, Vec2d>> contacts;
   for (const DiscontinuitySegment& segment : m.segments)
-    if (segment.type == EventType::kD0) contacts.push_back({segment.a, segment.b});
-  const double onLine = 1e-9 * diameter;
-  auto onContact = [&](const Vec2d& p) {
+    if (segment.type == EventType::kD0 &&
+        (segment.a.x != segment.b.x || segment.a.y != segment.b.y))
+      contacts.push_back({segment.a, segment.b});
+  // The distance from p to the nearest D0 segment.
+  auto contactDistance = [&](const Vec2d& p) {
+    double best = 1e300;
     for (const auto& [a, b] : contacts) {
       const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
-      const double t =
-          l2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
-      if (std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy) <= onLine) return true;
+      const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0);
+      best = std::min(best, std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy));
     }
-    return false;
+    return best;
+  };
+  // p moved off the D0 lines near it, towards `centroid`'s side.
+  auto offContacts = [&](Vec2d p, const Vec2d& centroid, int face) {
+    for (const auto& [a, b] : contacts) {
+      const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+      const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0);
+      if (!(std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy) < nudge)) continue;
+      const double l = std::sqrt(l2);
+      Vec2d normal{-dy / l, dx / l};
+      auto side = [&](const Vec2d& q) { return normal.x * (q.x - a.x) + normal.y * (q.y - a.y); };
+      double reference = side(centroid);
+      if (std::abs(reference) <= nudge) {
+        reference = side(mesh.faces()[static_cast<std::size_t>(face)].interior);
+      }
+      if (reference < 0) normal = {-normal.x, -normal.y};
+      const double distance = normal.x * (p.x - a.x) + normal.y * (p.y - a.y);
+      if (distance < nudge)
+        p = {p.x + (nudge - distance) * normal.x, p.y + (nudge - distance) * normal.y};
+    }
+    return p;
+  };
+  // A node moves towards the triangle's centroid by as much (half the way in
+  // a smaller triangle), then off the D0 lines.
+  auto inward = [&](const Vec2d& p, const Vec2d& centroid, int face) {
+    const double dx = centroid.x - p.x, dy = centroid.y - p.y;
+    const double distance = std::hypot(dx, dy);
+    Vec2d q = p;
+    if (distance > 0) {
+      const double step = std::min(nudge, 0.5 * distance) / distance;
+      q = {p.x + step * dx, p.y + step * dy};
+    }
+    return contacts.empty() ? q : offContacts(q, centroid, face);
   };
   std::vector<signed char> vertexOnContact;  // per point: -1 unknown, 0, 1
   auto sideOf = [&](Cdt::Vertex_handle v, int face) {
     const std::size_t id = static_cast<std::size_t>(v->info());
     if (vertexOnContact.size() <= id) vertexOnContact.resize(id + 1, -1);
-    if (vertexOnContact[id] < 0) vertexOnContact[id] = onContact(toVec(v->point())) ? 1 : 0;
+    if (vertexOnContact[id] < 0)
+      vertexOnContact[id] = contactDistance(toVec(v->point())) <= onLine ? 1 : 0;
     return vertexOnContact[id] ? face : -1;
   };
   auto atVertex = [&](Cdt::Vertex_handle v, int face, const Vec2d& centroid) {
     const auto key = std::make_pair(v->info(), sideOf(v, face));
     const auto it = vertexValues.find(key);
     if (it != vertexValues.end()) return it->second;
-    return vertexValues[key] = evaluate(face, inward(toVec(v->point()), centroid));
+    return vertexValues[key] = evaluate(face, inward(toVec(v->point()), centroid, face));
   };
   auto atMidpoint = [&](Cdt::Vertex_handle a, Cdt::Vertex_handle b, int face,
                         const Vec2d& centroid) {
     const Vec2d p = toVec(CGAL::midpoint(a->point(), b->point()));
     const auto key = std::make_tuple(std::min(a->info(), b->info()), std::max(a->info(), b->info()),
-                                     onContact(p) ? face : -1);
+                                     contactDistance(p) <= onLine ? face : -1);
     const auto it = midpointValues.find(key);
     if (it != midpointValues.end()) return it->second;
-    return midpointValues[key] = evaluate(face, inward(p, centroid));
+    return midpointValues[key] = evaluate(face, inward(p, centroid, face));
   };
   auto allowed = [&](double v) {
     return options.tolerance * std::max(std::abs(v), options.floor * emax);
@@ -179,7 +210,8 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
             l[static_cast<std::size_t>(i)] = 2.0 / 3;
             const Vec2d q{l[0] * p[0].x + l[1] * p[1].x + l[2] * p[2].x,
                           l[0] * p[0].y + l[1] * p[1].y + l[2] * p[2].y};
-            const double exact = evaluate(face, q);
+            const double exact =
+                evaluate(face, contacts.empty() ? q : offContacts(q, centroid, face));
             const double lin = l[0] * t.values[0] + l[1] * t.values[1] + l[2] * t.values[2];
             linearMiss = std::max(linearMiss, std::abs(exact - lin) / allowed(exact));
             quadraticMiss =

@@ -178,8 +178,10 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
     const std::vector<int>& near = out.candidates[static_cast<std::size_t>(e)];
     if (near.empty()) return Visibility::kFull;
     const Emitter& em = light.emitters()[static_cast<std::size_t>(e)];
+    // The fragment method's visibility (its areas decide, at 1e-12 of the
+    // emitter's): interior points lie well inside their faces.
     if (const auto* polygon = std::get_if<PolygonEmitter>(&em))
-      return visibleRegion(*polygon, p, n, light.occluders(), near).visibility;
+      return occludedFactor(*polygon, p, n, light.occluders(), near).visibility;
     return light.factor(e, p, n).visibility;  // throws for a shadowed disc
   });
 

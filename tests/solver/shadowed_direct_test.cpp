@@ -78,6 +78,59 @@ TEST(ShadowedDirect, SquareOccluderWithinToleranceOnARaster) {
   EXPECT_EQ(e.darkMismatches, 0);
 }
 
+// The sides and top of a box standing on the floor (no bottom): the floor
+// inside its footprint is closed off and dark.
+void addBox(Scene& scene, double x0, double x1, double y0, double y1, double h) {
+  scene.blockers.push_back(rectangleUp(x0, x1, y0, y1, h));
+  scene.blockers.push_back({{x0, y0, 0}, {x1, y0, 0}, {x1, y0, h}, {x0, y0, h}});
+  scene.blockers.push_back({{x1, y0, 0}, {x1, y1, 0}, {x1, y1, h}, {x1, y0, h}});
+  scene.blockers.push_back({{x1, y1, 0}, {x0, y1, 0}, {x0, y1, h}, {x1, y1, h}});
+  scene.blockers.push_back({{x0, y1, 0}, {x0, y0, 0}, {x0, y0, h}, {x0, y1, h}});
+}
+
+// Boxes standing on the receiver: the nodes and check points along their
+// feet (D0 lines) must take each side's limit. Regression: points a sliver
+// triangle's width from a wall (within backprojection's edge-on tolerance)
+// saw light through it, so triangles inside the dark footprints never
+// converged (10 boxes in the meshing benchmark's room: 238,804 unresolved
+// triangles at the vertex limit; 420 now, each smaller than the minimum
+// edge) and the footprints were not dark.
+TEST(ShadowedDirect, BoxesStandingOnTheFloorStayDarkInside) {
+  Scene scene;
+  addBox(scene, 0.1, 0.5, -0.2, 0.2, 0.6);
+  addBox(scene, -0.9, -0.4, 0.3, 0.8, 0.9);
+  const DirectLight light = scene.light();
+  ShadowedOptions options;
+  options.tolerance = 0.1;
+  const ShadowedReceiver r = solveShadowedReceiver(light, scene.floor, 1, options);
+  ASSERT_TRUE(r.shadowed);
+  // Unresolved triangles may only be slivers at the minimum edge length.
+  double unresolvedArea = 0;
+  for (const ShadowTriangle& t : r.field.triangles) {
+    if (t.resolved) continue;
+    const Vec2d& a = r.field.points[static_cast<std::size_t>(t.nodes[0])];
+    const Vec2d& b = r.field.points[static_cast<std::size_t>(t.nodes[1])];
+    const Vec2d& c = r.field.points[static_cast<std::size_t>(t.nodes[2])];
+    unresolvedArea += 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  }
+  EXPECT_LT(unresolvedArea, 1e-6 * 16) << r.field.unresolved << " unresolved";
+  // Inside the footprints (1 mm from the walls) exactly dark.
+  int lit = 0, inside = 0;
+  for (int i = 0; i < 200; ++i)
+    for (int j = 0; j < 200; ++j) {
+      const double x = -2 + 4 * (i + 0.5) / 200, y = -2 + 4 * (j + 0.5) / 200;
+      const bool first = x > 0.101 && x < 0.499 && y > -0.199 && y < 0.199;
+      const bool second = x > -0.899 && x < -0.401 && y > 0.301 && y < 0.799;
+      if (!first && !second) continue;
+      ++inside;
+      lit += r.at({x, y, 0}) != 0;
+    }
+  EXPECT_GT(inside, 500);
+  EXPECT_EQ(lit, 0);
+  const RasterError e = rasterError(r, light, 100, options.tolerance);
+  EXPECT_LT(e.violationRate, 0.01);
+}
+
 TEST(ShadowedDirect, UnshadowedReceiverIsTheStructuredReconstruction) {
   Scene scene;
   scene.blockers.push_back(rectangleUp(3, 4, 3, 4, 1));  // outside every shaft
