@@ -6,8 +6,8 @@
 // each phase.
 //
 //   isolux_bench_shadow_profile SCENE.json [--events all|extremal]
-//       [--tolerance T] [--only K] [--whole 1]
-//       (--whole 1: every trace whole, DiscontinuityOptions::visibleOnly off)
+//       [--tolerance T] [--only K] [--visible-only 1]
+//       (--visible-only 1: DiscontinuityOptions::visibleOnly on)
 //   isolux_bench_shadow_profile --boxes N [--events ...] [--tolerance T]
 //       the floor of bench/box_room.h (N boxes, 4 emitters; issue #6's
 //       goal: 100 boxes at 5% in under 10 s)
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     if (flag == "--events") options.events.interiorEvents = value != "extremal";
     if (flag == "--tolerance") options.tolerance = std::stod(value);
     if (flag == "--only") only = std::stoi(value);
-    if (flag == "--whole") options.events.visibleOnly = value == "0";
+    if (flag == "--visible-only") options.events.visibleOnly = value == "1";
   }
   if (std::string(argv[1]) == "--boxes" && argc >= 3) {
     Room room = makeRoom(std::stoi(argv[2]), false);

@@ -52,9 +52,12 @@ struct DiscontinuityOptions {
   bool interiorEvents = true;
   // True: only the parts of each trace that are real visual events, where
   // the line from the emitter through the event's feature to the receiver
-  // meets no other occluder (discontinuities.cpp visibleParts). False:
-  // every trace whole (more segments, the same regions).
-  bool visibleOnly = true;
+  // meets no other occluder (discontinuities.cpp visibleParts). False (the
+  // default): every trace whole. Off by default because it measured slower
+  // where it should help: 100 random boxes under 4 emitters, 20x fewer
+  // faces but 2x the time and 14x the unresolved triangles at the vertex
+  // limit (BENCHMARKS.md, docs/occlusion.md).
+  bool visibleOnly = false;
 };
 
 // The receiver: a planar polygon (outer loop counter-clockwise from its

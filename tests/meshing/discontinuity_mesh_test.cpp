@@ -245,8 +245,8 @@ TEST(DiscontinuityMesh, HiddenPartsOfEventsAreDropped) {
       PolygonEmitter::fromVertices(rectangleDown(-0.4, 0.6, -0.3, 0.3, 2.5), 1);
   const OccluderSet occluders(table(-0.5, 0.5, -0.4, 0.4, 0.75));
   const std::vector<Vec3d> floor = rectangleUp(-2, 2, -2, 2, 0);
-  DiscontinuityOptions whole;
-  whole.visibleOnly = false;
+  DiscontinuityOptions whole, visibleOnly;
+  visibleOnly.visibleOnly = true;
   const ReceiverPlane plane = ReceiverPlane::of(floor);
   const std::vector<int> all = testing::allOccluders(occluders);
   // Total length of the traces on the receiver.
@@ -257,10 +257,10 @@ TEST(DiscontinuityMesh, HiddenPartsOfEventsAreDropped) {
       sum += std::hypot(d.b.x - d.a.x, d.b.y - d.a.y);
     return sum;
   };
-  const double visibleLength = length({}), wholeLength = length(whole);
+  const double visibleLength = length(visibleOnly), wholeLength = length(whole);
   EXPECT_LT(visibleLength, 0.7 * wholeLength) << visibleLength << " of " << wholeLength;
 
-  const DiscontinuityMesh visible = meshOf(floor, emitter, occluders);
+  const DiscontinuityMesh visible = meshOf(floor, emitter, occluders, visibleOnly);
   const DiscontinuityMesh all_ = meshOf(floor, emitter, occluders, whole);
   ASSERT_TRUE(visible.valid());
   EXPECT_EQ(disagreements(visible, emitter, occluders), 0);
