@@ -11,6 +11,7 @@
 
 #include "core/cancellation.h"
 #include "core/error.h"
+#include "core/polygon.h"
 #include "sampling/irradiance.h"
 
 namespace isolux {
@@ -46,6 +47,36 @@ UniformGrid uniformGrid(double width, double height, int degree, long long sampl
   g.cellsU = static_cast<int>(wide ? bestLong : bestShort);
   g.cellsV = static_cast<int>(wide ? bestShort : bestLong);
   return g;
+}
+
+bool canLight(const Emitter& emitter, std::span<const Vec3d> receiver) {
+  const Vec3d n = normalize(newellNormal(receiver));
+  const Vec3d origin = receiver[0];
+  double size = polygonDiameter(receiver);
+  // The emitter's highest point over the receiver's plane, its plane and
+  // its size.
+  double highest;
+  Vec3d emitterNormal, emitterPoint;
+  if (const auto* p = std::get_if<PolygonEmitter>(&emitter)) {
+    highest = -1e300;
+    for (const Vec3d& v : p->vertices)
+      highest = std::max(highest, dot(n, v - origin));
+    emitterNormal = p->normal;
+    emitterPoint = p->vertices[0];
+    size = std::max(size, polygonDiameter(p->vertices));
+  } else {
+    const DiscEmitter& d = std::get<DiscEmitter>(emitter);
+    const double c = dot(n, d.normal);
+    highest = dot(n, d.center - origin) + d.radius * std::sqrt(std::max(0.0, 1 - c * c));
+    emitterNormal = d.normal;
+    emitterPoint = d.center;
+    size = std::max(size, 2 * d.radius);
+  }
+  const double tol = 1e-9 * size;
+  if (highest <= tol) return false;
+  for (const Vec3d& v : receiver)
+    if (dot(emitterNormal, v - emitterPoint) > tol) return true;
+  return false;
 }
 
 namespace {
@@ -145,8 +176,18 @@ std::vector<SurfaceSolution> solveDirect(std::span<const Emitter> emitters,
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
           throwIfCancelled();
           const auto start = std::chrono::steady_clock::now();
-          out[i].field = solveOne(emitters, receivers[i], options);
-          solveChannels(emitters, radiances, shared, out[i]);
+          // Only the emitters that can light the receiver (the others'
+          // kernel is zero on it).
+          std::vector<Emitter> lighting;
+          std::vector<Rgb> lightingRadiances;
+          for (std::size_t e = 0; e < emitters.size(); ++e) {
+            if (!canLight(emitters[e], receivers[i].vertices)) continue;
+            lighting.push_back(emitters[e]);
+            lightingRadiances.push_back(radiances[e]);
+          }
+          out[i].culledEmitters = emitters.size() - lighting.size();
+          out[i].field = solveOne(lighting, receivers[i], options);
+          solveChannels(lighting, lightingRadiances, shared, out[i]);
           out[i].seconds =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           if (options.progress) options.progress(++done, receivers.size());

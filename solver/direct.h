@@ -57,6 +57,16 @@ struct DirectOptions {
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
+// False when `emitter` cannot light any point of the receiving polygon
+// (counter-clockwise from its front): every point of the emitter lies on
+// or behind the receiver's plane (below every receiver point's horizon),
+// or every receiver vertex lies on or behind the emitter's plane (one-sided
+// emission), each within 1e-9 of the two polygons' size (edge-on pairs,
+// such as ceiling panels and the ceiling they are set in, whose kernel is
+// zero or rounding). Back-face and horizon culling of emitter-receiver
+// pairs: such an emitter is left out of the receiver's reconstruction.
+bool canLight(const Emitter& emitter, std::span<const Vec3d> receiver);
+
 struct SurfaceSolution {
   // The irradiance's luminance E_Y (for a grey scene, the irradiance); its
   // cells' bounds are estimated bounds on |P - E_Y|.
@@ -69,6 +79,8 @@ struct SurfaceSolution {
   // grid's nodes when chromaticities differ); 0 otherwise.
   EvaluationCounts channelEvaluations;
   double seconds = 0;  // wall-clock time of this surface's reconstruction
+  // Emitters left out because they cannot light this receiver (canLight).
+  std::size_t culledEmitters = 0;
 };
 
 // One reconstruction per receiver, in order, each of the emitters' summed

@@ -7,6 +7,7 @@
 
 #include "sampling/irradiance.h"
 #include "sampling/line_sampling.h"
+#include "solver/direct.h"
 
 namespace isolux {
 
@@ -147,6 +148,8 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   out.candidates.resize(emitterCount);
   out.singleGroup.resize(emitterCount);
   for (std::size_t e = 0; e < emitterCount; ++e) {
+    // An emitter that cannot light the receiver casts no shadow on it.
+    if (!canLight(light.emitters()[e], receiver.outer)) continue;
     out.candidates[e] = light.candidates(static_cast<int>(e), receiver.outer, receiver.ids);
     out.singleGroup[e] = groupCount(light.occluders(), out.candidates[e]) <= 1;
     if (!out.candidates[e].empty()) out.shadowingEmitters.push_back(static_cast<int>(e));

@@ -230,6 +230,7 @@ Json reportJson(const Scene& scene, const DirectOptions& options,
   EvaluationCounts total;
   std::size_t cells = 0;
   double maxBound = 0, seconds = 0;
+  std::size_t culledPairs = 0;
   for (std::size_t k = 0; k < solved.size(); ++k) {
     const FaceReconstruction& field = solved[k].field;
     double bound = 0;
@@ -256,7 +257,9 @@ Json reportJson(const Scene& scene, const DirectOptions& options,
                         {"cells", surfaceCells},
                         {"max_error_bound", bounded ? Json(bound) : Json(nullptr)},
                         {"shadows", shadow},
+                        {"skipped_emitters", solved[k].culledEmitters},
                         {"seconds", solved[k].seconds}});
+    culledPairs += solved[k].culledEmitters;
     total += evaluations;
     cells += surfaceCells;
     maxBound = std::max(maxBound, bound);
@@ -277,6 +280,20 @@ Json reportJson(const Scene& scene, const DirectOptions& options,
                    {"max_error_bound", bounded ? Json(maxBound) : Json(nullptr)},
                    {"seconds", seconds}};
   out["phases"] = {{"read", phases.read}, {"solve", phases.solve}, {"write", phases.write}};
+  // What the solve did not compute, and why (docs/outputs.md).
+  std::size_t unshadowed = 0;
+  if (shadows)
+    for (const SolveShadows::Counts& c : shadows->counts)
+      unshadowed += !c.shadowed;
+  out["skipped"] = {
+      {"emitter_receiver_pairs", culledPairs},
+      {"emitter_receiver_pairs_reason",
+       "the emitter cannot light the receiver: it lies behind the receiver's plane or the "
+       "receiver behind its own (back-face and horizon culling)"},
+      {"receivers_without_shadows", shadows ? Json(unshadowed) : Json(nullptr)},
+      {"receivers_without_shadows_reason",
+       "no occluder in the shaft of any emitter that can light the receiver: no discontinuity "
+       "mesh is built"}};
   out["visibility"] = shadows ? "exact" : "none needed";
   out["discontinuities"] =
       shadows && !shadows->lines.empty() ? Json("discontinuities.vtp") : Json(nullptr);

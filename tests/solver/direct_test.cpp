@@ -71,6 +71,38 @@ TEST(SolveDirect, SumsEveryEmitterAndKeepsTheReceiversOrder) {
   }
 }
 
+// Back-face and horizon culling: an emitter that cannot light a receiver
+// is left out of its reconstruction, which is then bit for bit the one
+// without it; the kernel of such a pair is zero everywhere on the receiver.
+TEST(SolveDirect, EmittersThatCannotLightAReceiverAreLeftOut) {
+  const std::vector<Vec3d> floor = floorOf(-2, -2, 2, 2).vertices;
+  // Under the floor facing down; above it facing up; in the ceiling's plane
+  // (a panel set in a ceiling, for the ceiling as receiver); the lamp.
+  const Emitter below = PolygonEmitter::fromVertices(squareDown(0.5, -1), 50);
+  const Emitter facingUp = PolygonEmitter::fromVertices(
+      {{-0.5, -0.5, 1}, {0.5, -0.5, 1}, {0.5, 0.5, 1}, {-0.5, 0.5, 1}}, 50);
+  const Emitter disc = DiscEmitter{{0, 0, -0.5}, {0, 0, 1}, 0.3, 20};
+  EXPECT_TRUE(canLight(kLamp[0], floor));
+  EXPECT_FALSE(canLight(below, floor));
+  EXPECT_FALSE(canLight(facingUp, floor));
+  EXPECT_FALSE(canLight(disc, floor));
+  const std::vector<Vec3d> ceiling = {{-2, -2, 2.5}, {-2, 2, 2.5}, {2, 2, 2.5}, {2, -2, 2.5}};
+  EXPECT_FALSE(canLight(kLamp[0], ceiling));
+  // Their kernel is zero on the receiver, so leaving them out changes nothing.
+  for (const Emitter& e : {below, facingUp, disc})
+    for (const Vec3d& p : {Vec3d{0.3, -1.2, 0}, Vec3d{-1.9, 1.9, 0}})
+      EXPECT_EQ(irradiance(e, p, {0, 0, 1}), 0.0);
+
+  const std::vector<SurfaceInput> receivers = {floorOf(-2, -2, 2, 2)};
+  const std::vector<Emitter> all = {kLamp[0], below, facingUp, disc};
+  const std::vector<SurfaceSolution> alone = solveDirect(kLamp, receivers, {});
+  const std::vector<SurfaceSolution> culled = solveDirect(all, receivers, {});
+  EXPECT_EQ(culled[0].culledEmitters, 3u);
+  EXPECT_EQ(alone[0].culledEmitters, 0u);
+  for (const Vec3d& p : {Vec3d{0.3, -1.2, 0}, Vec3d{-1.9, 1.9, 0}, Vec3d{0, 0, 0}})
+    EXPECT_EQ(culled[0].field.at(p), alone[0].field.at(p));
+}
+
 TEST(SolveDirect, UniformMethodsStayWithinTheBudget) {
   const std::vector<SurfaceInput> receivers = {floorOf(-2, -2, 2, 2), floorOf(-3, -1, 3, 1),
                                                floorOf(0, 0, 0.05, 4)};
