@@ -1,10 +1,30 @@
 #include "app/interreflection.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "app/occlusion.h"
 #include "core/polygon.h"
 #include "solver/monte_carlo.h"
 
 namespace isolux {
+
+namespace {
+
+constexpr double kTargetElements = 400;  // about this many elements over the scene
+constexpr double kLargestElement = 1.0;  // m
+
+}  // namespace
+
+double defaultElementSize(const Scene& scene) {
+  double area = 0;
+  for (const Surface& s : scene.surfaces)
+    area += s.disc ? std::numbers::pi * s.disc->radius * s.disc->radius : polygonArea(s.vertices);
+  // A lattice element with longest edge h has about h^2 / 4 of area.
+  const double size = std::sqrt(4 * area / kTargetElements);
+  return size > 0 ? std::min(kLargestElement, size) : kLargestElement;
+}
 
 IndirectSolution solveInterreflection(const Scene& scene, std::span<const Receiver> receivers,
                                       std::span<const SurfaceSolution> solved,

@@ -1,4 +1,4 @@
-// Interreflection for `isolux solve --interreflection` (docs/radiosity.md):
+// Interreflection for `isolux solve` (on by default; docs/radiosity.md):
 // every receiver and polygon emitter as a radiosity surface, the first
 // bounce from the solve's own direct light, progressive refinement
 // (solver/radiosity.h), and one indirect field per receiver to add at
@@ -24,5 +24,13 @@ namespace isolux {
 IndirectSolution solveInterreflection(const Scene& scene, std::span<const Receiver> receivers,
                                       std::span<const SurfaceSolution> solved,
                                       const SolveShadows* shadows, const RadiosityOptions& options);
+
+// The element size `isolux solve` uses without --element-size, m: the edge
+// that cuts the scene's surfaces (emitters included, total area A) into
+// about 400 elements, sqrt(4 A / 400), at most 1 m: about 0.77 m in a
+// 4 x 3 x 2.5 m room, 0.14 m in the 0.55 m Cornell box, 1 m in the 8 x 6 m
+// office. The reflected light is smooth, and the cost of the pass grows with
+// the square of the element count (docs/radiosity.md).
+double defaultElementSize(const Scene& scene);
 
 }  // namespace isolux

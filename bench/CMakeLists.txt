@@ -32,9 +32,12 @@ add_executable(isolux_bench_meshing meshing_bench.cpp)
 target_link_libraries(isolux_bench_meshing PRIVATE isolux_meshing benchmark::benchmark)
 isolux_warnings(isolux_bench_meshing)
 
-# Progressive refinement radiosity on closed rooms (issue #7).
+# Progressive refinement radiosity on closed rooms and the shipped Cornell
+# box and office, each visibility strategy (issue #7).
 add_executable(isolux_bench_radiosity radiosity_bench.cpp)
-target_link_libraries(isolux_bench_radiosity PRIVATE isolux_solver benchmark::benchmark TBB::tbb)
+target_compile_definitions(isolux_bench_radiosity PRIVATE ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(isolux_bench_radiosity PRIVATE isolux_io isolux_solver benchmark::benchmark
+                                                     TBB::tbb)
 isolux_warnings(isolux_bench_radiosity)
 
 # Shadowed receivers against uniform element meshing at equal evaluations

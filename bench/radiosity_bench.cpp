@@ -1,18 +1,27 @@
-// Progressive refinement (solver/radiosity.h) in a closed 4 x 3 x 2.5 m
-// room (floor 0.4, ceiling 0.8, walls 0.6, a 1 x 0.6 m panel in or under
-// the ceiling), at two element sizes (0.7 and 0.35 m: about 760 and 3000 elements), on 1 and 2
-// threads, to the default tolerance (unshot / emitted flux <= 1e-3).
-// Everything is timed: meshing, every shot, the fields. Figures in
-// BENCHMARKS.md.
+// Progressive refinement (solver/radiosity.h): a closed 4 x 3 x 2.5 m room
+// (floor 0.4, ceiling 0.8, walls 0.6, a 1 x 0.6 m panel in or under the
+// ceiling) at two element sizes, on 1 and 2 threads; and the shipped
+// Cornell box and office (data/scenes/), whose blocks, desks and
+// partitions need visibility, with each visibility strategy (shadow rays
+// and their variants, exact backprojection) in the same run. Every solve
+// goes to the default tolerance (unshot / emitted flux <= 1e-3), the
+// emitters shooting first; everything is timed (meshing, every shot, the
+// fields). Figures in BENCHMARKS.md.
 //
 //   build/release/bench/isolux_bench_radiosity --benchmark_repetitions=3
 //     --benchmark_report_aggregates_only=true   (one line)
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "io/receivers.h"
+#include "io/scene.h"
+#include "solver/monte_carlo.h"
 #include "solver/radiosity.h"
+#include "solver/ray_visibility.h"
 
 namespace isolux {
 namespace {
@@ -45,14 +54,10 @@ std::vector<RadiositySurface> room(bool hanging) {
   return surfaces;
 }
 
-void run(benchmark::State& state, bool hanging) {
-  const auto surfaces = room(hanging);
-  RadiosityOptions options;
-  // The largest element edge in cm: 70 and 35 give about 760 and 3000
-  // triangles with the panel in the ceiling (the counts are reported).
-  options.elementSize = static_cast<double>(state.range(0)) / 100;
-  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
-                                    static_cast<std::size_t>(state.range(1)));
+void solve(benchmark::State& state, const std::vector<RadiositySurface>& surfaces,
+           RadiosityOptions options, int threads) {
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<std::size_t>(threads));
   IndirectSolution last;
   for (auto _ : state) {
     last = solveIndirect(surfaces, options);
@@ -60,7 +65,18 @@ void run(benchmark::State& state, bool hanging) {
   }
   state.counters["elements"] = static_cast<double>(last.mesh.elements.size());
   state.counters["shots"] = static_cast<double>(last.shots);
+  state.counters["shots_per_s"] =
+      benchmark::Counter(static_cast<double>(last.shots) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
   state.SetLabel(last.visibility);
+}
+
+void run(benchmark::State& state, bool hanging) {
+  RadiosityOptions options;
+  // The largest element edge in cm: 70 and 35 give about 760 and 3000
+  // triangles with the panel in the ceiling (the counts are reported).
+  options.elementSize = static_cast<double>(state.range(0)) / 100;
+  solve(state, room(hanging), options, static_cast<int>(state.range(1)));
 }
 
 void BM_ProgressiveRefinement(benchmark::State& state) {
@@ -75,8 +91,8 @@ BENCHMARK(BM_ProgressiveRefinement)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// The same with the panel hanging: exact backprojection for the elements
-// the panel may shadow.
+// The same with the panel hanging: visibility for the elements the panel
+// may shadow (shadow rays, the default).
 void BM_ProgressiveRefinementOccluded(benchmark::State& state) {
   run(state, true);
 }
@@ -84,6 +100,82 @@ BENCHMARK(BM_ProgressiveRefinementOccluded)
     ->ArgNames({"size_cm", "threads"})
     ->Args({70, 1})
     ->Args({70, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// A shipped scene as `isolux solve` hands it to the solver
+// (app/interreflection.cpp): every receiver, then every emitter (a disc as a
+// 64-gon).
+std::vector<RadiositySurface> shippedScene(const std::string& name) {
+  const Scene scene = readScene(std::string(ISOLUX_SOURCE_DIR "/data/scenes/") + name);
+  std::vector<RadiositySurface> surfaces;
+  for (const Receiver& r : receiversOf(scene))
+    surfaces.push_back({r.outer, r.holes, r.reflectance, {}});
+  for (const Surface& s : scene.surfaces)
+    if (s.isEmitter())
+      surfaces.push_back(
+          {s.disc ? discPolygon(s.disc->center, s.disc->normal, s.disc->radius, 64) : s.vertices,
+           {},
+           s.reflectance,
+           s.emission});
+  return surfaces;
+}
+
+// range(0): element edge in mm; range(1): visibility (0 shadow rays, 1 rays
+// with exact backprojection where they disagree, 2 rays' visible fraction,
+// 3 exact backprojection); range(2): threads; range(3): at most this many
+// shots (0: to the tolerance).
+void shipped(benchmark::State& state, const char* name) {
+  static std::string loaded;
+  static std::vector<RadiositySurface> surfaces;
+  if (loaded != name) surfaces = shippedScene(name), loaded = name;
+  RadiosityOptions options;
+  options.elementSize = static_cast<double>(state.range(0)) / 1000;
+  options.maxShots = state.range(3);
+  switch (state.range(1)) {
+    case 0:
+      options.visibility = std::make_shared<RayVisibility>(surfaces);
+      break;
+    case 1:
+      options.visibility =
+          std::make_shared<RayVisibility>(surfaces, 4, RayVisibility::Partial::kBackprojection);
+      break;
+    case 2:
+      options.visibility =
+          std::make_shared<RayVisibility>(surfaces, 4, RayVisibility::Partial::kVisibleFraction);
+      break;
+    default:
+      options.visibility = std::make_shared<BackprojectionVisibility>(surfaces);
+  }
+  solve(state, surfaces, options, static_cast<int>(state.range(2)));
+}
+
+void BM_Cornell(benchmark::State& state) {
+  shipped(state, "cornell/cornell.json");
+}
+BENCHMARK(BM_Cornell)
+    ->ArgNames({"size_mm", "visibility", "threads", "max_shots"})
+    ->Args({50, 0, 1, 0})
+    ->Args({50, 0, 2, 0})
+    ->Args({50, 1, 1, 0})
+    ->Args({50, 2, 1, 0})
+    ->Args({50, 0, 1, 2000})
+    ->Args({50, 1, 1, 2000})
+    ->Args({50, 2, 1, 2000})
+    ->Args({50, 3, 1, 2000})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_Office(benchmark::State& state) {
+  shipped(state, "office/office.json");
+}
+BENCHMARK(BM_Office)
+    ->ArgNames({"size_mm", "visibility", "threads", "max_shots"})
+    ->Args({500, 0, 1, 0})
+    ->Args({500, 0, 2, 0})
+    ->Args({500, 1, 1, 0})
+    ->Args({500, 0, 1, 2000})
+    ->Args({500, 3, 1, 2000})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/triangulate.h"
+#include "solver/shadow_segment.h"
 
 namespace isolux {
 
@@ -17,15 +18,6 @@ constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ull;
 // Samples drawn and traced at once per emitter: bounds the memory of a
 // point whatever N is.
 constexpr std::uint64_t kChunk = 4096;
-// Within this fraction of the scene's size of an end's plane, a segment is
-// not traced (see the header): 2^-16, 256 float ulps of the largest
-// coordinate, well above Embree's single-precision error.
-constexpr double kPlaneTolerance = 0x1p-16;
-// The smallest relative cut at each end.
-constexpr double kRelativeGap = 1e-9;
-// No end is cut by more than this fraction: a segment that close to both
-// planes carries light ~ cos^2, negligible.
-constexpr double kMaxGap = 0.25;
 
 // SplitMix64's output function (Steele, Lea and Flood 2014).
 std::uint64_t mix64(std::uint64_t z) {
@@ -129,7 +121,7 @@ void MonteCarloDirect::drawChunk(int emitter, const Vec3d& x, const Vec3d& n,
                                  const CounterRandom& random, std::uint64_t first,
                                  std::uint64_t count, Chunk& chunk) const {
   const EmitterAreaSampler& sampler = samplers_[static_cast<std::size_t>(emitter)];
-  const double tolerance = kPlaneTolerance * std::max(sceneScale_, maxAbsComponent(x));
+  const double tolerance = shadowPlaneTolerance(std::max(sceneScale_, maxAbsComponent(x)));
   chunk.value.assign(count, 0.0);
   chunk.rayOf.assign(count, -1);
   chunk.rays.clear();
@@ -143,12 +135,8 @@ void MonteCarloDirect::drawChunk(int emitter, const Vec3d& x, const Vec3d& n,
     const double cosX = dot(n, d) / r, cosY = -dot(sampler.normal(), d) / r;
     if (!(cosX > 0 && cosY > 0)) continue;
     chunk.value[k] = sampler.radiance() * sampler.area() * cosX * cosY / r2;
-    // Cut each end where the segment is within `tolerance` of that end's
-    // plane (its distance from the plane grows as t r cos).
-    const double gapX = std::clamp(tolerance / (r * cosX), kRelativeGap, kMaxGap);
-    const double gapY = std::clamp(tolerance / (r * cosY), kRelativeGap, kMaxGap);
     chunk.rayOf[k] = static_cast<std::int64_t>(chunk.rays.size());
-    chunk.rays.push_back({x + gapX * d, y - gapY * d});
+    chunk.rays.push_back(cutShadowSegment(x, y, cosX, cosY, tolerance));
   }
   chunk.blocked.assign(chunk.rays.size(), 0);
   rays_.occluded(chunk.rays, chunk.blocked, {}, 0.0);

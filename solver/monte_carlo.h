@@ -18,16 +18,11 @@
 //
 // Shadow rays ignore no surface: x usually lies on its receiver polygon and
 // y always lies on the emitter's polygon, so each segment is shortened at
-// both ends before it is traced. A single relative gap is not enough near
-// grazing angles: Embree works in single precision, so a surface through an
-// end point is only known to within a few float ulps of the scene's size,
-// and a segment leaving that surface at angle theta is that close to it over
-// a length of (ulps / sin theta). Each end is therefore cut by the larger of
-// a relative gap and the length over which the segment is within
-// kPlaneTolerance x (scene size) of the end's plane (receiver normal n at x,
-// emitter normal at y). A blocker closer than that to an end point (about
-// 1.5e-5 of the scene's size, measured off the plane) is missed; the light
-// it would block is of measure nearly zero.
+// both ends before it is traced (solver/shadow_segment.h: by the length over
+// which it is within a few float ulps of the scene's size of the end's
+// plane, receiver normal n at x, emitter normal at y). A blocker closer than
+// that to an end point (about 1.5e-5 of the scene's size, measured off the
+// plane) is missed; the light it would block is of measure nearly zero.
 #pragma once
 
 #include <array>

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/cancellation.h"
 #include "core/error.h"
 #include "core/polygon.h"
 #include "core/triangulate.h"
@@ -221,6 +222,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
     }
     if (out.shots >= maxShots) break;
 
+    throwIfCancelled();  // Ctrl-C between shots: a long solve stops cleanly
     Shooter& shooter = shooters[j];
     const Rgb shot = shooter.unshot;
     shooter.unshot = {};

@@ -1,7 +1,7 @@
 // Visibility between a shooting polygon and the receiving elements of a
 // radiosity solution, behind one small interface so that the strategy can
-// be swapped (exact backprojection today; shadow rays or a visibility cache
-// later) without touching the solver.
+// be swapped (the bare kernel, exact backprojection, shadow rays in
+// solver/ray_visibility.h) without touching the solver.
 //
 // A strategy answers, for one shot, the geometric factor G = pi F of the
 // visible part of the shooter at each receiving element's centroid
@@ -38,7 +38,7 @@ class ElementVisibility {
   // from it. The result keeps a copy of the shooter; the mesh must outlive it.
   virtual std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
                                                const ElementMesh& mesh) const = 0;
-  // How reports name the strategy: "enclosure" or "backprojection".
+  // How reports name the strategy: "enclosure", "backprojection" or "rays".
   virtual std::string_view name() const = 0;
 };
 
@@ -71,8 +71,8 @@ class BackprojectionVisibility final : public ElementVisibility {
 };
 
 // UnoccludedVisibility when the surfaces pass the convex-enclosure test
-// (solver/enclosure.h mutuallyUnoccluded), BackprojectionVisibility
-// otherwise.
+// (solver/enclosure.h mutuallyUnoccluded), RayVisibility
+// (solver/ray_visibility.h, its defaults) otherwise.
 std::shared_ptr<const ElementVisibility> chooseVisibility(
     std::span<const RadiositySurface> surfaces);
 

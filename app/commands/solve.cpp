@@ -43,15 +43,16 @@ constexpr const char* kHelp =
                     [--method structured|uniform-linear|uniform-quadratic]
                     [--tolerance 0.05] [--budget N] [--threads N] [--unoccluded]
                     [--events all|extremal] [--render [VIEW.exr]]
-                    [--interreflection [--element-size 0.25] [--unshot 0.001]]
+                    [--no-interreflection | [--element-size M] [--unshot R]]
                     [--quiet | --verbose]
 
 The direct irradiance over every receiver of the scene (its non-emitting
 polygons, coplanar faces of one OBJ object and material merged into one
 region), from all its emitters, reconstructed as bilinear, biquadratic and
 mixed cells (the seed's structured sampling along each face's midlines,
-Sec. 4.2), per colour channel on one shared grid. Direct light only: no
-interreflection. The scene's "settings" give defaults for --method,
+Sec. 4.2), per colour channel on one shared grid, plus the light reflected
+between surfaces (interreflection) unless every reflectance is zero. The
+scene's "settings" give defaults for --method,
 --tolerance, --budget and --threads; the options override them.
 
   SCENE.json        the scene (see docs/scene-format.md)
@@ -81,13 +82,16 @@ interreflection. The scene's "settings" give defaults for --method,
                     'isolux render DIR/field.vtu' does into DIR/view.exr (or
                     VIEW.exr: the next argument, if it ends in .exr) and the
                     PNG preview DIR/view.png
-  --interreflection also the light reflected between surfaces (progressive
-                    refinement on uniform elements, docs/radiosity.md),
-                    added to the field at output; none when every
-                    reflectance is zero. Off by default: its cost grows
-                    with the square of the elements (and with exact
-                    visibility in scenes that are not convex enclosures).
-  --element-size M  the elements' longest edge, m (default 0.25)
+  --no-interreflection
+                    direct light only. By default, when some surface has a
+                    reflectance above zero, the light reflected between
+                    surfaces is added to the field (progressive refinement
+                    on uniform elements, docs/radiosity.md; shadow rays
+                    where something may block). --interreflection (the
+                    default) is accepted.
+  --element-size M  the elements' longest edge, m (default: 0.5, or a
+                    twentieth of the scene's bounding-box diagonal if that
+                    is smaller)
   --unshot R        stop when unshot flux / reflected flux <= R (default
                     0.001)
   --quiet           no progress on stderr (only errors)
@@ -99,10 +103,19 @@ Exit status: 0 on success, 2 for bad input or usage (no output written),
 written, earlier ones untouched).
 )";
 
-constexpr OptionSpec kOptions[] = {
-    {"out", true},      {"method", true},           {"tolerance", true},    {"budget", true},
-    {"threads", true},  {"unoccluded", false},      {"events", true},       {"quiet", false},
-    {"verbose", false}, {"interreflection", false}, {"element-size", true}, {"unshot", true}};
+constexpr OptionSpec kOptions[] = {{"out", true},
+                                   {"method", true},
+                                   {"tolerance", true},
+                                   {"budget", true},
+                                   {"threads", true},
+                                   {"unoccluded", false},
+                                   {"events", true},
+                                   {"quiet", false},
+                                   {"verbose", false},
+                                   {"interreflection", false},
+                                   {"no-interreflection", false},
+                                   {"element-size", true},
+                                   {"unshot", true}};
 
 constexpr long long kMaxBudget = 1000000;  // samples per face
 
@@ -200,10 +213,12 @@ Json rgbJson(const Rgb& c) {
   return Json::array({c.r, c.g, c.b});
 }
 
-// The interreflection pass's figures (docs/outputs.md).
-Json interreflectionJson(const IndirectSolution& s) {
-  if (s.skipped) return {{"skipped", "every reflectance is zero"}};
-  return {{"elements", s.mesh.elements.size()},
+// The figures of an interreflection pass that ran (docs/outputs.md).
+Json interreflectionFigures(const IndirectSolution& s, double elementSize) {
+  return {{"ran", true},
+          {"reason", "some reflectance is above zero"},
+          {"element_size", elementSize},
+          {"elements", s.mesh.elements.size()},
           {"shots", s.shots},
           {"converged", s.converged},
           {"unshot_ratio", s.unshotRatio},
@@ -215,6 +230,14 @@ Json interreflectionJson(const IndirectSolution& s) {
             {"escaped", rgbJson(s.balance.escaped)},
             {"unshot", rgbJson(s.balance.unshot)},
             {"relative_residual", s.balance.relativeResidual()}}}};
+}
+
+// The interreflection pass's figures (docs/outputs.md); null `s`: turned
+// off.
+Json interreflectionJson(const IndirectSolution* s, double elementSize) {
+  if (!s) return {{"ran", false}, {"reason", "--no-interreflection"}};
+  if (s->skipped) return {{"ran", false}, {"reason", "every reflectance is zero"}};
+  return interreflectionFigures(*s, elementSize);
 }
 
 struct Phases {
@@ -375,20 +398,28 @@ int runSolve(std::span<const std::string> args) {
           ": the uniform baselines solve unshadowed scenes only (the scene is not a convex "
           "enclosure); pass --unoccluded to assert nothing blocks the light");
   }
+  // Interreflection unless turned off; solveIndirect skips it when every
+  // reflectance is zero.
   RadiosityOptions radiosity;
-  const bool interreflection = arguments.flag("interreflection");
+  const bool interreflection = !arguments.flag("no-interreflection");
+  if (!interreflection && arguments.flag("interreflection"))
+    usage("--interreflection and --no-interreflection contradict each other");
   if (const auto value = arguments.value("element-size")) {
-    if (!interreflection) usage("--element-size applies only with --interreflection");
+    if (!interreflection) usage("--element-size does not apply with --no-interreflection");
     radiosity.elementSize = numberOption("solve", "element-size", *value);
     if (!(radiosity.elementSize >= 1e-3 && radiosity.elementSize <= 1e3))
       usage("--element-size: must be from 0.001 to 1000 m, got " + *value);
+  } else {
+    radiosity.elementSize = defaultElementSize(scene);
   }
   if (const auto value = arguments.value("unshot")) {
-    if (!interreflection) usage("--unshot applies only with --interreflection");
+    if (!interreflection) usage("--unshot does not apply with --no-interreflection");
     radiosity.tolerance = numberOption("solve", "unshot", *value);
     if (!(radiosity.tolerance > 0 && radiosity.tolerance < 1))
       usage("--unshot: must be in (0, 1), got " + *value);
   }
+  // The user's word that nothing blocks holds for reflected light too.
+  if (arguments.flag("unoccluded")) radiosity.visibility = std::make_shared<UnoccludedVisibility>();
   DiscontinuityOptions events;
   if (const auto value = arguments.value("events")) {
     if (*value == "extremal") {
@@ -462,7 +493,8 @@ int runSolve(std::span<const std::string> args) {
 
   Json json = reportJson(scene, options, receivers, solved, emitters.size(), phases,
                          shadows ? &*shadows : nullptr);
-  json["interreflection"] = indirect ? interreflectionJson(*indirect) : Json(nullptr);
+  json["interreflection"] =
+      interreflectionJson(indirect ? &*indirect : nullptr, radiosity.elementSize);
   json["peak_memory_bytes"] = peakMemoryBytes();
   report.write(json.dump(2) + "\n");
   report.commit();

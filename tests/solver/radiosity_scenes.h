@@ -1,5 +1,6 @@
 // Small scenes for the radiosity tests and benchmark: a closed box seen from
-// inside, and an open corner (floor and two walls under a lamp).
+// inside, an open corner (floor and two walls under a lamp), the corner
+// furnished, a box above a floor, and the Cornell box.
 #pragma once
 
 #include <vector>
@@ -41,6 +42,80 @@ inline std::vector<RadiositySurface> openCorner(const Rgb& floorRho, const Rgb& 
       {quad(o, h, x), {}, wallRho, {}},
       {quad({0.5, 0.5, 1.5}, {0, 1, 0}, {1, 0, 0}), {}, {}, grey(lampRadiance)},
   };
+}
+
+// The open corner with a two-sided table between the lamp and the floor,
+// and a partition on the floor: shadows on the floor and the walls.
+inline std::vector<RadiositySurface> furnishedCorner() {
+  auto scene = openCorner(grey(0.5), grey(0.6), 3);
+  scene.push_back({quad({0.7, 0.7, 0.6}, {0.6, 0, 0}, {0, 0.6, 0}), {}, grey(0.4), {}});
+  scene.push_back({quad({0.7, 0.7, 0.6}, {0, 0.6, 0}, {0.6, 0, 0}), {}, grey(0.4), {}});
+  scene.push_back({quad({1.6, 0.2, 0}, {0, 1.2, 0}, {0, 0, 0.8}), {}, grey(0.3), {}});
+  return scene;
+}
+
+// A closed 0.6 m box (faces outwards, reflectance 0.5) whose bottom is
+// 0.4 m above a 2 x 2 m floor (0.6), under a 0.8 x 0.8 m lamp at 1.6 m
+// facing down (radiance 5): the box shadows the floor, and the floor lights
+// the box's bottom by reflection only.
+inline std::vector<RadiositySurface> boxAboveFloor() {
+  const Vec3d o{0.7, 0.7, 0.4}, x{0.6, 0, 0}, y{0, 0.6, 0}, z{0, 0, 0.6};
+  const Rgb box = grey(0.5);
+  return {
+      {quad({0, 0, 0}, {2, 0, 0}, {0, 2, 0}), {}, grey(0.6), {}},
+      {quad({0.6, 0.6, 1.6}, {0, 0.8, 0}, {0.8, 0, 0}), {}, {}, grey(5)},
+      {quad(o, y, x), {}, box, {}},      // bottom, facing down
+      {quad(o + z, x, y), {}, box, {}},  // top
+      {quad(o, x, z), {}, box, {}},      // y = 0.7, facing -y
+      {quad(o + y, z, x), {}, box, {}},  // y = 1.3
+      {quad(o, z, y), {}, box, {}},      // x = 0.7, facing -x
+      {quad(o + x, y, z), {}, box, {}},  // x = 1.3
+  };
+}
+
+// The Cornell box as published (http://www.graphics.cornell.edu/online/box/
+// data.html, mm / 1000, y up, open towards z < 0), as in
+// data/scenes/cornell/: the ceiling one surface with the light's opening,
+// the left wall (3.2 mm off planar) as two triangles, the two blocks five
+// faces each; the published RGB reflectances and light (17, 12, 4).
+inline std::vector<RadiositySurface> cornellBox() {
+  const Rgb white{0.725, 0.71, 0.68}, red{0.63, 0.065, 0.05}, green{0.14, 0.45, 0.091};
+  const std::vector<Vec3d> light = {{0.343, 0.5488, 0.227},
+                                    {0.343, 0.5488, 0.332},
+                                    {0.213, 0.5488, 0.332},
+                                    {0.213, 0.5488, 0.227}};
+  std::vector<RadiositySurface> box = {
+      {{{0.5528, 0, 0}, {0, 0, 0}, {0, 0, 0.5592}, {0.5496, 0, 0.5592}}, {}, white, {}},
+      {{{0.556, 0.5488, 0}, {0.556, 0.5488, 0.5592}, {0, 0.5488, 0.5592}, {0, 0.5488, 0}},
+       {{light.rbegin(), light.rend()}},
+       white,
+       {}},
+      {{{0.5496, 0, 0.5592}, {0, 0, 0.5592}, {0, 0.5488, 0.5592}, {0.556, 0.5488, 0.5592}},
+       {},
+       white,
+       {}},
+      {{{0, 0, 0.5592}, {0, 0, 0}, {0, 0.5488, 0}, {0, 0.5488, 0.5592}}, {}, green, {}},
+      {{{0.5528, 0, 0}, {0.5496, 0, 0.5592}, {0.556, 0.5488, 0.5592}}, {}, red, {}},
+      {{{0.5528, 0, 0}, {0.556, 0.5488, 0.5592}, {0.556, 0.5488, 0}}, {}, red, {}},
+      {light, {}, {}, {17, 12, 4}},
+  };
+  const std::vector<std::vector<Vec3d>> blocks = {
+      // short
+      {{0.13, 0.165, 0.065}, {0.082, 0.165, 0.225}, {0.24, 0.165, 0.272}, {0.29, 0.165, 0.114}},
+      {{0.29, 0, 0.114}, {0.29, 0.165, 0.114}, {0.24, 0.165, 0.272}, {0.24, 0, 0.272}},
+      {{0.13, 0, 0.065}, {0.13, 0.165, 0.065}, {0.29, 0.165, 0.114}, {0.29, 0, 0.114}},
+      {{0.082, 0, 0.225}, {0.082, 0.165, 0.225}, {0.13, 0.165, 0.065}, {0.13, 0, 0.065}},
+      {{0.24, 0, 0.272}, {0.24, 0.165, 0.272}, {0.082, 0.165, 0.225}, {0.082, 0, 0.225}},
+      // tall
+      {{0.423, 0.33, 0.247}, {0.265, 0.33, 0.296}, {0.314, 0.33, 0.456}, {0.472, 0.33, 0.406}},
+      {{0.423, 0, 0.247}, {0.423, 0.33, 0.247}, {0.472, 0.33, 0.406}, {0.472, 0, 0.406}},
+      {{0.472, 0, 0.406}, {0.472, 0.33, 0.406}, {0.314, 0.33, 0.456}, {0.314, 0, 0.456}},
+      {{0.314, 0, 0.456}, {0.314, 0.33, 0.456}, {0.265, 0.33, 0.296}, {0.265, 0, 0.296}},
+      {{0.265, 0, 0.296}, {0.265, 0.33, 0.296}, {0.423, 0.33, 0.247}, {0.423, 0, 0.247}},
+  };
+  for (const auto& face : blocks)
+    box.push_back({face, {}, white, {}});
+  return box;
 }
 
 }  // namespace isolux::test

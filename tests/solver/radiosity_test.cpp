@@ -141,11 +141,11 @@ TEST(Radiosity, ProgressiveAgreesWithDenseOnAnOpenCorner) {
 }
 
 TEST(Radiosity, ProgressiveAgreesWithDensePastOccluders) {
-  // A table top (both faces) between the lamp and the floor: backprojection.
+  // A table top (both faces) between the lamp and the floor: shadow rays.
   auto scene = openCorner(grey(0.5), grey(0.6), 3);
   scene.push_back({quad({0.7, 0.7, 0.6}, {0.6, 0, 0}, {0, 0.6, 0}), {}, grey(0.4), {}});
   scene.push_back({quad({0.7, 0.7, 0.6}, {0, 0.6, 0}, {0.6, 0, 0}), {}, grey(0.4), {}});
-  expectAgreesWithDense(scene, 0.7, 0.6, "backprojection");
+  expectAgreesWithDense(scene, 0.7, 0.6, "rays");
 }
 
 // The balance: what went in = absorbed + escaped + unshot, with the

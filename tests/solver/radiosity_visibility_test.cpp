@@ -16,18 +16,9 @@
 namespace isolux {
 namespace {
 
+using test::furnishedCorner;
 using test::openCorner;
 using test::quad;
-
-// The open corner with a two-sided table between the lamp and the floor,
-// and a partition on the floor: shadows on the floor and the walls.
-std::vector<RadiositySurface> furnishedCorner() {
-  auto scene = openCorner(grey(0.5), grey(0.6), 3);
-  scene.push_back({quad({0.7, 0.7, 0.6}, {0.6, 0, 0}, {0, 0.6, 0}), {}, grey(0.4), {}});
-  scene.push_back({quad({0.7, 0.7, 0.6}, {0, 0.6, 0}, {0.6, 0, 0}), {}, grey(0.4), {}});
-  scene.push_back({quad({1.6, 0.2, 0}, {0, 1.2, 0}, {0, 0, 0.8}), {}, grey(0.3), {}});
-  return scene;
-}
 
 TEST(RadiosityVisibility, CulledBackprojectionEqualsBackprojectionPastEverything) {
   const auto scene = furnishedCorner();
@@ -82,7 +73,7 @@ TEST(RadiosityVisibility, CulledBackprojectionEqualsBackprojectionPastEverything
 TEST(RadiosityVisibility, EnclosureOnlyForConvexEnclosures) {
   const auto open = openCorner(grey(0.5), grey(0.5), 1);
   EXPECT_EQ(chooseVisibility(open)->name(), "enclosure");
-  EXPECT_EQ(chooseVisibility(furnishedCorner())->name(), "backprojection");
+  EXPECT_EQ(chooseVisibility(furnishedCorner())->name(), "rays");
   // The bare kernel: exactly polygonFactor, and 0 on the shooter's surface.
   const ElementMesh mesh = buildElementMesh(open, 0.5);
   const auto shot =

@@ -1,0 +1,152 @@
+#include "solver/ray_visibility.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+#include "core/error.h"
+#include "core/triangulate.h"
+#include "meshing/backprojection.h"
+#include "sampling/irradiance.h"
+#include "solver/shadow_segment.h"
+#include "solver/shot_occluders.h"
+
+namespace isolux {
+
+namespace {
+
+using Patch = std::array<Vec3d, 3>;
+
+// The polygon's triangles, each cut into k x k equal triangles (the order
+// of radiosity_elements.h: rows of upright triangles, the inverted ones
+// between them), counter-clockwise like the polygon.
+std::vector<Patch> subPatches(std::span<const Vec3d> polygon, int k) {
+  std::vector<Patch> out;
+  for (const Triangle& t : triangulatePolygon(polygon)) {
+    const Vec3d a = polygon[static_cast<std::size_t>(t[0])];
+    const Vec3d u = (polygon[static_cast<std::size_t>(t[1])] - a) / static_cast<double>(k);
+    const Vec3d v = (polygon[static_cast<std::size_t>(t[2])] - a) / static_cast<double>(k);
+    auto at = [&](int i, int j) {
+      return a + static_cast<double>(i) * u + static_cast<double>(j) * v;
+    };
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; i + j < k; ++j) {
+        out.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
+        if (i + j + 1 < k) out.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
+  }
+  return out;
+}
+
+class RayShot final : public ShotVisibility {
+ public:
+  RayShot(const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh,
+          const OccluderSet& occluders, std::span<const std::vector<Vec3d>> outlines,
+          const RayScene& rays, double tolerance, int subdivisions, RayVisibility::Partial partial)
+      : shooter_(shooter),
+        surface_(shooterSurface),
+        mesh_(mesh),
+        near_(shooter, shooterSurface, mesh, occluders, outlines),
+        rays_(rays),
+        tolerance_(tolerance),
+        partial_(partial),
+        patches_(subPatches(shooter.vertices, subdivisions)) {
+    for (const Patch& p : patches_)
+      centroids_.push_back((p[0] + p[1] + p[2]) / 3.0);
+  }
+
+  double factor(std::size_t i) const override {
+    const RadiosityElement& e = mesh_.elements[i];
+    if (e.surface == surface_) return 0;
+    const double unblocked =
+        polygonFactor(shooter_.vertices, shooter_.normal, e.centroid, e.normal);
+    if (unblocked == 0 || near_.ofSurface(static_cast<std::size_t>(e.surface)).empty())
+      return unblocked;
+    const std::vector<int> closer = near_.ofElement(e);
+    if (closer.empty()) return unblocked;
+
+    // One ray per sub-patch whose centroid is in front of both planes; the
+    // others send (nearly) no light and count as free.
+    std::vector<ShadowRay> segments;
+    std::vector<std::size_t> patchOf;
+    segments.reserve(centroids_.size());
+    for (std::size_t k = 0; k < centroids_.size(); ++k) {
+      const Vec3d d = centroids_[k] - e.centroid;
+      const double r = length(d);
+      const double cosX = dot(e.normal, d) / r, cosY = -dot(shooter_.normal, d) / r;
+      if (!(cosX > 0 && cosY > 0)) continue;
+      segments.push_back(cutShadowSegment(e.centroid, centroids_[k], cosX, cosY, tolerance_));
+      patchOf.push_back(k);
+    }
+    std::vector<std::uint8_t> blocked(segments.size(), 0);
+    rays_.occluded(segments, blocked, {}, 0.0);
+    const auto hidden = static_cast<std::size_t>(std::count(blocked.begin(), blocked.end(), 1));
+    if (hidden == 0) return unblocked;
+
+    switch (partial_) {
+      case RayVisibility::Partial::kVisibleFraction:
+        return unblocked * static_cast<double>(centroids_.size() - hidden) /
+               static_cast<double>(centroids_.size());
+      case RayVisibility::Partial::kBackprojection:
+        return occludedFactor(shooter_, e.centroid, e.normal, near_.occluders(), closer).factor;
+      case RayVisibility::Partial::kSubPatches:
+        break;
+    }
+    // Integrate the smaller set: the free sub-patches, or the whole minus
+    // the hidden ones.
+    const bool fewHidden = 2 * hidden < centroids_.size();
+    double sum = 0;
+    std::size_t ray = 0;
+    for (std::size_t k = 0; k < patches_.size(); ++k) {
+      const bool isHidden = ray < patchOf.size() && patchOf[ray] == k && blocked[ray++] != 0;
+      if (isHidden == fewHidden)
+        sum += polygonFactor(patches_[k], shooter_.normal, e.centroid, e.normal);
+    }
+    return fewHidden ? std::max(0.0, unblocked - sum) : sum;
+  }
+
+ private:
+  const PolygonEmitter shooter_;  // a copy: the caller's may be a temporary
+  int surface_;
+  const ElementMesh& mesh_;
+  ShotOccluders near_;
+  const RayScene& rays_;
+  double tolerance_;
+  RayVisibility::Partial partial_;
+  std::vector<Patch> patches_;
+  std::vector<Vec3d> centroids_;
+};
+
+RayScene rayScene(std::span<const RadiositySurface> surfaces) {
+  std::vector<RayPolygon> polygons;
+  for (const RadiositySurface& s : surfaces)
+    polygons.push_back({s.outer, s.holes});
+  return RayScene(polygons);
+}
+
+}  // namespace
+
+RayVisibility::RayVisibility(std::span<const RadiositySurface> surfaces, int subdivisions,
+                             Partial partial)
+    : occluders_(radiosityOccluders(surfaces)),
+      rays_(rayScene(surfaces)),
+      subdivisions_(subdivisions),
+      partial_(partial) {
+  ISOLUX_CHECK_GE(subdivisions, 1);
+  double scale = 0;
+  for (const RadiositySurface& s : surfaces) {
+    outlines_.push_back(s.outer);
+    for (const Vec3d& p : s.outer)
+      scale = std::max(scale, maxAbsComponent(p));
+  }
+  tolerance_ = shadowPlaneTolerance(scale);
+}
+
+std::unique_ptr<ShotVisibility> RayVisibility::shot(const PolygonEmitter& shooter,
+                                                    int shooterSurface,
+                                                    const ElementMesh& mesh) const {
+  return std::make_unique<RayShot>(shooter, shooterSurface, mesh, occluders_, outlines_, rays_,
+                                   tolerance_, subdivisions_, partial_);
+}
+
+}  // namespace isolux

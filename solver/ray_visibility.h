@@ -1,0 +1,62 @@
+// Visibility for interreflection by shadow rays (Embree, solver/ray_scene.h)
+// behind the ElementVisibility interface (solver/radiosity_visibility.h):
+// the fast strategy for scenes that are not convex enclosures. Error and
+// cost measured against exact backprojection in docs/radiosity.md and
+// BENCHMARKS.md.
+//
+// Per shot, the occluders in the shaft of the shooter and each receiving
+// surface are found once, and again with the element's own shaft
+// (solver/shot_occluders.h); an element with none gets the exact kernel.
+// For the others the shooter is cut into sub-patches (its triangles, each
+// cut into k x k equal triangles, the same for every receiver: the result is
+// deterministic and independent of the thread count), and one shadow ray
+// goes from the element's centroid to each sub-patch's centroid (cut at
+// both ends, solver/shadow_segment.h). When no ray is blocked, G is the
+// exact kernel; otherwise, by `partial`:
+//  - kSubPatches (the default): the exact kernel of the sub-patches whose
+//    ray is free (computed as the whole shooter's minus the blocked ones'
+//    when fewer are blocked). Exact when each sub-patch is wholly visible
+//    or wholly hidden; the error is at most the kernel of the sub-patches
+//    that are partly hidden, and an occluder that passes between all the
+//    rays is missed.
+//  - kVisibleFraction: the exact kernel times the fraction of free rays
+//    (the sub-patches' kernels not weighed).
+//  - kBackprojection: exact backprojection (meshing/backprojection.h) past
+//    the element's candidates: exact wherever a ray is blocked.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "meshing/occluders.h"
+#include "solver/radiosity_visibility.h"
+#include "solver/ray_scene.h"
+
+namespace isolux {
+
+class RayVisibility final : public ElementVisibility {
+ public:
+  enum class Partial { kSubPatches, kVisibleFraction, kBackprojection };
+
+  // Every surface blocks (holes are openings). `subdivisions` is k >= 1:
+  // k^2 sub-patches (rays) per triangle of the shooter (an element is one
+  // triangle). Builds the Embree scene once.
+  explicit RayVisibility(std::span<const RadiositySurface> surfaces, int subdivisions = 4,
+                         Partial partial = Partial::kSubPatches);
+
+  std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
+                                       const ElementMesh& mesh) const override;
+  std::string_view name() const override { return "rays"; }
+
+ private:
+  OccluderSet occluders_;
+  std::vector<std::vector<Vec3d>> outlines_;  // each surface's outer loop, for surface shafts
+  RayScene rays_;
+  double tolerance_ = 0;  // m, how far off an end's plane a ray must be (shadowPlaneTolerance)
+  int subdivisions_;
+  Partial partial_;
+};
+
+}  // namespace isolux
