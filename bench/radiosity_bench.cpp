@@ -153,29 +153,31 @@ void shipped(benchmark::State& state, const char* name) {
 void BM_Cornell(benchmark::State& state) {
   shipped(state, "cornell/cornell.json");
 }
+// 139 mm: isolux solve's default for the box (540 elements); 50 mm:
+// 4044 elements, the shots capped for backprojection's sake.
 BENCHMARK(BM_Cornell)
     ->ArgNames({"size_mm", "visibility", "threads", "max_shots"})
-    ->Args({50, 0, 1, 0})
-    ->Args({50, 0, 2, 0})
-    ->Args({50, 1, 1, 0})
-    ->Args({50, 2, 1, 0})
-    ->Args({50, 0, 1, 2000})
-    ->Args({50, 1, 1, 2000})
-    ->Args({50, 2, 1, 2000})
-    ->Args({50, 3, 1, 2000})
+    ->Args({139, 0, 1, 0})
+    ->Args({139, 0, 2, 0})
+    ->Args({139, 2, 1, 0})
+    ->Args({139, 3, 1, 0})
+    ->Args({50, 0, 1, 500})
+    ->Args({50, 0, 2, 500})
+    ->Args({50, 3, 1, 500})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 void BM_Office(benchmark::State& state) {
   shipped(state, "office/office.json");
 }
+// 1 m: isolux solve's default for the office.
 BENCHMARK(BM_Office)
     ->ArgNames({"size_mm", "visibility", "threads", "max_shots"})
-    ->Args({500, 0, 1, 0})
-    ->Args({500, 0, 2, 0})
-    ->Args({500, 1, 1, 0})
-    ->Args({500, 0, 1, 2000})
-    ->Args({500, 3, 1, 2000})
+    ->Args({1000, 0, 1, 0})
+    ->Args({1000, 0, 2, 0})
+    ->Args({1000, 0, 1, 500})
+    ->Args({1000, 0, 2, 500})
+    ->Args({1000, 3, 1, 500})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

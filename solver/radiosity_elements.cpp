@@ -100,6 +100,92 @@ std::vector<Triangle> conforming(std::span<const Vec3d> corners, std::vector<Tri
   return triangles;
 }
 
+// Longest-edge bisection (Rivara, "Algorithms for refining triangular grids
+// suitable for adaptive and multigrid techniques", 1984; in the LEPP form of
+// Rivara 1997): splits triangles until no edge is longer than maxEdge. Each
+// step follows the path of longest edges from a triangle to an edge that is
+// the longest of both triangles beside it (or of the one, on the boundary)
+// and splits both at its midpoint, one new corner for both: the
+// triangulation stays conforming, every triangle keeps its orientation, and
+// the smallest angle is at least half the smallest of the input. Without it
+// the surface's one subdivision count would come from its longest sliver
+// and cut every triangle as finely (the office's window wall: 1280
+// elements at 1 m for 18 m^2).
+void bisectLongEdges(std::vector<Vec3d>& corners, std::vector<Triangle>& triangles,
+                     double maxEdge) {
+  using Edge = std::pair<int, int>;  // lower corner first
+  auto edgeOf = [&](int t, int i) {
+    const int a = triangles[static_cast<std::size_t>(t)][i];
+    const int b = triangles[static_cast<std::size_t>(t)][(i + 1) % 3];
+    return a < b ? Edge{a, b} : Edge{b, a};
+  };
+  auto length2 = [&](const Edge& e) {
+    return lengthSquared(corners[static_cast<std::size_t>(e.second)] -
+                         corners[static_cast<std::size_t>(e.first)]);
+  };
+  // The longest edge's index in t; ties by the edges' names, so that the
+  // two triangles beside an edge agree on it and every path ends.
+  auto longest = [&](int t) {
+    int best = 0;
+    for (int i = 1; i < 3; ++i) {
+      const Edge e = edgeOf(t, i), b = edgeOf(t, best);
+      const double le = length2(e), lb = length2(b);
+      if (le > lb || (le == lb && e > b)) best = i;
+    }
+    return best;
+  };
+  std::map<Edge, std::vector<int>> beside;
+  auto attach = [&](int t) {
+    for (int i = 0; i < 3; ++i)
+      beside[edgeOf(t, i)].push_back(t);
+  };
+  auto detach = [&](int t) {
+    for (int i = 0; i < 3; ++i) {
+      std::vector<int>& list = beside[edgeOf(t, i)];
+      list.erase(std::find(list.begin(), list.end(), t));
+    }
+  };
+  for (int t = 0; t < static_cast<int>(triangles.size()); ++t)
+    attach(t);
+  // Splits every triangle beside e at its midpoint.
+  auto bisect = [&](const Edge& e) {
+    const Vec3d& p = corners[static_cast<std::size_t>(e.first)];
+    const Vec3d& q = corners[static_cast<std::size_t>(e.second)];
+    const int middle = static_cast<int>(corners.size());
+    corners.push_back(p + (q - p) * 0.5);
+    const std::vector<int> split = beside[e];
+    for (int t : split) {
+      detach(t);
+      Triangle abc = triangles[static_cast<std::size_t>(t)];
+      while (
+          !((abc[0] == e.first && abc[1] == e.second) || (abc[0] == e.second && abc[1] == e.first)))
+        abc = {abc[1], abc[2], abc[0]};
+      triangles[static_cast<std::size_t>(t)] = {abc[0], middle, abc[2]};
+      triangles.push_back({middle, abc[1], abc[2]});
+      attach(t);
+      attach(static_cast<int>(triangles.size()) - 1);
+    }
+  };
+  const double limit2 = maxEdge * maxEdge;
+  for (int t = 0; t < static_cast<int>(triangles.size()); ++t)
+    while (length2(edgeOf(t, longest(t))) > limit2) {
+      // Along the longest-edge path to its terminal edge, and split there.
+      int current = t;
+      for (;;) {
+        const Edge e = edgeOf(current, longest(current));
+        const std::vector<int>& next = beside[e];
+        int neighbour = -1;
+        for (int n : next)
+          if (n != current) neighbour = n;
+        if (neighbour < 0 || edgeOf(neighbour, longest(neighbour)) == e) {
+          bisect(e);
+          break;
+        }
+        current = neighbour;
+      }
+    }
+}
+
 }  // namespace
 
 ElementMesh buildElementMesh(std::span<const RadiositySurface> surfaces, double maxEdge) {
@@ -114,10 +200,15 @@ ElementMesh buildElementMesh(std::span<const RadiositySurface> surfaces, double 
     std::vector<Vec3d> corners = surface.outer;
     for (const auto& hole : surface.holes)
       corners.insert(corners.end(), hole.begin(), hole.end());
-    const std::vector<Triangle> triangles =
+    std::vector<Triangle> triangles =
         conforming(corners, triangulatePolygon(surface.outer, surface.holes));
+    // Around holes, ear clipping leaves long slivers from the holes to the
+    // corners; bisect them (and only there: on plain surfaces the uniform
+    // lattice is the better mesh, its centroid collocation closer).
+    if (!surface.holes.empty()) bisectLongEdges(corners, triangles, maxEdge);
 
-    // One subdivision count for the surface, from its longest triangle edge.
+    // One subdivision count for the surface, from its longest triangle edge
+    // (1 after a bisection).
     double longest = 0;
     for (const Triangle& t : triangles)
       for (int e = 0; e < 3; ++e)

@@ -2,6 +2,10 @@
 // triangulated (core/triangulate.h) and each triangle cut into k^2 equal
 // triangles (midpoint-free uniform subdivision: k steps along every edge),
 // k chosen per surface so that no element edge exceeds the element size.
+// A surface with holes is first refined by longest-edge bisection until no
+// edge exceeds the size (k = 1 then): ear clipping makes long slivers
+// there, which one k per surface would otherwise cut as finely as the
+// longest needs.
 // One k per surface keeps the mesh conforming: triangles that share an edge
 // cut it at the same points, computed by one formula from the edge's
 // lower-numbered end, so shared vertices are shared bit for bit and each

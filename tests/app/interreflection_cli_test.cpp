@@ -1,9 +1,12 @@
-// `isolux solve --interreflection` on a closed cube whose ceiling is the
-// lamp: the reflected light is added to the field (irradiance_indirect
-// holds it), the report's energy balance closes, and --element-size and
-// --unshot are validated.
+// Interreflection in `isolux solve` (on by default) on a closed cube whose
+// ceiling is the lamp: the reflected light is added to the field
+// (irradiance_indirect holds it), the report's energy balance closes and
+// says why the pass ran or was skipped, --no-interreflection turns it off,
+// the default element size follows its documented rule, occluded scenes
+// use shadow rays, and --element-size and --unshot are validated.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "io/field_vtk.h"
@@ -29,18 +32,23 @@ class InterreflectionCli : public cli_testing::CliFixture {};
 
 TEST_F(InterreflectionCli, ReflectedLightIsAddedAndTheBalanceCloses) {
   write("cube.json", kCube);
-  cli_testing::Result r = run("solve cube.json --out direct --quiet");
+  cli_testing::Result r = run("solve cube.json --out direct --quiet --no-interreflection");
   ASSERT_EQ(r.status, 0) << r.err;
-  r = run("solve cube.json --out total --quiet --interreflection --element-size 0.5");
+  r = run("solve cube.json --out total --quiet --element-size 0.5");
   ASSERT_EQ(r.status, 0) << r.err;
   const json report = json::parse(read("total/report.json"));
   const json& pass = report["interreflection"];
-  ASSERT_FALSE(pass.is_null());
+  ASSERT_TRUE(pass["ran"].get<bool>());
+  EXPECT_EQ(pass["reason"], "some reflectance is above zero");
+  EXPECT_EQ(pass["element_size"], 0.5);
+  EXPECT_EQ(pass["visibility"], "enclosure");
   EXPECT_TRUE(pass["converged"].get<bool>());
   EXPECT_LE(pass["unshot_ratio"].get<double>(), 1e-3);
   EXPECT_LT(pass["balance"]["relative_residual"].get<double>(), 1e-6);
   EXPECT_GT(pass["elements"].get<int>(), 5 * 16);
-  EXPECT_TRUE(json::parse(read("direct/report.json"))["interreflection"].is_null());
+  const json off = json::parse(read("direct/report.json"))["interreflection"];
+  EXPECT_FALSE(off["ran"].get<bool>());
+  EXPECT_EQ(off["reason"], "--no-interreflection");
 
   // Node by node: total = direct + indirect, the indirect part positive.
   const FieldFile direct = readFieldVtu((dir / "direct/field.vtu").string());
@@ -53,10 +61,63 @@ TEST_F(InterreflectionCli, ReflectedLightIsAddedAndTheBalanceCloses) {
   }
 }
 
+// --interreflection, the old way to ask for the pass, is still accepted:
+// the same numbers as the default.
+TEST_F(InterreflectionCli, TheOldFlagGivesTheDefault) {
+  write("cube.json", kCube);
+  ASSERT_EQ(run("solve cube.json --out a --quiet --element-size 0.7").status, 0);
+  ASSERT_EQ(run("solve cube.json --out b --quiet --element-size 0.7 --interreflection").status, 0);
+  const FieldFile a = readFieldVtu((dir / "a/field.vtu").string());
+  const FieldFile b = readFieldVtu((dir / "b/field.vtu").string());
+  EXPECT_EQ(a.irradiance, b.irradiance);
+}
+
+// Without --element-size: about 400 elements over the scene's area A, edge
+// sqrt(4 A / 400) (docs/cli.md); the cube's six 2 x 2 m faces: A = 24 m^2.
+TEST_F(InterreflectionCli, DefaultElementSizeFollowsTheArea) {
+  write("cube.json", kCube);
+  ASSERT_EQ(run("solve cube.json --out out --quiet").status, 0);
+  const json pass = json::parse(read("out/report.json"))["interreflection"];
+  EXPECT_NEAR(pass["element_size"].get<double>(), std::sqrt(4 * 24.0 / 400), 1e-12);
+}
+
+// No reflectance anywhere: no pass, and the report says why.
+TEST_F(InterreflectionCli, NothingReflectsSoThePassIsSkipped) {
+  write("dark.json", R"({"isolux": 1, "surfaces": [
+    {"name": "lamp", "emission": 10, "vertices": [[0,0,2],[0,1,2],[1,1,2],[1,0,2]]},
+    {"name": "floor", "vertices": [[-1,-1,0],[2,-1,0],[2,2,0],[-1,2,0]]}]})");
+  ASSERT_EQ(run("solve dark.json --out out --quiet").status, 0);
+  const json pass = json::parse(read("out/report.json"))["interreflection"];
+  EXPECT_FALSE(pass["ran"].get<bool>());
+  EXPECT_EQ(pass["reason"], "every reflectance is zero");
+}
+
+// A two-sided table between the lamp and a reflecting floor: not a convex
+// enclosure, so the pass uses shadow rays (docs/radiosity.md), and the
+// balance still closes; --unoccluded asserts nothing blocks, for reflected
+// light too.
+TEST_F(InterreflectionCli, OccludedScenesUseShadowRays) {
+  write("table.json", R"({"isolux": 1, "surfaces": [
+    {"name": "lamp", "emission": 10, "vertices": [[0,0,2],[0,1,2],[1,1,2],[1,0,2]]},
+    {"name": "floor", "reflectance": 0.5, "vertices": [[-1,-1,0],[2,-1,0],[2,2,0],[-1,2,0]]},
+    {"name": "top", "reflectance": 0.4, "vertices": [[0.2,0.2,1],[0.8,0.2,1],[0.8,0.8,1],[0.2,0.8,1]]},
+    {"name": "under", "reflectance": 0.4, "vertices": [[0.2,0.2,1],[0.2,0.8,1],[0.8,0.8,1],[0.8,0.2,1]]}]})");
+  cli_testing::Result r = run("solve table.json --out rays --quiet --element-size 0.4");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json pass = json::parse(read("rays/report.json"))["interreflection"];
+  ASSERT_TRUE(pass["ran"].get<bool>());
+  EXPECT_EQ(pass["visibility"], "rays");
+  EXPECT_LT(pass["balance"]["relative_residual"].get<double>(), 1e-6);
+  r = run("solve table.json --out free --quiet --element-size 0.4 --unoccluded");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json::parse(read("free/report.json"))["interreflection"]["visibility"], "enclosure");
+}
+
 TEST_F(InterreflectionCli, OptionsAreValidated) {
   write("cube.json", kCube);
-  for (const char* args : {"--element-size 0.5", "--unshot 0.01",
-                           "--interreflection --element-size 0", "--interreflection --unshot 1"}) {
+  for (const char* args :
+       {"--no-interreflection --element-size 0.5", "--no-interreflection --unshot 0.01",
+        "--interreflection --no-interreflection", "--element-size 0", "--unshot 1"}) {
     const cli_testing::Result r = run(std::string("solve cube.json --out out ") + args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_FALSE(exists("out")) << args;

@@ -70,6 +70,24 @@ TEST(RadiosityElements, CoverEachSurfaceConformingAndSmall) {
   }
 }
 
+// Around a hole, ear clipping leaves slivers as long as the wall; without
+// the bisection, the wall's one subdivision count came from the longest
+// and cut every triangle as finely (the office's window wall: 1280 of the
+// scene's 2590 elements at 1 m). The count must follow the area: a
+// triangle whose edges are at most h has at most sqrt(3) / 4 h^2 of it, and
+// a mesh within a factor 4 of the fewest elements that bound allows is
+// what a wall without holes gets from the lattice (its 2 k^2 triangles have
+// edges h / sqrt(2), h / sqrt(2), h: 4 / sqrt(3) = 2.3x).
+TEST(RadiosityElements, AWallWithAHoleGetsElementsByItsArea) {
+  const auto surfaces = surfacesWithHoleAndNotch();
+  for (double size : {0.3, 0.1}) {
+    const ElementMesh mesh = buildElementMesh(std::span(surfaces).first(1), size);
+    const double least = 5.5 / (std::sqrt(3.0) / 4 * size * size);
+    // Measured: 2.9x and 2.7x with the bisection, 5.7x without.
+    EXPECT_LE(static_cast<double>(mesh.elements.size()), 4 * least) << size;
+  }
+}
+
 TEST(IndirectField, UniformLightIsExactAndBoundsHold) {
   const auto surfaces = surfacesWithHoleAndNotch();
   const ElementMesh mesh = buildElementMesh(surfaces, 0.25);
