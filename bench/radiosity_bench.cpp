@@ -12,7 +12,11 @@
 //     --benchmark_report_aggregates_only=true   (one line)
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,15 +58,58 @@ std::vector<RadiositySurface> room(bool hanging) {
   return surfaces;
 }
 
+// A strategy that counts, per TBB thread, the factors it is asked for: how
+// the work of a shot is shared between the threads (worker_share: the
+// fraction not done by the thread that runs the solve).
+class CountingVisibility final : public ElementVisibility {
+ public:
+  explicit CountingVisibility(std::shared_ptr<const ElementVisibility> inner)
+      : inner_(std::move(inner)) {}
+  std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
+                                       const ElementMesh& mesh) const override {
+    return std::make_unique<Shot>(inner_->shot(shooter, shooterSurface, mesh), *this);
+  }
+  std::string_view name() const override { return inner_->name(); }
+  double workerShare() const {
+    const double main = static_cast<double>(calls_[0].load());
+    double all = 0;
+    for (const auto& c : calls_)
+      all += static_cast<double>(c.load());
+    return all > 0 ? 1 - main / all : 0;
+  }
+
+ private:
+  struct Shot final : ShotVisibility {
+    Shot(std::unique_ptr<ShotVisibility> shot, const CountingVisibility& counting)
+        : inner(std::move(shot)), owner(counting) {}
+    double factor(std::size_t element) const override {
+      const int thread = tbb::this_task_arena::current_thread_index();
+      owner.calls_[static_cast<std::size_t>(std::clamp(thread, 0, 7))].fetch_add(
+          1, std::memory_order_relaxed);
+      return inner->factor(element);
+    }
+    std::unique_ptr<ShotVisibility> inner;
+    const CountingVisibility& owner;
+  };
+  std::shared_ptr<const ElementVisibility> inner_;
+  mutable std::array<std::atomic<long long>, 8> calls_{};
+};
+
 void solve(benchmark::State& state, const std::vector<RadiositySurface>& surfaces,
            RadiosityOptions options, int threads) {
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(threads));
+  std::shared_ptr<const CountingVisibility> counting;
+  if (options.visibility) {
+    counting = std::make_shared<CountingVisibility>(options.visibility);
+    options.visibility = counting;
+  }
   IndirectSolution last;
   for (auto _ : state) {
     last = solveIndirect(surfaces, options);
     benchmark::DoNotOptimize(last.indirect.data());
   }
+  if (counting) state.counters["worker_share"] = counting->workerShare();
   state.counters["elements"] = static_cast<double>(last.mesh.elements.size());
   state.counters["shots"] = static_cast<double>(last.shots);
   state.counters["shots_per_s"] =

@@ -5,8 +5,9 @@
 // BENCHMARKS.md.
 //
 // Per shot, the occluders in the shaft of the shooter and each receiving
-// surface are found once, and again with the element's own shaft
-// (solver/shot_occluders.h); an element with none gets the exact kernel.
+// surface are found once, and culled again by box and plane for each
+// element (solver/shot_occluders.h); an element with none gets the exact
+// kernel.
 // For the others the shooter is cut into sub-patches (its triangles, each
 // cut into k x k equal triangles, the same for every receiver: the result is
 // deterministic and independent of the thread count), and one shadow ray

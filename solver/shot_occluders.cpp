@@ -49,7 +49,11 @@ OccluderSet radiosityOccluders(std::span<const RadiositySurface> surfaces) {
 ShotOccluders::ShotOccluders(const PolygonEmitter& shooter, int shooterSurface,
                              const ElementMesh& mesh, const OccluderSet& occluders,
                              std::span<const std::vector<Vec3d>> outlines)
-    : shooter_(shooter), mesh_(mesh), occluders_(occluders), near_(mesh.surfaceCount()) {
+    : shooter_(shooter),
+      shooterBounds_(Bounds::of(shooter.vertices)),
+      mesh_(mesh),
+      occluders_(occluders),
+      near_(mesh.surfaceCount()) {
   tbb::parallel_for(std::size_t(0), mesh.surfaceCount(), [&](std::size_t s) {
     if (static_cast<int>(s) == shooterSurface || mesh.elementsOf(s).empty()) return;
     const Shaft shaft(shooter.vertices, outlines[s]);
@@ -72,6 +76,20 @@ std::vector<int> ShotOccluders::ofElement(const RadiosityElement& element) const
                            occluders_.bounds(k)))
       closer.push_back(k);
   return closer;
+}
+
+bool ShotOccluders::mayBlock(const RadiosityElement& element) const {
+  const std::vector<int>& near = near_[static_cast<std::size_t>(element.surface)];
+  if (near.empty()) return false;
+  const auto corners = mesh_.corners(element);
+  Bounds box = shooterBounds_;
+  for (const Vec3d& c : corners)
+    box.extend(c);
+  for (int k : near)
+    if (occluders_.bounds(k).overlaps(box) &&
+        !onOneSide(occluders_.plane(k), shooter_.vertices, corners))
+      return true;
+  return false;
 }
 
 }  // namespace isolux

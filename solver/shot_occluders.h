@@ -38,11 +38,17 @@ class ShotOccluders {
   // Those of the element's surface that may also block light between the
   // shooter and the element (its triangle's shaft, the same plane test).
   std::vector<int> ofElement(const RadiosityElement& element) const;
+  // A cheaper, coarser test for the same element: false when no candidate
+  // of its surface overlaps the box around the shooter and the element, or
+  // every one that does has both on one side of its plane (then nothing
+  // can block; true does not mean something does).
+  bool mayBlock(const RadiosityElement& element) const;
 
   const OccluderSet& occluders() const { return occluders_; }
 
  private:
   const PolygonEmitter shooter_;
+  const Bounds shooterBounds_;
   const ElementMesh& mesh_;
   const OccluderSet& occluders_;
   std::vector<std::vector<int>> near_;

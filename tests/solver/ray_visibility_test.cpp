@@ -71,7 +71,7 @@ ShotErrors compareShots(const std::vector<RadiositySurface>& scene, double eleme
 }
 
 // Per shot, the flux the rays misplace is at most 5% of the flux received
-// (measured: 0.9%, 2.9% and 0.14% with 16 rays per triangle; the box's
+// (measured: 0.9%, 2.9% and 0.13% with 16 rays per triangle; the box's
 // lamp is one large shooter), only elements in partial shadow differ, and
 // the exact fallback for partial shadow leaves only the shadows that pass
 // between the rays (measured: 0.02%, 0.0006%, 0.01%).
@@ -108,9 +108,9 @@ TEST(RayVisibility, NoOccluderMeansTheExactKernel) {
 
 // Whole solves: the indirect light with rays against the same solve with
 // exact backprojection, element by element (within 5% of the largest
-// value; measured 1.2-1.5% in the Cornell box, 2.9% under the box) and in
-// total (2%; measured 0.15-0.2% and 0.95%); the lamps' direct light
-// within 5% in L1 (measured 0.26% and 2.6%).
+// value; measured 1.2-1.3% in the Cornell box, 2.9% under the box) and in
+// total (2%; measured 0.2-0.3% and 0.95%); the lamps' direct light
+// within 5% in L1 (measured 0.15% and 2.6%).
 void expectIndirectClose(const std::vector<RadiositySurface>& scene, double elementSize,
                          const char* name) {
   RadiosityOptions options;
