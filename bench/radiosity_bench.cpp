@@ -171,7 +171,7 @@ std::vector<RadiositySurface> shippedScene(const std::string& name) {
 // range(0): element edge in mm; range(1): visibility (0 shadow rays, 1 rays
 // with exact backprojection where they disagree, 2 rays' visible fraction,
 // 3 exact backprojection); range(2): threads; range(3): at most this many
-// shots (0: to the tolerance).
+// shots (0: to the tolerance); range(4): shots per pass (1: one at a time).
 void shipped(benchmark::State& state, const char* name) {
   static std::string loaded;
   static std::vector<RadiositySurface> surfaces;
@@ -179,6 +179,7 @@ void shipped(benchmark::State& state, const char* name) {
   RadiosityOptions options;
   options.elementSize = static_cast<double>(state.range(0)) / 1000;
   options.maxShots = state.range(3);
+  options.shotsPerPass = static_cast<int>(state.range(4));
   switch (state.range(1)) {
     case 0:
       options.visibility = std::make_shared<RayVisibility>(surfaces);
@@ -200,17 +201,22 @@ void shipped(benchmark::State& state, const char* name) {
 void BM_Cornell(benchmark::State& state) {
   shipped(state, "cornell/cornell.json");
 }
-// 139 mm: isolux solve's default for the box (540 elements); 50 mm:
-// 4044 elements, the shots capped for backprojection's sake.
+// 139 mm: about isolux solve's default for the box (524 elements); 50 mm:
+// 3700 elements, the shots capped (at 504, a multiple of 8) for
+// backprojection's sake.
 BENCHMARK(BM_Cornell)
-    ->ArgNames({"size_mm", "visibility", "threads", "max_shots"})
-    ->Args({139, 0, 1, 0})
-    ->Args({139, 0, 2, 0})
-    ->Args({139, 2, 1, 0})
-    ->Args({139, 3, 1, 0})
-    ->Args({50, 0, 1, 500})
-    ->Args({50, 0, 2, 500})
-    ->Args({50, 3, 1, 500})
+    ->ArgNames({"size_mm", "visibility", "threads", "max_shots", "per_pass"})
+    ->Args({139, 0, 1, 0, 1})
+    ->Args({139, 0, 2, 0, 1})
+    ->Args({139, 0, 1, 0, 8})
+    ->Args({139, 0, 2, 0, 8})
+    ->Args({139, 2, 1, 0, 1})
+    ->Args({139, 3, 1, 0, 1})
+    ->Args({50, 0, 1, 504, 1})
+    ->Args({50, 0, 2, 504, 1})
+    ->Args({50, 0, 1, 504, 8})
+    ->Args({50, 0, 2, 504, 8})
+    ->Args({50, 3, 1, 504, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -219,12 +225,13 @@ void BM_Office(benchmark::State& state) {
 }
 // 1 m: isolux solve's default for the office.
 BENCHMARK(BM_Office)
-    ->ArgNames({"size_mm", "visibility", "threads", "max_shots"})
-    ->Args({1000, 0, 1, 0})
-    ->Args({1000, 0, 2, 0})
-    ->Args({1000, 0, 1, 500})
-    ->Args({1000, 0, 2, 500})
-    ->Args({1000, 3, 1, 500})
+    ->ArgNames({"size_mm", "visibility", "threads", "max_shots", "per_pass"})
+    ->Args({1000, 0, 1, 0, 1})
+    ->Args({1000, 0, 2, 0, 1})
+    ->Args({1000, 0, 1, 0, 8})
+    ->Args({1000, 0, 2, 0, 8})
+    ->Args({1000, 0, 1, 504, 1})
+    ->Args({1000, 3, 1, 504, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

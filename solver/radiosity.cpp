@@ -151,33 +151,42 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
   balance.injected = unshotFlux(shooters);
 
   // Shoot until the unshot flux is small in every channel. The elements are
-  // handled in fixed chunks, in parallel: a chunk receives the shot and
-  // then sums its own unshot flux and finds its strongest shooter for the
-  // next round; the chunks' sums are then added in chunk order, so results
-  // do not depend on the number of threads.
+  // handled in fixed chunks, in parallel: a chunk receives the pass's shots
+  // and then sums its own unshot flux and finds its strongest shooter for
+  // the next pass; the chunks' sums are then added in chunk order, so
+  // results do not depend on the number of threads.
   const long long maxShots =
       options.maxShots > 0 ? options.maxShots : 1000 * static_cast<long long>(shooters.size());
+  ISOLUX_CHECK_GE(options.shotsPerPass, 1);
+  const auto perPass = static_cast<std::size_t>(options.shotsPerPass);
   constexpr std::size_t kChunk = 64;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   struct ChunkSums {
-    double received = 0;  // sum_i A_i F_ij over the chunk, m^2
-    Rgb absorbed;         // W
-    Rgb unshot;           // unshot flux left in the chunk, W
-    double most = -1;     // the chunk's largest unshot power (luminance), W
+    std::vector<double> received;  // per shot of the pass: sum_i A_i F_ij over the chunk, m^2
+    Rgb absorbed;                  // W
+    Rgb unshot;                    // unshot flux left in the chunk, W
+    double most = -1;              // the chunk's largest unshot power (luminance), W
     std::size_t best = 0;
   };
+  struct Shot {
+    std::unique_ptr<ShotVisibility> visibility;
+    Rgb dB;  // the unshot radiosity shot, W/m^2
+    bool fromEmitter = false;
+  };
   std::vector<ChunkSums> sums(chunks);
-  // One chunk's share of a shot (none when `shot` is null), then its sums.
-  auto receive = [&](std::size_t c, const ShotVisibility* shot, const Rgb& dB, bool fromEmitter) {
+  // One chunk's share of the pass's shots (none at first), then its sums.
+  auto receive = [&](std::size_t c, std::span<const Shot> pass) {
     ChunkSums sum;
+    sum.received.assign(pass.size(), 0.0);
     const std::size_t end = std::min(n, (c + 1) * kChunk);
     for (std::size_t i = c * kChunk; i < end; ++i) {
       Shooter& receiver = shooters[firstElementShooter + i];
-      const double f = shot ? shot->factor(i) / kPi : 0.0;
-      if (f > 0) {
-        sum.received += receiver.area * f;
-        const Rgb irradiance = dB * f;
-        (fromEmitter ? out.direct[i] : out.indirect[i]) += irradiance;
+      for (std::size_t k = 0; k < pass.size(); ++k) {
+        const double f = pass[k].visibility->factor(i) / kPi;
+        if (!(f > 0)) continue;
+        sum.received[k] += receiver.area * f;
+        const Rgb irradiance = pass[k].dB * f;
+        (pass[k].fromEmitter ? out.direct[i] : out.indirect[i]) += irradiance;
         const Rgb rho = reflectanceOf(i);
         receiver.unshot += rho * irradiance;
         sum.absorbed += (Rgb{1, 1, 1} + rho * -1.0) * irradiance * receiver.area;
@@ -186,34 +195,34 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
       const double power = luminance(receiver.unshot) * receiver.area;
       if (power > sum.most) sum.most = power, sum.best = firstElementShooter + i;
     }
-    sums[c] = sum;
+    sums[c] = std::move(sum);
   };
-  auto shootAndScan = [&](const ShotVisibility* shot, const Rgb& dB, bool fromEmitter) {
-    // One task per chunk: a shot is short (n kernel calls), so tasks must be
-    // ready for the second thread at once.
+  auto shootAndScan = [&](std::span<const Shot> pass) {
+    // One task per chunk: a pass is short, so tasks must be ready for the
+    // second thread at once.
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, chunks, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
           for (std::size_t c = range.begin(); c < range.end(); ++c)
-            receive(c, shot, dB, fromEmitter);
+            receive(c, pass);
         },
         tbb::simple_partitioner());
   };
-  shootAndScan(nullptr, {}, false);
+  shootAndScan({});
+  std::vector<std::pair<double, std::size_t>> candidates;  // (unshot power, shooter)
+  std::vector<Shot> pass;
   for (;;) {
-    // The unshot flux and the strongest shooter: the emitters' own
-    // polygons, then the chunks.
+    // The unshot flux and the candidates: the emitters' own polygons, then
+    // each chunk's strongest.
     Rgb unshot;
-    std::size_t j = 0;
-    double most = -1;
+    candidates.clear();
     for (std::size_t k = 0; k < firstElementShooter; ++k) {
       unshot += shooters[k].unshot * shooters[k].area;
-      const double power = luminance(shooters[k].unshot) * shooters[k].area;
-      if (power > most) most = power, j = k;
+      candidates.push_back({luminance(shooters[k].unshot) * shooters[k].area, k});
     }
     for (const ChunkSums& sum : sums) {
       unshot += sum.unshot;
-      if (sum.most > most) most = sum.most, j = sum.best;
+      candidates.push_back({sum.most, sum.best});
     }
     out.unshotRatio = worstRatio(unshot, balance.injected);
     if (out.unshotRatio <= options.tolerance) {
@@ -222,20 +231,37 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
     }
     if (out.shots >= maxShots) break;
 
-    throwIfCancelled();  // Ctrl-C between shots: a long solve stops cleanly
-    Shooter& shooter = shooters[j];
-    const Rgb shot = shooter.unshot;
-    shooter.unshot = {};
-    ++out.shots;
-    const std::unique_ptr<ShotVisibility> shotVisibility =
-        visibility->shot(shooter.polygon, shooter.surface, mesh);
-    shootAndScan(shotVisibility.get(), shot, shooter.element < 0);
-    double received = 0;
-    for (const ChunkSums& sum : sums) {
-      received += sum.received;
-      balance.absorbed += sum.absorbed;
+    throwIfCancelled();  // Ctrl-C between passes: a long solve stops cleanly
+    // The strongest shooter, and with it up to shotsPerPass - 1 more of at
+    // least half its power (ties by index: deterministic): one parallel
+    // region long enough for both threads.
+    const std::size_t take =
+        std::min({perPass, candidates.size(), static_cast<std::size_t>(maxShots - out.shots)});
+    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(take),
+                      candidates.end(), [](const auto& a, const auto& b) {
+                        return a.first > b.first || (a.first == b.first && a.second < b.second);
+                      });
+    pass.clear();
+    for (std::size_t k = 0; k < take; ++k) {
+      if (k > 0 && !(candidates[k].first >= 0.5 * candidates[0].first)) break;
+      Shooter& shooter = shooters[candidates[k].second];
+      pass.push_back({nullptr, shooter.unshot, shooter.element < 0});
+      shooter.unshot = {};
     }
-    balance.escaped += shot * (shooter.area - received);
+    out.shots += static_cast<long long>(pass.size());
+    tbb::parallel_for(std::size_t(0), pass.size(), [&](std::size_t k) {
+      const Shooter& shooter = shooters[candidates[k].second];
+      pass[k].visibility = visibility->shot(shooter.polygon, shooter.surface, mesh);
+    });
+    shootAndScan(pass);
+    for (std::size_t k = 0; k < pass.size(); ++k) {
+      double received = 0;
+      for (const ChunkSums& sum : sums)
+        received += sum.received[k];
+      balance.escaped += pass[k].dB * (shooters[candidates[k].second].area - received);
+    }
+    for (const ChunkSums& sum : sums)
+      balance.absorbed += sum.absorbed;
   }
   balance.unshot = unshotFlux(shooters);
 

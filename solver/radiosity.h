@@ -15,8 +15,9 @@
 // escapes (openings; in a closed room, the discretization's deficit).
 //
 // Shooting order: always the shooter with the most unshot power (the Rec.
-// 709 luminance of its unshot flux). Stop when, in every channel, the
-// unshot flux left is at most `tolerance` times the flux put in.
+// 709 luminance of its unshot flux), with up to shotsPerPass - 1 others of
+// at least half its power in the same pass. Stop when, in every channel,
+// the unshot flux left is at most `tolerance` times the flux put in.
 //
 // Energy balance (per channel, exact for the discretization): the flux put
 // in (injected) equals absorbed + escaped + unshot, where every term is a
@@ -46,8 +47,13 @@ struct RadiosityOptions {
   // reflectance very close to 1 gets there; the result then says
   // converged = false.
   long long maxShots = 0;
+  // Shooters per pass: the strongest, and up to shotsPerPass - 1 more of
+  // at least half its unshot power, shot in one parallel region over the
+  // elements (a single shot is too short for a second thread to join;
+  // BENCHMARKS.md). 1: classic progressive refinement, one at a time.
+  int shotsPerPass = 8;
   // Visibility; null: chooseVisibility(surfaces) (the enclosure test, else
-  // backprojection).
+  // shadow rays).
   std::shared_ptr<const ElementVisibility> visibility;
 };
 
