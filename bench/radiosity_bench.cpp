@@ -8,8 +8,10 @@
 // emitters shooting first; everything is timed (meshing, every shot, the
 // fields). Figures in BENCHMARKS.md.
 //
-//   build/release/bench/isolux_bench_radiosity --benchmark_repetitions=3
-//     --benchmark_report_aggregates_only=true   (one line)
+//   build/release/bench/isolux_bench_radiosity --benchmark_filter=BM_ProgressiveRefinement
+//     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true   (one line)
+//   build/release/bench/isolux_bench_radiosity --benchmark_filter='BM_Cornell|BM_Office'
+//     (the backprojection lines take minutes each)
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>

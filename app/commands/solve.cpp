@@ -89,9 +89,9 @@ scene's "settings" give defaults for --method,
                     on uniform elements, docs/radiosity.md; shadow rays
                     where something may block). --interreflection (the
                     default) is accepted.
-  --element-size M  the elements' longest edge, m (default: 0.5, or a
-                    twentieth of the scene's bounding-box diagonal if that
-                    is smaller)
+  --element-size M  the elements' longest edge, m (default: about 400
+                    elements over the scene's area A, sqrt(4 A / 400) m, at
+                    most 1 m)
   --unshot R        stop when unshot flux / reflected flux <= R (default
                     0.001)
   --quiet           no progress on stderr (only errors)
