@@ -108,8 +108,8 @@ TEST(RayVisibility, NoOccluderMeansTheExactKernel) {
 
 // Whole solves: the indirect light with rays against the same solve with
 // exact backprojection, element by element (within 5% of the largest
-// value; measured 1.2-1.3% in the Cornell box, 2.9% under the box) and in
-// total (2%; measured 0.2-0.3% and 0.95%); the lamps' direct light
+// value; measured 1.2-1.3% in the Cornell box, 1.4% under the box) and in
+// total (2%; measured 0.2% and 1.1%); the lamps' direct light
 // within 5% in L1 (measured 0.15% and 2.6%).
 void expectIndirectClose(const std::vector<RadiositySurface>& scene, double elementSize,
                          const char* name) {
