@@ -236,14 +236,14 @@ void RayScene::intersect(std::span<const Ray> rays, std::span<RayHit> hits,
 }
 
 void RayScene::occluded(std::span<const ShadowRay> segments, std::span<std::uint8_t> blocked,
-                        std::span<const int> ignore, double endGap) const {
+                        std::span<const int> ignore, double endGap, bool coherent) const {
   ISOLUX_CHECK_EQ(segments.size(), blocked.size());
   ISOLUX_CHECK(endGap >= 0 && endGap < 0.5);
   State& s = *state_;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, segments.size(), kBlock),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       IgnoreContext context;
-                      s.initContext(context, ignore, false);
+                      s.initContext(context, ignore, coherent);
                       RTCRay block[kBlock];
                       for (std::size_t b = range.begin(); b < range.end(); b += kBlock) {
                         const std::size_t m = std::min(kBlock, range.end() - b);

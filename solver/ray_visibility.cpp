@@ -83,7 +83,7 @@ class RayShot final : public ShotVisibility {
       patchOf.push_back(k);
     }
     blocked.assign(segments.size(), 0);
-    rays_.occluded(segments, blocked, {}, 0.0);
+    rays_.occluded(segments, blocked, {}, 0.0, true);  // one origin: coherent
     const auto hidden = static_cast<std::size_t>(std::count(blocked.begin(), blocked.end(), 1));
     if (hidden == 0) return unblocked;
 
