@@ -240,24 +240,30 @@ void RayScene::occluded(std::span<const ShadowRay> segments, std::span<std::uint
   ISOLUX_CHECK_EQ(segments.size(), blocked.size());
   ISOLUX_CHECK(endGap >= 0 && endGap < 0.5);
   State& s = *state_;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, segments.size(), kBlock),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      IgnoreContext context;
-                      s.initContext(context, ignore, coherent);
-                      RTCRay block[kBlock];
-                      for (std::size_t b = range.begin(); b < range.end(); b += kBlock) {
-                        const std::size_t m = std::min(kBlock, range.end() - b);
-                        for (std::size_t k = 0; k < m; ++k) {
-                          const ShadowRay& g = segments[b + k];
-                          toEmbree(Ray{g.from, g.to - g.from, endGap, 1 - endGap}, block[k]);
-                        }
-                        rtcOccluded1M(s.scene, &context.base, block, static_cast<unsigned>(m),
-                                      sizeof(RTCRay));
-                        // Embree marks a blocked ray by setting tfar to -infinity.
-                        for (std::size_t k = 0; k < m; ++k)
-                          blocked[b + k] = block[k].tfar < 0 ? 1 : 0;
-                      }
-                    });
+  auto trace = [&](const tbb::blocked_range<std::size_t>& range) {
+    IgnoreContext context;
+    s.initContext(context, ignore, coherent);
+    RTCRay block[kBlock];
+    for (std::size_t b = range.begin(); b < range.end(); b += kBlock) {
+      const std::size_t m = std::min(kBlock, range.end() - b);
+      for (std::size_t k = 0; k < m; ++k) {
+        const ShadowRay& g = segments[b + k];
+        toEmbree(Ray{g.from, g.to - g.from, endGap, 1 - endGap}, block[k]);
+      }
+      rtcOccluded1M(s.scene, &context.base, block, static_cast<unsigned>(m), sizeof(RTCRay));
+      // Embree marks a blocked ray by setting tfar to -infinity.
+      for (std::size_t k = 0; k < m; ++k)
+        blocked[b + k] = block[k].tfar < 0 ? 1 : 0;
+    }
+  };
+  // One block needs no task (and a caller inside a TBB task, as
+  // solver/ray_visibility.cpp's, no nested parallel region).
+  const tbb::blocked_range<std::size_t> all(0, segments.size(), kBlock);
+  if (segments.size() <= kBlock) {
+    trace(all);
+  } else {
+    tbb::parallel_for(all, trace);
+  }
   s.check("rtcOccluded1M");
 }
 
