@@ -84,7 +84,8 @@ class RayScene {
   // excluded by a relative margin `endGap` of the segment's length on each
   // side (so a segment between points on two surfaces is not blocked by
   // those surfaces, even without ignoring them, unless it grazes them).
-  // In parallel (TBB); thread-safe. `coherent` tells Embree the segments
+  // In parallel (TBB) above 256 segments, in the calling thread up to
+  // that; thread-safe. `coherent` tells Embree the segments
   // are neighbours (one origin, nearby directions: 23% faster for the
   // shadow rays of solver/ray_visibility.h).
   void occluded(std::span<const ShadowRay> segments, std::span<std::uint8_t> blocked,

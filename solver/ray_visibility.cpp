@@ -38,6 +38,15 @@ std::vector<Patch> subPatches(std::span<const Vec3d> polygon, int k) {
   return out;
 }
 
+// The rays RayScene::occluded traces in the calling thread (its block).
+constexpr std::size_t kOneBlock = 256;
+
+struct Scratch {
+  std::vector<ShadowRay> segments;
+  std::vector<std::size_t> patchOf;  // the sub-patch of each segment
+  std::vector<std::uint8_t> blocked;
+};
+
 class RayShot final : public ShotVisibility {
  public:
   RayShot(const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh,
@@ -67,11 +76,17 @@ class RayShot final : public ShotVisibility {
     if (!near_.mayBlock(e)) return unblocked;
 
     // One ray per sub-patch whose centroid is in front of both planes; the
-    // others send (nearly) no light and count as free.
-    // Per-thread scratch: no allocation per element.
-    thread_local std::vector<ShadowRay> segments;
-    thread_local std::vector<std::size_t> patchOf;
-    thread_local std::vector<std::uint8_t> blocked;
+    // others send (nearly) no light and count as free. Per-thread scratch,
+    // no allocation per element: safe while the rays fit in one of
+    // RayScene's blocks, which it traces in this thread, without a TBB
+    // task (a nested parallel region could run another element's factor
+    // on this thread meanwhile); a larger shooter gets its own buffers.
+    thread_local Scratch shared;
+    Scratch own;
+    Scratch& scratch = centroids_.size() <= kOneBlock ? shared : own;
+    std::vector<ShadowRay>& segments = scratch.segments;
+    std::vector<std::size_t>& patchOf = scratch.patchOf;
+    std::vector<std::uint8_t>& blocked = scratch.blocked;
     segments.clear();
     patchOf.clear();
     for (std::size_t k = 0; k < centroids_.size(); ++k) {

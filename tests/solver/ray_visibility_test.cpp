@@ -14,6 +14,7 @@
 #include <random>
 
 #include "sampling/irradiance.h"
+#include "solver/monte_carlo.h"
 #include "solver/radiosity.h"
 #include "tests/solver/radiosity_scenes.h"
 
@@ -80,18 +81,24 @@ TEST(RayVisibility, ShotsAgreeWithBackprojectionPastOccluders) {
     const char* name;
     std::vector<RadiositySurface> scene;
     double elementSize;
+    int shooters = 16;  // the lamps, then random elements
   };
+  // The corner's lamp as a 24-gon: 22 triangles, 352 rays per element,
+  // more than RayScene traces in the calling thread.
+  auto discLamp = test::furnishedCorner();
+  discLamp[3].outer = discPolygon({1, 1, 1.5}, {0, 0, -1}, 0.5, 24);
   const Case cases[] = {{"furnished corner", test::furnishedCorner(), 0.3},
+                        {"disc lamp", discLamp, 0.5, 1},
                         {"box above a floor", test::boxAboveFloor(), 0.2},
                         {"Cornell box", test::cornellBox(), 0.1}};
   for (const Case& c : cases) {
     const RayVisibility subPatches(c.scene);
-    const ShotErrors e = compareShots(c.scene, c.elementSize, subPatches, 16);
-    EXPECT_GT(e.shadowed, 50) << c.name << ": the scene must actually shadow";
+    const ShotErrors e = compareShots(c.scene, c.elementSize, subPatches, c.shooters);
+    EXPECT_GT(e.shadowed, 10 * c.shooters / 4) << c.name << ": the scene must actually shadow";
     EXPECT_LT(e.flux, 0.05 * e.exact) << c.name;
     EXPECT_LT(e.differing, e.shadowed) << c.name;
     const RayVisibility fallback(c.scene, 4, RayVisibility::Partial::kBackprojection);
-    const ShotErrors f = compareShots(c.scene, c.elementSize, fallback, 16);
+    const ShotErrors f = compareShots(c.scene, c.elementSize, fallback, c.shooters);
     EXPECT_LT(f.flux, 0.5 * e.flux + 1e-12 * e.exact) << c.name;
   }
 }
