@@ -96,6 +96,20 @@ std::vector<Vec3d> discPolygon(const Vec3d& center, const Vec3d& normal, double 
   return out;
 }
 
+double shadowPlaneTolerance(double sceneScale, const Vec3d& x) {
+  return kPlaneTolerance * std::max(sceneScale, maxAbsComponent(x));
+}
+
+ShadowRay shadowSegment(const Vec3d& x, const Vec3d& y, double r, double cosX, double cosY,
+                        double tolerance) {
+  // Cut each end where the segment is within `tolerance` of that end's
+  // plane (its distance from the plane grows as t r cos).
+  const double gapX = std::clamp(tolerance / (r * cosX), kRelativeGap, kMaxGap);
+  const double gapY = std::clamp(tolerance / (r * cosY), kRelativeGap, kMaxGap);
+  const Vec3d d = y - x;
+  return {x + gapX * d, y - gapY * d};
+}
+
 namespace {
 
 RayScene buildScene(std::span<const std::vector<Vec3d>> blockers) {
@@ -129,7 +143,7 @@ void MonteCarloDirect::drawChunk(int emitter, const Vec3d& x, const Vec3d& n,
                                  const CounterRandom& random, std::uint64_t first,
                                  std::uint64_t count, Chunk& chunk) const {
   const EmitterAreaSampler& sampler = samplers_[static_cast<std::size_t>(emitter)];
-  const double tolerance = kPlaneTolerance * std::max(sceneScale_, maxAbsComponent(x));
+  const double tolerance = shadowPlaneTolerance(sceneScale_, x);
   chunk.value.assign(count, 0.0);
   chunk.rayOf.assign(count, -1);
   chunk.rays.clear();
@@ -143,12 +157,8 @@ void MonteCarloDirect::drawChunk(int emitter, const Vec3d& x, const Vec3d& n,
     const double cosX = dot(n, d) / r, cosY = -dot(sampler.normal(), d) / r;
     if (!(cosX > 0 && cosY > 0)) continue;
     chunk.value[k] = sampler.radiance() * sampler.area() * cosX * cosY / r2;
-    // Cut each end where the segment is within `tolerance` of that end's
-    // plane (its distance from the plane grows as t r cos).
-    const double gapX = std::clamp(tolerance / (r * cosX), kRelativeGap, kMaxGap);
-    const double gapY = std::clamp(tolerance / (r * cosY), kRelativeGap, kMaxGap);
     chunk.rayOf[k] = static_cast<std::int64_t>(chunk.rays.size());
-    chunk.rays.push_back({x + gapX * d, y - gapY * d});
+    chunk.rays.push_back(shadowSegment(x, y, r, cosX, cosY, tolerance));
   }
   chunk.blocked.assign(chunk.rays.size(), 0);
   rays_.occluded(chunk.rays, chunk.blocked, {}, 0.0);

@@ -90,6 +90,17 @@ class EmitterAreaSampler {
 std::vector<Vec3d> discPolygon(const Vec3d& center, const Vec3d& normal, double radius,
                                int count = 256);
 
+// The shadow-ray rule above, shared with the path tracer (solver/
+// path_tracer.h). `tolerance` (m) is how far off an end's plane a blocker
+// must be to count: kPlaneTolerance times the scene's size.
+double shadowPlaneTolerance(double sceneScale, const Vec3d& x);
+// The segment from x to y (r = |y - x|, cosX and cosY > 0 the cosines of
+// the segment with x's and y's planes' normals) shortened at each end by
+// the larger of a tiny relative gap and the length over which it stays
+// within `tolerance` of that end's plane, at most a quarter of it.
+ShadowRay shadowSegment(const Vec3d& x, const Vec3d& y, double r, double cosX, double cosY,
+                        double tolerance);
+
 class MonteCarloDirect {
  public:
   // `emitters` are sampled; `blockers` are every surface that may block
