@@ -36,6 +36,21 @@ MonteCarloDirect monteCarloOf(const Scene& scene) {
   return MonteCarloDirect(scene.emitters(), blockers);
 }
 
+PathTracer pathTracerOf(const Scene& scene) {
+  std::vector<PathSurface> surfaces;
+  surfaces.reserve(scene.surfaces.size());
+  for (const Surface& s : scene.surfaces)
+    surfaces.push_back({s.disc ? discPolygon(s.disc->center, s.disc->normal, s.disc->radius)
+                               : s.vertices,
+                        s.reflectance});
+  const std::vector<Emitter> shapes = scene.emitters();
+  const std::vector<Rgb> radiances = scene.emitterRadiances();
+  std::vector<PathEmitter> emitters;
+  for (std::size_t e = 0; e < shapes.size(); ++e)
+    emitters.push_back({shapes[e], radiances[e]});
+  return PathTracer(std::move(emitters), surfaces);
+}
+
 void refuseShadowedSegment(const Scene& scene, const Vec3d& from, const Vec3d& to) {
   std::vector<int> emitterSurfaces;
   const DirectLight light = directLightOf(scene, &emitterSurfaces);

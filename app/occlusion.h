@@ -7,6 +7,7 @@
 #include "io/scene.h"
 #include "solver/direct_light.h"
 #include "solver/monte_carlo.h"
+#include "solver/path_tracer.h"
 
 namespace isolux {
 
@@ -23,6 +24,12 @@ DirectLight directLightOf(const Scene& scene, std::vector<int>* emitterSurfaces 
 // included. A disc, which shadow rays cannot hit as such, blocks light as a
 // regular 256-gon of the disc's area (an approximation for blocking only).
 MonteCarloDirect monteCarloOf(const Scene& scene);
+
+// The path tracer over the scene (solver/path_tracer.h): every surface a
+// polygon that paths hit and shadow rays are blocked by (a disc as the
+// 256-gon above), with its reflectance per channel; every emitter sampled
+// (discs exactly) with its emission per channel.
+PathTracer pathTracerOf(const Scene& scene);
 
 // Structured sampling along a segment assumes the segment is in full light
 // of every emitter (seed Sec. 3). Throws InputError naming the first

@@ -24,6 +24,8 @@ int runReproduce(std::span<const std::string> args);
 int runRender(std::span<const std::string> args);
 int runExport(std::span<const std::string> args);
 int runBatch(std::span<const std::string> args);
+int runReference(std::span<const std::string> args);
+int runCompare(std::span<const std::string> args);
 
 inline constexpr Command kCommands[] = {
     {"irradiance", "direct irradiance at receiver points (exact, per emitter)", &runIrradiance},
@@ -40,6 +42,9 @@ inline constexpr Command kCommands[] = {
     {"export", "a solved field as a triangle mesh of small elements (PLY or VTP)", &runExport},
     {"batch", "many scenes and animations from a manifest, each solved into its own folder",
      &runBatch},
+    {"reference", "a path-traced reference (direct + interreflected) at points on every receiver",
+     &runReference},
+    {"compare", "a solved field against a reference: per-surface relative errors", &runCompare},
 };
 
 }  // namespace isolux

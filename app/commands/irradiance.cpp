@@ -1,8 +1,10 @@
 // `isolux irradiance SCENE.json --points POINTS.csv [--out OUT.csv] [--unoccluded]
-//  [--reference montecarlo [--samples N] [--seed S]]`: the direct irradiance
-// at each receiver point, summed over the emitters, each evaluated exactly
-// (sampling/irradiance.h, solver/direct_light.h), or estimated by the Monte
-// Carlo reference (solver/monte_carlo.h). See docs/cli.md.
+//  [--reference montecarlo|pathtrace [--samples N] [--seed S] [--bounces B]]`:
+// the direct irradiance at each receiver point, summed over the emitters,
+// each evaluated exactly (sampling/irradiance.h, solver/direct_light.h), or
+// estimated by the Monte Carlo reference (solver/monte_carlo.h); or the
+// total irradiance, direct plus interreflected, path traced
+// (solver/path_tracer.h). See docs/cli.md.
 #include <cstdio>
 #include <optional>
 #include <span>
@@ -14,6 +16,7 @@
 #include "app/occlusion.h"
 #include "app/option_values.h"
 #include "app/output.h"
+#include "app/path_trace_cli.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/points.h"
@@ -26,12 +29,14 @@ namespace {
 
 constexpr const char* kHelp =
     R"(Usage: isolux irradiance SCENE.json --points POINTS.csv [--out OUT.csv] [--unoccluded]
-                         [--reference montecarlo [--samples 4096] [--seed 1]]
+                         [--reference montecarlo|pathtrace [--samples 4096] [--seed 1]
+                          [--bounces B]]
 
 The direct irradiance E at each receiver point: the sum over the scene's
 emitters of the exact (closed-form) irradiance from each, or with
---reference its Monte Carlo estimate. Direct light only:
-no interreflection.
+--reference montecarlo its Monte Carlo estimate. Direct light only: no
+interreflection; with --reference pathtrace, the total irradiance (direct
+plus interreflected), path traced.
 
   SCENE.json           the scene (see docs/scene-format.md)
   --points POINTS.csv  the receiver points: a header x,y,z,nx,ny,nz, then
@@ -54,56 +59,95 @@ no interreflection.
                        standard error of the estimate as an extra column.
                        Deterministic: the same output for the same seed,
                        whatever the number of threads. Not with --unoccluded.
-  --samples N          samples per emitter and per point, 2 to 100000000
-                       (default 4096); the standard error falls as 1/sqrt(N)
+  --reference pathtrace
+                       the total irradiance, direct plus diffusely reflected
+                       light, path traced: N paths per point, each emitter
+                       sampled by area with a shadow ray at every vertex,
+                       cosine-weighted bounces off the scene's surfaces with
+                       their reflectance (emitters included), Russian
+                       roulette after 3 bounces. Columns E_direct, E_indirect
+                       and the RGB channels E_r, E_g, E_b, each with its
+                       standard error. Deterministic as montecarlo. Not with
+                       --unoccluded.
+  --samples N          samples per emitter and per point (montecarlo), or
+                       paths per point (pathtrace), 2 to 100000000 (default
+                       4096); the standard error falls as 1/sqrt(N)
   --seed S             the random seed, 0 to 2^63-1 (default 1)
+  --bounces B          pathtrace: at most B bounces after the point, 0 to
+                       1000 (0: direct light only; default: no limit, the
+                       roulette ends every path)
   -h, --help           show this help
 
 Output: CSV with columns x,y,z,nx,ny,nz,E (normals normalized; E in W/m^2,
-or lx for a photometric scene), plus E_standard_error with --reference,
-every number printed with %.17g.
+or lx for a photometric scene), plus E_standard_error with --reference
+(pathtrace: then E_direct, E_direct_standard_error, E_indirect,
+E_indirect_standard_error, E_r, E_g, E_b and their E_r_standard_error,
+E_g_standard_error, E_b_standard_error), every number printed with %.17g.
 Exit status: 0 on success, 2 for bad input or usage (no output written),
 1 for an internal error.
 )";
 
 constexpr OptionSpec kOptions[] = {{"points", true},    {"out", true},     {"unoccluded", false},
-                                   {"reference", true}, {"samples", true}, {"seed", true}};
+                                   {"reference", true}, {"samples", true}, {"seed", true},
+                                   {"bounces", true}};
 
 // A bound so that a slip of the keyboard cannot start a run of days: 1e8
 // shadow rays per point and emitter already take tens of seconds.
 constexpr long long kMaxSamples = 100'000'000;
 
-// The Monte Carlo settings, or nullopt without --reference; every
-// inconsistency is a UsageError.
-std::optional<MonteCarloSettings> referenceSettings(const Arguments& arguments) {
+// What --reference asks for: nothing, the direct Monte Carlo reference, or
+// the path tracer, with their settings; every inconsistency is a
+// UsageError.
+struct ReferenceChoice {
+  enum class Kind { kNone, kMonteCarlo, kPathTrace } kind = Kind::kNone;
+  MonteCarloSettings monteCarlo;
+  PathTracerSettings pathTrace;
+};
+
+ReferenceChoice referenceSettings(const Arguments& arguments) {
+  ReferenceChoice choice;
   const std::optional<std::string> reference = arguments.value("reference");
   if (!reference) {
-    for (const char* option : {"samples", "seed"})
+    for (const char* option : {"samples", "seed", "bounces"})
       if (arguments.value(option))
-        throw UsageError(std::string("irradiance: --") + option + " needs --reference montecarlo");
-    return std::nullopt;
+        throw UsageError(std::string("irradiance: --") + option +
+                         " needs --reference montecarlo or pathtrace");
+    return choice;
   }
-  if (*reference != "montecarlo")
-    throw UsageError("irradiance: --reference: expected 'montecarlo', got '" + *reference + "'");
+  if (*reference == "montecarlo") {
+    choice.kind = ReferenceChoice::Kind::kMonteCarlo;
+  } else if (*reference == "pathtrace") {
+    choice.kind = ReferenceChoice::Kind::kPathTrace;
+  } else {
+    throw UsageError("irradiance: --reference: expected 'montecarlo' or 'pathtrace', got '" +
+                     *reference + "'");
+  }
   if (arguments.flag("unoccluded"))
-    throw UsageError(
-        "irradiance: --reference montecarlo traces shadow rays: it cannot be combined with "
-        "--unoccluded");
-  MonteCarloSettings settings;
+    throw UsageError("irradiance: --reference " + *reference +
+                     " traces shadow rays: it cannot be combined with --unoccluded");
   if (const std::optional<std::string> text = arguments.value("samples")) {
     const long long n = integerOption("irradiance", "samples", *text);
     if (n < 2 || n > kMaxSamples)
       throw UsageError("irradiance: --samples: expected 2 to " + std::to_string(kMaxSamples) +
                        " (the standard error needs two samples), got " + *text);
-    settings.samples = static_cast<std::uint64_t>(n);
+    choice.monteCarlo.samples = choice.pathTrace.samples = static_cast<std::uint64_t>(n);
+  } else {
+    choice.pathTrace.samples = choice.monteCarlo.samples;
   }
   if (const std::optional<std::string> text = arguments.value("seed")) {
     const long long seed = integerOption("irradiance", "seed", *text);
     if (seed < 0)
       throw UsageError("irradiance: --seed: expected a non-negative integer, got " + *text);
-    settings.seed = static_cast<std::uint64_t>(seed);
+    choice.monteCarlo.seed = choice.pathTrace.seed = static_cast<std::uint64_t>(seed);
+  } else {
+    choice.pathTrace.seed = choice.monteCarlo.seed;
   }
-  return settings;
+  if (const std::optional<std::string> text = arguments.value("bounces")) {
+    if (choice.kind != ReferenceChoice::Kind::kPathTrace)
+      throw UsageError("irradiance: --bounces needs --reference pathtrace");
+    choice.pathTrace.maxBounces = bouncesOption("irradiance", *text);
+  }
+  return choice;
 }
 
 // The output CSV of the reference: formatIrradianceCsv's columns plus the
@@ -155,7 +199,7 @@ int runIrradiance(std::span<const std::string> args) {
     throw UsageError("irradiance: missing --points POINTS.csv (see 'isolux irradiance --help')");
   const std::string& scenePath = arguments.positional[0];
   const std::optional<std::string> outPath = arguments.value("out");
-  const std::optional<MonteCarloSettings> reference = referenceSettings(arguments);
+  const ReferenceChoice reference = referenceSettings(arguments);
 
   // Validate everything before touching the output.
   if (outPath) {
@@ -168,10 +212,16 @@ int runIrradiance(std::span<const std::string> args) {
   // Open the output before the computation, so that an unwritable path is
   // reported at once; if anything throws, the temporary is removed.
   CommandOutput output(outPath);
-  if (reference) {
+  if (reference.kind == ReferenceChoice::Kind::kMonteCarlo) {
     const MonteCarloDirect monteCarlo = monteCarloOf(scene);
     output.write(formatReferenceCsv(
-        points, monteCarlo.irradiance(points.positions, points.normals, *reference)));
+        points, monteCarlo.irradiance(points.positions, points.normals, reference.monteCarlo)));
+    return 0;
+  }
+  if (reference.kind == ReferenceChoice::Kind::kPathTrace) {
+    const PathTracer tracer = pathTracerOf(scene);
+    output.write(formatPathTraceCsv(
+        points, tracer.irradiance(points.positions, points.normals, reference.pathTrace)));
     return 0;
   }
   std::vector<double> values;

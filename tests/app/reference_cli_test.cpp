@@ -136,7 +136,8 @@ TEST_F(ReferenceCli, BadOptionsExitTwoAndWriteNothing) {
       {"--reference montecarlo --seed -1", "irradiance: --seed: expected a non-negative"},
       {"--samples 100", "irradiance: --samples needs --reference montecarlo"},
       {"--seed 3", "irradiance: --seed needs --reference montecarlo"},
-      {"--reference exact", "irradiance: --reference: expected 'montecarlo', got 'exact'"},
+      {"--reference exact",
+       "irradiance: --reference: expected 'montecarlo' or 'pathtrace', got 'exact'"},
       {"--reference montecarlo --unoccluded", "irradiance: --reference montecarlo traces"},
   };
   for (const auto& [options, message] : cases) {

@@ -244,14 +244,15 @@ TEST(PathTracer, DirectPartAgreesWithBackprojection) {
   }
 }
 
-// A closed convex box lit by its ceiling: the indirect irradiance at
-// element centroids against progressive radiosity at 0.1 m elements. The
+// A closed convex box lit by a lamp set into its ceiling: the direct and
+// indirect irradiance at element centroids (three per surface, one in a
+// corner) against progressive radiosity at 0.1 m elements. The
 // radiosity values carry their collocation error (O(h^2), a few 1e-3 of
 // the indirect light at this size) and the stopping tolerance, hence the
 // allowance of 1% of the indirect value besides 4 standard errors.
 TEST(PathTracer, AgreesWithProgressiveRadiosityInAClosedBox) {
   const Rgb rho{0.7, 0.5, 0.3};
-  const auto box = closedBox(1, 0.8, 0.6, rho, grey(1));
+  const auto box = insetLampBox(1, 0.8, 0.6, rho, 0.3, grey(10));
   RadiosityOptions options;
   options.elementSize = 0.1;
   options.tolerance = 1e-4;
@@ -261,7 +262,7 @@ TEST(PathTracer, AgreesWithProgressiveRadiosityInAClosedBox) {
   std::vector<std::size_t> elements;
   for (std::size_t s = 0; s < radiosity.mesh.surfaceCount(); ++s) {
     const auto list = radiosity.mesh.elementsOf(s);
-    for (std::size_t k : {list.size() / 3, list.size() / 2 + 7}) {
+    for (std::size_t k : {list.size() / 3, list.size() / 2 + 7, list.size() - 1}) {
       elements.push_back(radiosity.mesh.firstElement[s] + k);
       points.push_back(list[k].centroid);
       normals.push_back(list[k].normal);

@@ -1,0 +1,110 @@
+// Reference tables in (io/reference_csv.h).
+#include "io/reference_csv.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+
+#include "core/error.h"
+#include "io/read_file.h"
+
+namespace isolux {
+
+namespace {
+
+constexpr std::array<std::string_view, 9> kRequired = {
+    "surface_id", "x", "y", "z", "nx", "ny", "nz", "E", "E_standard_error"};
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+std::vector<std::string_view> splitFields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(trim(line.substr(start, comma - start)));
+    if (comma == std::string_view::npos) return fields;
+    start = comma + 1;
+  }
+}
+
+double parseNumber(std::string_view field, const std::string& path, const std::string& place) {
+  double value = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (field.empty() || ec != std::errc() || end != field.data() + field.size() ||
+      !std::isfinite(value))
+    throw InputError(path, place, "'" + std::string(field) + "' is not a finite number");
+  return value;
+}
+
+}  // namespace
+
+ReferenceTable parseReferenceCsv(std::string_view text, const std::string& path) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+  ReferenceTable table;
+  std::vector<std::string_view> header;
+  std::array<std::size_t, kRequired.size()> columnOf{};
+  std::size_t lineNumber = 0, start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    ++lineNumber;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::string_view content = trim(line);
+    if (content.empty() || content.front() == '#') continue;
+    const std::string place = "line " + std::to_string(lineNumber);
+    const std::vector<std::string_view> fields = splitFields(content);
+    if (header.empty()) {
+      // The header: find each required column.
+      header = fields;
+      for (std::size_t k = 0; k < kRequired.size(); ++k) {
+        const auto at = std::find(header.begin(), header.end(), kRequired[k]);
+        if (at == header.end())
+          throw InputError(path, place,
+                           "the header has no column '" + std::string(kRequired[k]) +
+                               "' (a reference table from 'isolux reference' has it)");
+        columnOf[k] = static_cast<std::size_t>(at - header.begin());
+      }
+      continue;
+    }
+    if (fields.size() != header.size())
+      throw InputError(path, place,
+                       "expected " + std::to_string(header.size()) + " values, as the header, found " +
+                           std::to_string(fields.size()));
+    std::array<double, kRequired.size()> v{};
+    for (std::size_t k = 0; k < kRequired.size(); ++k)
+      v[k] = parseNumber(fields[columnOf[k]], path,
+                         place + ", column " + std::to_string(columnOf[k] + 1) + " (" +
+                             std::string(kRequired[k]) + ")");
+    if (!(v[0] >= 0 && v[0] <= 2147483647.0 && v[0] == std::floor(v[0])))
+      throw InputError(path, place + ", column " + std::to_string(columnOf[0] + 1) + " (surface_id)",
+                       "expected a non-negative integer");
+    const Vec3d normal{v[4], v[5], v[6]};
+    const double scale = maxAbsComponent(normal);
+    if (!(scale > 0)) throw InputError(path, place, "the normal (nx, ny, nz) is zero");
+    if (v[8] < 0)
+      throw InputError(path, place + ", column " + std::to_string(columnOf[8] + 1) +
+                                 " (E_standard_error)",
+                       "a standard error cannot be negative");
+    table.surfaceIds.push_back(static_cast<int>(v[0]));
+    table.positions.push_back({v[1], v[2], v[3]});
+    table.normals.push_back(normalize(normal / scale));
+    table.irradiance.push_back(v[7]);
+    table.standardError.push_back(v[8]);
+  }
+  if (header.empty()) throw InputError(path, "", "no header line: not a reference table");
+  return table;
+}
+
+ReferenceTable readReferenceCsv(const std::string& path) {
+  return parseReferenceCsv(readTextFile(path), path);
+}
+
+}  // namespace isolux
