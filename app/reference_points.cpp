@@ -23,7 +23,13 @@ double radicalInverse(std::uint64_t i, std::uint64_t base) {
 
 }  // namespace
 
-std::vector<ReferencePoint> referencePoints(std::span<const Receiver> receivers, int perReceiver) {
+int referencePointCount(double area, int perReceiver, double perSquareMetre) {
+  const double byArea = std::ceil(perSquareMetre * area);
+  return byArea > perReceiver ? static_cast<int>(std::min(byArea, 10000.0)) : perReceiver;
+}
+
+std::vector<ReferencePoint> referencePoints(std::span<const Receiver> receivers, int perReceiver,
+                                            double perSquareMetre) {
   ISOLUX_CHECK_GE(perReceiver, 1);
   std::vector<ReferencePoint> out;
   for (const Receiver& receiver : receivers) {
@@ -45,8 +51,9 @@ std::vector<ReferencePoint> referencePoints(std::span<const Receiver> receivers,
       cumulative.push_back(area);
     }
     ISOLUX_CHECK(!triangles.empty() && area > 0);
-    for (int j = 0; j < perReceiver; ++j) {
-      const double target = (j + 0.5) / perReceiver * area;
+    const int count = referencePointCount(area, perReceiver, perSquareMetre);
+    for (int j = 0; j < count; ++j) {
+      const double target = (j + 0.5) / count * area;
       const std::size_t k = std::min(
           static_cast<std::size_t>(
               std::upper_bound(cumulative.begin(), cumulative.end(), target) - cumulative.begin()),

@@ -27,7 +27,7 @@ namespace {
 
 constexpr const char* kHelp =
     R"(Usage: isolux reference SCENE.json --out REFERENCE.csv [--points-per-surface 16]
-                        [--samples 4096] [--seed 1] [--bounces B]
+                        [--points-per-m2 D] [--samples 4096] [--seed 1] [--bounces B]
 
 A reference for 'isolux compare': the total irradiance (direct plus
 diffusely interreflected light), path traced as 'isolux irradiance
@@ -39,6 +39,8 @@ of one object and material merged), each with its receiver's id.
   --out REFERENCE.csv       the table, written atomically (required)
   --points-per-surface K    points on each receiver, 1 to 10000 (default 16):
                             stratified by area, off the edges
+  --points-per-m2 D         and at least D per m^2 of a receiver (default 0;
+                            at most 10000 on one receiver)
   --samples N               paths per point, 2 to 100000000 (default 4096)
   --seed S                  the random seed, 0 to 2^63-1 (default 1)
   --bounces B               at most B bounces, 0 to 1000 (default: no limit)
@@ -52,6 +54,7 @@ Exit status: 0 on success, 2 for bad input or usage (no output written),
 )";
 
 constexpr OptionSpec kOptions[] = {{"out", true},     {"points-per-surface", true},
+                                   {"points-per-m2", true},
                                    {"samples", true}, {"seed", true},
                                    {"bounces", true}};
 
@@ -82,6 +85,12 @@ int runReference(std::span<const std::string> args) {
       throw UsageError("reference: --points-per-surface: expected 1 to 10000, got " + *text);
     perSurface = static_cast<int>(k);
   }
+  double perSquareMetre = 0;
+  if (const std::optional<std::string> text = arguments.value("points-per-m2")) {
+    perSquareMetre = numberOption("reference", "points-per-m2", *text);
+    if (!(perSquareMetre >= 0 && perSquareMetre <= 1e6))
+      throw UsageError("reference: --points-per-m2: expected 0 to 1000000, got " + *text);
+  }
   PathTracerSettings settings;
   settings.samples = 4096;
   if (const std::optional<std::string> text = arguments.value("samples")) {
@@ -108,7 +117,7 @@ int runReference(std::span<const std::string> args) {
   CommandOutput output(outPath);
 
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<ReferencePoint> points = referencePoints(receivers, perSurface);
+  const std::vector<ReferencePoint> points = referencePoints(receivers, perSurface, perSquareMetre);
   std::vector<Vec3d> positions, normals;
   for (const ReferencePoint& p : points) {
     positions.push_back(p.position);
@@ -119,8 +128,10 @@ int runReference(std::span<const std::string> args) {
   const double seconds = secondsSince(start);
 
   // How it was made, then the table.
+  char density[64];
+  std::snprintf(density, sizeof density, "%g", perSquareMetre);
   std::string text = "# isolux reference " + scenePath + ": " + std::to_string(perSurface) +
-                     " points per surface, " + std::to_string(settings.samples) +
+                     " points per surface and at least " + density + " per m^2, " + std::to_string(settings.samples) +
                      " paths per point, seed " + std::to_string(settings.seed) + ", bounces " +
                      (settings.maxBounces < 0 ? std::string("unlimited")
                                               : std::to_string(settings.maxBounces)) +

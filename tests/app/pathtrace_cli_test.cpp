@@ -8,6 +8,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -140,6 +141,50 @@ constexpr const char* kClosedBox = R"({"isolux": 2, "surfaces": [
    "vertices": [[0.75,0,2],[0.75,0.75,2],[1.25,0.75,2],[1.25,0,2]]},
   {"name": "ceiling d", "reflectance": 0.5,
    "vertices": [[0.75,1.25,2],[0.75,2,2],[1.25,2,2],[1.25,1.25,2]]}]})";
+
+// --points-per-m2: ceil(D x area) points where that exceeds K; every point
+// inside its receiver (the box's faces are axis-aligned rectangles), off
+// its edges, with the receiver's normal.
+TEST_F(PathTraceCli, ReferencePointsFollowTheAreaAndStayInside) {
+  write("box.json", kClosedBox);
+  const Result r = run(
+      "reference box.json --out ref.csv --points-per-surface 1 --points-per-m2 3 --samples 16");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = rowsOf(read("ref.csv"), std::string("surface_id,") + kColumns);
+  // Floor and walls: 4 m^2, 12 each; ceilings a and b 1.5 m^2 (5), c and
+  // d 0.375 m^2 (2).
+  std::map<int, int> count;
+  for (const auto& row : rows)
+    ++count[static_cast<int>(row[0])];
+  const std::map<int, int> expected = {{1, 12}, {2, 12}, {3, 12}, {4, 12}, {5, 12},
+                                       {6, 5},  {7, 5},  {8, 2},  {9, 2}};
+  EXPECT_EQ(count, expected);
+  const double bounds[10][6] = {{},
+                                {0, 2, 0, 2, 0, 0},
+                                {0, 0, 0, 2, 0, 2},
+                                {2, 2, 0, 2, 0, 2},
+                                {0, 2, 0, 0, 0, 2},
+                                {0, 2, 2, 2, 0, 2},
+                                {0, 0.75, 0, 2, 2, 2},
+                                {1.25, 2, 0, 2, 2, 2},
+                                {0.75, 1.25, 0, 0.75, 2, 2},
+                                {0.75, 1.25, 1.25, 2, 2, 2}};
+  const double normals[10][3] = {{},         {0, 0, 1},  {1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                 {0, -1, 0}, {0, 0, -1}, {0, 0, -1}, {0, 0, -1}, {0, 0, -1}};
+  for (const auto& row : rows) {
+    const int id = static_cast<int>(row[0]);
+    for (int axis = 0; axis < 3; ++axis) {
+      const double lo = bounds[id][2 * axis], hi = bounds[id][2 * axis + 1];
+      if (lo == hi) {
+        EXPECT_NEAR(row[1 + axis], lo, 1e-12) << id;
+      } else {
+        EXPECT_GT(row[1 + axis], lo) << id;
+        EXPECT_LT(row[1 + axis], hi) << id;
+      }
+      EXPECT_EQ(row[4 + axis], normals[id][axis]) << id;
+    }
+  }
+}
 
 TEST_F(PathTraceCli, InterreflectionSolveAgreesWithItsReference) {
   write("box.json", kClosedBox);
