@@ -5,6 +5,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <optional>
 
 #include "core/error.h"
 #include "io/read_file.h"
@@ -49,6 +50,7 @@ ReferenceTable parseReferenceCsv(std::string_view text, const std::string& path)
   ReferenceTable table;
   std::vector<std::string_view> header;
   std::array<std::size_t, kRequired.size()> columnOf{};
+  std::optional<std::size_t> directColumn, directErrorColumn;
   std::size_t lineNumber = 0, start = 0;
   while (start < text.size()) {
     std::size_t end = text.find('\n', start);
@@ -71,6 +73,12 @@ ReferenceTable parseReferenceCsv(std::string_view text, const std::string& path)
                            "the header has no column '" + std::string(kRequired[k]) +
                                "' (a reference table from 'isolux reference' has it)");
         columnOf[k] = static_cast<std::size_t>(at - header.begin());
+      }
+      const auto direct = std::find(header.begin(), header.end(), "E_direct");
+      const auto directError = std::find(header.begin(), header.end(), "E_direct_standard_error");
+      if (direct != header.end() && directError != header.end()) {
+        directColumn = static_cast<std::size_t>(direct - header.begin());
+        directErrorColumn = static_cast<std::size_t>(directError - header.begin());
       }
       continue;
     }
@@ -98,6 +106,14 @@ ReferenceTable parseReferenceCsv(std::string_view text, const std::string& path)
     table.normals.push_back(normalize(normal / scale));
     table.irradiance.push_back(v[7]);
     table.standardError.push_back(v[8]);
+    if (directColumn) {
+      const auto column = [&](std::size_t c, const char* name) {
+        return parseNumber(fields[c], path,
+                           place + ", column " + std::to_string(c + 1) + " (" + name + ")");
+      };
+      table.direct.push_back(column(*directColumn, "E_direct"));
+      table.directStandardError.push_back(column(*directErrorColumn, "E_direct_standard_error"));
+    }
   }
   if (header.empty()) throw InputError(path, "", "no header line: not a reference table");
   return table;

@@ -2,7 +2,8 @@
 // a header of named columns, then one point per line. Lines that are blank
 // or start with `#` are skipped (the writer puts how the table was made in
 // such lines). The columns surface_id, x, y, z, nx, ny, nz, E and
-// E_standard_error are required, in any order; others (E_direct, the RGB
+// E_standard_error are required, in any order; E_direct and
+// E_direct_standard_error are read when both are there; others (the RGB
 // channels, ...) are allowed and not read. Numbers are finite decimals;
 // surface_id a non-negative integer; the normal nonzero (normalized on
 // input).
@@ -22,6 +23,8 @@ struct ReferenceTable {
   std::vector<Vec3d> normals;      // unit
   std::vector<double> irradiance;  // E: the total irradiance's luminance, W/m^2 (lx)
   std::vector<double> standardError;
+  // E_direct and its standard error, when the table has them (else empty).
+  std::vector<double> direct, directStandardError;
   std::size_t size() const { return positions.size(); }
 };
 

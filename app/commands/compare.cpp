@@ -29,7 +29,7 @@ namespace {
 
 constexpr const char* kHelp =
     R"(Usage: isolux compare DIR REFERENCE.csv [--floor 0.01] [--tolerance 0.05]
-                      [--json] [--out OUT]
+                      [--part total|direct] [--json] [--out OUT]
 
 A solve's irradiance (DIR/field.vtu, or a FIELD.vtu given directly)
 against a reference table from 'isolux reference', surface by surface. Each
@@ -43,6 +43,9 @@ as 'isolux render' does.
                        dark do not dominate (default 0.01)
   --tolerance T        a point is 'beyond' when |E_solve - E_ref| >
                        3 SE + T x max(E_ref, floor) (default 0.05)
+  --part direct        compare with the reference's direct part (E_direct)
+                       instead of its total: for a solve without
+                       --interreflection, to check the direct light alone
   --json               print JSON instead of the table
   --out OUT            write the result there (atomically) instead of to
                        standard output
@@ -56,7 +59,7 @@ error.
 )";
 
 constexpr OptionSpec kOptions[] = {
-    {"floor", true}, {"tolerance", true}, {"json", false}, {"out", true}};
+    {"floor", true}, {"tolerance", true}, {"part", true}, {"json", false}, {"out", true}};
 
 using Json = nlohmann::ordered_json;
 
@@ -99,8 +102,9 @@ std::string formatTable(const Json& result) {
   std::string out;
   char line[512];
   std::snprintf(line, sizeof line,
-                "floor %.6g %s, tolerance %.6g\n%8s  %-28s %6s %12s %12s %9s %9s %6s %8s\n",
-                result["floor"].get<double>(), result["unit"].get<std::string>().c_str(),
+                "%s irradiance; floor %.6g %s, tolerance %.6g\n%8s  %-28s %6s %12s %12s %9s %9s %6s %8s\n",
+                result["part"].get<std::string>().c_str(), result["floor"].get<double>(),
+                result["unit"].get<std::string>().c_str(),
                 result["tolerance"].get<double>(), "surface", "name", "points", "reference",
                 "solve", "max_rel", "rms_rel", "beyond", "ref_se");
   out += line;
@@ -143,6 +147,12 @@ int runCompare(std::span<const std::string> args) {
     if (!(tolerance >= 0 && tolerance < 1))
       throw UsageError("compare: --tolerance: expected a number in [0, 1), got " + *text);
   }
+  bool directPart = false;
+  if (const std::optional<std::string> text = arguments.value("part")) {
+    if (*text != "total" && *text != "direct")
+      throw UsageError("compare: --part: expected 'total' or 'direct', got '" + *text + "'");
+    directPart = *text == "direct";
+  }
   std::string fieldPath = arguments.positional[0];
   if (fieldPath.size() < 4 || fieldPath.substr(fieldPath.size() - 4) != ".vtu")
     fieldPath += "/field.vtu";
@@ -152,8 +162,15 @@ int runCompare(std::span<const std::string> args) {
     const std::string inputs[] = {fieldPath, referencePath};
     checkNotAnInput(*outPath, inputs);
   }
-  const ReferenceTable reference = readReferenceCsv(referencePath);
+  ReferenceTable reference = readReferenceCsv(referencePath);
   if (reference.size() == 0) throw InputError(referencePath, "", "the table has no points");
+  if (directPart) {
+    if (reference.direct.empty())
+      throw InputError(referencePath, "line 1",
+                       "--part direct needs the columns E_direct and E_direct_standard_error");
+    reference.irradiance = reference.direct;
+    reference.standardError = reference.directStandardError;
+  }
   const FieldFile field = readFieldVtu(fieldPath);
   const FieldLookup lookup(field, fieldPath);
   CommandOutput output(outPath);
@@ -177,6 +194,7 @@ int runCompare(std::span<const std::string> args) {
   Json result{{"field", fieldPath},
               {"reference", referencePath},
               {"unit", field.irradianceUnit},
+              {"part", directPart ? "direct" : "total"},
               {"floor", floor},
               {"floor_fraction", floorFraction},
               {"tolerance", tolerance},

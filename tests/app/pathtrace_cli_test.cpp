@@ -119,6 +119,10 @@ TEST_F(PathTraceCli, BadOptionsExitTwoAndWriteNothing) {
   expectRefused("reference s.json --out s.json", "");
   expectRefused("compare out", "compare: expected DIR and REFERENCE.csv");
   expectRefused("compare out.vtu p.csv --floor 1", "compare: --floor: expected a number in [0, 1)");
+  expectRefused("compare out.vtu p.csv --part indirect",
+                "compare: --part: expected 'total' or 'direct', got 'indirect'");
+  write("total.csv", "surface_id,x,y,z,nx,ny,nz,E,E_standard_error\n0,0,0,0,0,0,1,3,0.1\n");
+  expectRefused("compare out.vtu total.csv --part direct", "total.csv: line 1: --part direct");
   write("bad.csv", "surface_id,x,y,z,nx,ny,nz,E\n0,0,0,0,0,0,1,3\n");
   expectRefused("compare missing bad.csv", "bad.csv: line 1");
 }
@@ -229,6 +233,15 @@ TEST_F(PathTraceCli, InterreflectionSolveAgreesWithItsReference) {
   }
   EXPECT_GT(direct["all"]["rms_relative_error"].get<double>(),
             3 * full["all"]["rms_relative_error"].get<double>());
+  // Against the reference's direct part the direct solve agrees (its 5%
+  // tolerance; the ceiling is 0 in both).
+  r = run("compare direct ref.csv --part direct --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json directPart = nlohmann::json::parse(r.out);
+  EXPECT_EQ(directPart["part"], "direct");
+  EXPECT_LT(directPart["all"]["rms_relative_error"].get<double>(), 0.02) << r.out;
+  EXPECT_LT(directPart["all"]["max_relative_error"].get<double>(), 0.05) << r.out;
+  EXPECT_EQ(directPart["all"]["beyond"].get<int>(), 0) << r.out;
 
   // The table form names every surface.
   r = run("compare full ref.csv");
