@@ -40,9 +40,9 @@ PathTracer pathTracerOf(const Scene& scene) {
   std::vector<PathSurface> surfaces;
   surfaces.reserve(scene.surfaces.size());
   for (const Surface& s : scene.surfaces)
-    surfaces.push_back({s.disc ? discPolygon(s.disc->center, s.disc->normal, s.disc->radius)
-                               : s.vertices,
-                        s.reflectance});
+    surfaces.push_back(
+        {s.disc ? discPolygon(s.disc->center, s.disc->normal, s.disc->radius) : s.vertices,
+         s.reflectance});
   const std::vector<Emitter> shapes = scene.emitters();
   const std::vector<Rgb> radiances = scene.emitterRadiances();
   std::vector<PathEmitter> emitters;

@@ -29,18 +29,11 @@ int bouncesOption(std::string_view command, std::string_view text) {
 }
 
 std::string pathTraceFields(const PathEstimate& e) {
-  const double values[] = {e.total.luminance,
-                           e.total.luminanceError,
-                           e.direct.luminance,
-                           e.direct.luminanceError,
-                           e.indirect.luminance,
-                           e.indirect.luminanceError,
-                           e.total.value.r,
-                           e.total.value.g,
-                           e.total.value.b,
-                           e.total.standardError.r,
-                           e.total.standardError.g,
-                           e.total.standardError.b};
+  const double values[] = {
+      e.total.luminance,       e.total.luminanceError,  e.direct.luminance,
+      e.direct.luminanceError, e.indirect.luminance,    e.indirect.luminanceError,
+      e.total.value.r,         e.total.value.g,         e.total.value.b,
+      e.total.standardError.r, e.total.standardError.g, e.total.standardError.b};
   std::string out;
   for (double v : values) {
     if (!out.empty()) out += ',';

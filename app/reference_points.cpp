@@ -55,8 +55,8 @@ std::vector<ReferencePoint> referencePoints(std::span<const Receiver> receivers,
     for (int j = 0; j < count; ++j) {
       const double target = (j + 0.5) / count * area;
       const std::size_t k = std::min(
-          static_cast<std::size_t>(
-              std::upper_bound(cumulative.begin(), cumulative.end(), target) - cumulative.begin()),
+          static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), target) -
+                                   cumulative.begin()),
           triangles.size() - 1);
       const std::array<Vec3d, 3>& t = triangles[k];
       const auto index = static_cast<std::uint64_t>(j + 1);

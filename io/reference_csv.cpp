@@ -84,23 +84,24 @@ ReferenceTable parseReferenceCsv(std::string_view text, const std::string& path)
     }
     if (fields.size() != header.size())
       throw InputError(path, place,
-                       "expected " + std::to_string(header.size()) + " values, as the header, found " +
-                           std::to_string(fields.size()));
+                       "expected " + std::to_string(header.size()) +
+                           " values, as the header, found " + std::to_string(fields.size()));
     std::array<double, kRequired.size()> v{};
     for (std::size_t k = 0; k < kRequired.size(); ++k)
       v[k] = parseNumber(fields[columnOf[k]], path,
                          place + ", column " + std::to_string(columnOf[k] + 1) + " (" +
                              std::string(kRequired[k]) + ")");
     if (!(v[0] >= 0 && v[0] <= 2147483647.0 && v[0] == std::floor(v[0])))
-      throw InputError(path, place + ", column " + std::to_string(columnOf[0] + 1) + " (surface_id)",
+      throw InputError(path,
+                       place + ", column " + std::to_string(columnOf[0] + 1) + " (surface_id)",
                        "expected a non-negative integer");
     const Vec3d normal{v[4], v[5], v[6]};
     const double scale = maxAbsComponent(normal);
     if (!(scale > 0)) throw InputError(path, place, "the normal (nx, ny, nz) is zero");
     if (v[8] < 0)
-      throw InputError(path, place + ", column " + std::to_string(columnOf[8] + 1) +
-                                 " (E_standard_error)",
-                       "a standard error cannot be negative");
+      throw InputError(
+          path, place + ", column " + std::to_string(columnOf[8] + 1) + " (E_standard_error)",
+          "a standard error cannot be negative");
     table.surfaceIds.push_back(static_cast<int>(v[0]));
     table.positions.push_back({v[1], v[2], v[3]});
     table.normals.push_back(normalize(normal / scale));

@@ -127,7 +127,8 @@ PathTracer::Moments PathTracer::traceChunk(const Vec3d& x0, const Vec3d& n0,
   std::vector<Ray> bounces;
   std::vector<RayHit> hits;
   std::vector<std::size_t> bouncing;
-  const int maxDepth = settings.maxBounces < 0 ? kMaxDepth : std::min(settings.maxBounces, kMaxDepth);
+  const int maxDepth =
+      settings.maxBounces < 0 ? kMaxDepth : std::min(settings.maxBounces, kMaxDepth);
   for (int depth = 0;; ++depth) {
     const std::uint64_t base = static_cast<std::uint64_t>(depth) * perVertex;
     // Next-event estimation: every emitter, once, from every live vertex.
@@ -141,8 +142,8 @@ PathTracer::Moments PathTracer::traceChunk(const Vec3d& x0, const Vec3d& n0,
         const EmitterAreaSampler& sampler = samplers_[e];
         if (!(sampler.area() > 0)) continue;
         const std::uint64_t c = base + 3 * e;
-        const Vec3d y = sampler.sample(path.random.unit(c), path.random.unit(c + 1),
-                                       path.random.unit(c + 2));
+        const Vec3d y =
+            sampler.sample(path.random.unit(c), path.random.unit(c + 1), path.random.unit(c + 2));
         const Vec3d d = y - path.x;
         const double r2 = lengthSquared(d), r = std::sqrt(r2);
         const double cosX = dot(path.n, d) / r, cosY = -dot(sampler.normal(), d) / r;
@@ -230,8 +231,8 @@ std::vector<PathEstimate> PathTracer::irradiance(std::span<const Vec3d> points,
     std::vector<Moments> parts(chunks);
     tbb::parallel_for(std::uint64_t(0), chunks, [&](std::uint64_t c) {
       const std::uint64_t first = c * kChunk;
-      parts[c] = traceChunk(points[i], n, i, first, std::min(kChunk, settings.samples - first),
-                            settings);
+      parts[c] =
+          traceChunk(points[i], n, i, first, std::min(kChunk, settings.samples - first), settings);
     });
     Moments all;
     for (const Moments& part : parts)

@@ -107,8 +107,8 @@ class PathTracer {
                      std::uint64_t count, const PathTracerSettings& settings) const;
 
   std::vector<EmitterAreaSampler> samplers_;
-  std::vector<Rgb> emitters_;       // radiance per channel, one per sampler
-  std::vector<Rgb> reflectance_;    // per surface
+  std::vector<Rgb> emitters_;     // radiance per channel, one per sampler
+  std::vector<Rgb> reflectance_;  // per surface
   RayScene rays_;
   double sceneScale_ = 0;  // m: the largest absolute coordinate of any surface
 };

@@ -101,18 +101,18 @@ struct Tally {
 std::string formatTable(const Json& result) {
   std::string out;
   char line[512];
-  std::snprintf(line, sizeof line,
-                "%s irradiance; floor %.6g %s, tolerance %.6g\n%8s  %-28s %6s %12s %12s %9s %9s %6s %8s\n",
-                result["part"].get<std::string>().c_str(), result["floor"].get<double>(),
-                result["unit"].get<std::string>().c_str(),
-                result["tolerance"].get<double>(), "surface", "name", "points", "reference",
-                "solve", "max_rel", "rms_rel", "beyond", "ref_se");
+  std::snprintf(
+      line, sizeof line,
+      "%s irradiance; floor %.6g %s, tolerance %.6g\n%8s  %-28s %6s %12s %12s %9s %9s %6s %8s\n",
+      result["part"].get<std::string>().c_str(), result["floor"].get<double>(),
+      result["unit"].get<std::string>().c_str(), result["tolerance"].get<double>(), "surface",
+      "name", "points", "reference", "solve", "max_rel", "rms_rel", "beyond", "ref_se");
   out += line;
   const auto row = [&](const std::string& id, const std::string& name, const Json& t) {
-    std::snprintf(line, sizeof line, "%8s  %-28.28s %6zu %12.6g %12.6g %8.2f%% %8.2f%% %6zu %7.2f%%\n",
-                  id.c_str(), name.c_str(), t["points"].get<std::size_t>(),
-                  t["reference_mean"].get<double>(), t["solve_mean"].get<double>(),
-                  100 * t["max_relative_error"].get<double>(),
+    std::snprintf(line, sizeof line,
+                  "%8s  %-28.28s %6zu %12.6g %12.6g %8.2f%% %8.2f%% %6zu %7.2f%%\n", id.c_str(),
+                  name.c_str(), t["points"].get<std::size_t>(), t["reference_mean"].get<double>(),
+                  t["solve_mean"].get<double>(), 100 * t["max_relative_error"].get<double>(),
                   100 * t["rms_relative_error"].get<double>(), t["beyond"].get<std::size_t>(),
                   100 * t["reference_rms_relative_se"].get<double>());
     out += line;
@@ -187,7 +187,8 @@ int runCompare(std::span<const std::string> args) {
   for (std::size_t i = 0; i < reference.size(); ++i) {
     const int id = reference.surfaceIds[i];
     const FieldSample sample = lookup.sample(id, reference.positions[i]);
-    const double value = sample ? sample(field.irradiance) : std::numeric_limits<double>::quiet_NaN();
+    const double value =
+        sample ? sample(field.irradiance) : std::numeric_limits<double>::quiet_NaN();
     surfaces[id].add(reference.irradiance[i], reference.standardError[i], value, floor, tolerance);
     all.add(reference.irradiance[i], reference.standardError[i], value, floor, tolerance);
   }

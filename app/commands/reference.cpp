@@ -53,10 +53,9 @@ Exit status: 0 on success, 2 for bad input or usage (no output written),
 1 for an internal error.
 )";
 
-constexpr OptionSpec kOptions[] = {{"out", true},     {"points-per-surface", true},
-                                   {"points-per-m2", true},
-                                   {"samples", true}, {"seed", true},
-                                   {"bounces", true}};
+constexpr OptionSpec kOptions[] = {{"out", true},           {"points-per-surface", true},
+                                   {"points-per-m2", true}, {"samples", true},
+                                   {"seed", true},          {"bounces", true}};
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -130,13 +129,14 @@ int runReference(std::span<const std::string> args) {
   // How it was made, then the table.
   char density[64];
   std::snprintf(density, sizeof density, "%g", perSquareMetre);
-  std::string text = "# isolux reference " + scenePath + ": " + std::to_string(perSurface) +
-                     " points per surface and at least " + density + " per m^2, " + std::to_string(settings.samples) +
-                     " paths per point, seed " + std::to_string(settings.seed) + ", bounces " +
-                     (settings.maxBounces < 0 ? std::string("unlimited")
-                                              : std::to_string(settings.maxBounces)) +
-                     "\n# E in " + std::string(irradianceUnit(scene.units)) +
-                     " (luminance of the total); standard errors of the mean\n";
+  std::string text =
+      "# isolux reference " + scenePath + ": " + std::to_string(perSurface) +
+      " points per surface and at least " + density + " per m^2, " +
+      std::to_string(settings.samples) + " paths per point, seed " + std::to_string(settings.seed) +
+      ", bounces " +
+      (settings.maxBounces < 0 ? std::string("unlimited") : std::to_string(settings.maxBounces)) +
+      "\n# E in " + std::string(irradianceUnit(scene.units)) +
+      " (luminance of the total); standard errors of the mean\n";
   text += "surface_id,x,y,z,nx,ny,nz," + std::string(kPathTraceColumns) + "\n";
   char buffer[7 * 32];
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -151,9 +151,10 @@ int runReference(std::span<const std::string> args) {
     text += '\n';
   }
   output.write(text);
-  std::printf("isolux reference: %zu points on %zu surfaces, %llu paths each, in %.1f s; wrote %s\n",
-              points.size(), receivers.size(), static_cast<unsigned long long>(settings.samples),
-              seconds, outPath->c_str());
+  std::printf(
+      "isolux reference: %zu points on %zu surfaces, %llu paths each, in %.1f s; wrote %s\n",
+      points.size(), receivers.size(), static_cast<unsigned long long>(settings.samples), seconds,
+      outPath->c_str());
   return 0;
 }
 

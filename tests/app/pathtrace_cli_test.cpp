@@ -151,8 +151,8 @@ constexpr const char* kClosedBox = R"({"isolux": 2, "surfaces": [
 // its edges, with the receiver's normal.
 TEST_F(PathTraceCli, ReferencePointsFollowTheAreaAndStayInside) {
   write("box.json", kClosedBox);
-  const Result r = run(
-      "reference box.json --out ref.csv --points-per-surface 1 --points-per-m2 3 --samples 16");
+  const Result r =
+      run("reference box.json --out ref.csv --points-per-surface 1 --points-per-m2 3 --samples 16");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = rowsOf(read("ref.csv"), std::string("surface_id,") + kColumns);
   // Floor and walls: 4 m^2, 12 each; ceilings a and b 1.5 m^2 (5), c and

@@ -54,8 +54,8 @@ Traced traced(const std::vector<RadiositySurface>& scene) {
 // estimates have finite variance (next to an emitter the area sampling's
 // 1/r^2 gives unbounded second moments, and standard errors that
 // understate the error at a few hundred samples).
-std::vector<RadiositySurface> insetLampBox(double a, double b, double c, const Rgb& rho,
-                                           double w, const Rgb& radiance) {
+std::vector<RadiositySurface> insetLampBox(double a, double b, double c, const Rgb& rho, double w,
+                                           const Rgb& radiance) {
   std::vector<RadiositySurface> box = closedBox(a, b, c, rho, {});
   box.erase(box.begin() + 1);  // the ceiling
   const double x0 = (a - w) / 2, x1 = (a + w) / 2, y0 = (b - w) / 2, y1 = (b + w) / 2;
@@ -227,9 +227,9 @@ TEST(PathTracer, DirectPartAgreesWithBackprojection) {
   const Emitter lamp = PolygonEmitter::fromVertices(polygons[0], radiance);
   const DirectLight exact({lamp}, {0}, OccluderSet(std::move(occluders)));
   const PathTracer tracer({{lamp, grey(radiance)}}, surfaces);
-  const std::vector<Vec3d> points = {{0.3, 0, 0},   {0.55, 0, 0}, {0.8, 0.1, 0},
+  const std::vector<Vec3d> points = {{0.3, 0, 0},    {0.55, 0, 0},    {0.8, 0.1, 0},
                                      {0.6, 0.35, 0}, {0.3, -0.25, 0}, {1.5, 0.4, 0},
-                                     {-0.4, 0, 0},  {0.505, 0.01, 0}};
+                                     {-0.4, 0, 0},   {0.505, 0.01, 0}};
   const Vec3d up{0, 0, 1};
   const std::vector<PathEstimate> e = tracer.irradiance(points, std::span(&up, 1), {16384, 4});
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -310,8 +310,8 @@ TEST(PathTracer, ZeroBouncesIsDirectLightOnly) {
   PathTracerSettings settings{512, 1};
   settings.maxBounces = 0;
   const Vec3d x{1, 0.7, 0}, up{0, 0, 1};
-  const PathEstimate e = traced(box).tracer().irradiance(std::span(&x, 1), std::span(&up, 1),
-                                                         settings)[0];
+  const PathEstimate e =
+      traced(box).tracer().irradiance(std::span(&x, 1), std::span(&up, 1), settings)[0];
   EXPECT_EQ(e.indirect.luminance, 0);
   EXPECT_EQ(e.total.luminance, e.direct.luminance);
   EXPECT_GT(e.direct.luminance, 0);
