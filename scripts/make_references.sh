@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Path-traced references for the shipped scenes (data/references/README.md):
 # `isolux reference` at deterministic stratified points on every receiver,
-# written to data/references/<scene>.csv, with the wall time of each.
+# written to data/references/<scene>.csv, with the wall and CPU time of each.
 #
 # Usage: scripts/make_references.sh BUILD_DIR [SCENE...]
 #   SCENE: office, cornell, corridor, room (default: all four)
@@ -37,11 +37,12 @@ settings() {
 scenes=("$@")
 [[ ${#scenes[@]} -eq 0 ]] && scenes=(office cornell corridor room)
 mkdir -p data/references
+# Wall and CPU time of each (bash's `time`: the CPU time tells what the
+# run would take on idle cores when the machine is shared).
+TIMEFORMAT="%R s wall, %U s user CPU"
 for name in "${scenes[@]}"; do
   read -r scene per_surface per_m2 samples < <(settings "$name")
-  start=$(date +%s.%N)
-  "$isolux" reference "$scene" --out "data/references/$name.csv" \
+  echo "$name:"
+  time "$isolux" reference "$scene" --out "data/references/$name.csv" \
     --points-per-surface "$per_surface" --points-per-m2 "$per_m2" --samples "$samples" --seed 1
-  end=$(date +%s.%N)
-  printf '%s: %.1f s wall on %s cores\n' "$name" "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$(nproc)"
 done

@@ -52,8 +52,11 @@ as 'isolux render' does.
   -h, --help           show this help
 
 Per surface and for all points: the points, the mean reference and solved
-E, the max and RMS relative error, the points beyond, and the RMS of the
-reference's own relative standard error (its noise is part of the RMS).
+E, the max and RMS relative error, the points beyond, the RMS of the
+reference's own relative standard error (its noise is part of the RMS),
+and the unlit points (reference exactly 0 with standard error 0: inside
+closed geometry, or seeing only backs of surfaces), which are left out of
+the other figures.
 Exit status: 0 on success, 2 for bad input or usage, 1 for an internal
 error.
 )";
@@ -64,13 +67,23 @@ constexpr OptionSpec kOptions[] = {
 using Json = nlohmann::ordered_json;
 
 struct Tally {
-  std::size_t points = 0, missing = 0, beyond = 0;
+  std::size_t points = 0, missing = 0, beyond = 0, unlit = 0;
   double reference = 0, solved = 0;  // sums
   double maxRelative = 0, squaredRelative = 0, squaredNoise = 0;
+  double unlitMaxSolve = 0;  // the largest solved value at an unlit point
 
   void add(double ref, double se, double value, double floor, double tolerance) {
     if (!std::isfinite(value)) {
       ++missing;
+      return;
+    }
+    // No path brought any light (E = 0 with SE = 0): the point is inside
+    // closed geometry (a floor under a box that has no bottom) or sees only
+    // the backs of surfaces. Counted apart, so that a field that is
+    // smooth across such a footprint does not dominate the figures.
+    if (ref == 0 && se == 0) {
+      ++unlit;
+      unlitMaxSolve = std::max(unlitMaxSolve, value);
       return;
     }
     ++points;
@@ -93,7 +106,9 @@ struct Tally {
                 {"max_relative_error", maxRelative},
                 {"rms_relative_error", std::sqrt(mean(squaredRelative))},
                 {"beyond", beyond},
-                {"reference_rms_relative_se", std::sqrt(mean(squaredNoise))}};
+                {"reference_rms_relative_se", std::sqrt(mean(squaredNoise))},
+                {"unlit", unlit},
+                {"unlit_max_solve", unlitMaxSolve}};
   }
 };
 
@@ -101,20 +116,21 @@ struct Tally {
 std::string formatTable(const Json& result) {
   std::string out;
   char line[512];
-  std::snprintf(
-      line, sizeof line,
-      "%s irradiance; floor %.6g %s, tolerance %.6g\n%8s  %-28s %6s %12s %12s %9s %9s %6s %8s\n",
-      result["part"].get<std::string>().c_str(), result["floor"].get<double>(),
-      result["unit"].get<std::string>().c_str(), result["tolerance"].get<double>(), "surface",
-      "name", "points", "reference", "solve", "max_rel", "rms_rel", "beyond", "ref_se");
+  std::snprintf(line, sizeof line,
+                "%s irradiance; floor %.6g %s, tolerance %.6g\n%8s  %-28s %6s %12s %12s %9s %9s "
+                "%6s %8s %6s\n",
+                result["part"].get<std::string>().c_str(), result["floor"].get<double>(),
+                result["unit"].get<std::string>().c_str(), result["tolerance"].get<double>(),
+                "surface", "name", "points", "reference", "solve", "max_rel", "rms_rel", "beyond",
+                "ref_se", "unlit");
   out += line;
   const auto row = [&](const std::string& id, const std::string& name, const Json& t) {
-    std::snprintf(line, sizeof line,
-                  "%8s  %-28.28s %6zu %12.6g %12.6g %8.2f%% %8.2f%% %6zu %7.2f%%\n", id.c_str(),
-                  name.c_str(), t["points"].get<std::size_t>(), t["reference_mean"].get<double>(),
-                  t["solve_mean"].get<double>(), 100 * t["max_relative_error"].get<double>(),
-                  100 * t["rms_relative_error"].get<double>(), t["beyond"].get<std::size_t>(),
-                  100 * t["reference_rms_relative_se"].get<double>());
+    std::snprintf(
+        line, sizeof line, "%8s  %-28.28s %6zu %12.6g %12.6g %8.2f%% %8.2f%% %6zu %7.2f%% %6zu\n",
+        id.c_str(), name.c_str(), t["points"].get<std::size_t>(), t["reference_mean"].get<double>(),
+        t["solve_mean"].get<double>(), 100 * t["max_relative_error"].get<double>(),
+        100 * t["rms_relative_error"].get<double>(), t["beyond"].get<std::size_t>(),
+        100 * t["reference_rms_relative_se"].get<double>(), t["unlit"].get<std::size_t>());
     out += line;
   };
   for (const Json& s : result["surfaces"])

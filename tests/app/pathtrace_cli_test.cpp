@@ -216,6 +216,7 @@ TEST_F(PathTraceCli, InterreflectionSolveAgreesWithItsReference) {
   EXPECT_LT(full["all"]["rms_relative_error"].get<double>(), 0.04) << r.out;
   EXPECT_LT(full["all"]["max_relative_error"].get<double>(), 0.25) << r.out;
   EXPECT_EQ(full["all"]["missing"].get<int>(), 0);
+  EXPECT_EQ(full["all"]["unlit"].get<int>(), 0);  // every point of a closed box sees light
   EXPECT_EQ(full["surfaces"].size(), 9u);
 
   r = run("solve box.json --out direct --quiet");
