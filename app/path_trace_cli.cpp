@@ -20,6 +20,24 @@ void appendNumber(std::string& out, double value) {
 
 }  // namespace
 
+std::uint64_t samplesOption(std::string_view command, std::string_view text) {
+  constexpr long long kMaxSamples = 100'000'000;
+  const long long n = integerOption(command, "samples", text);
+  if (n < 2 || n > kMaxSamples)
+    throw UsageError(std::string(command) + ": --samples: expected 2 to " +
+                     std::to_string(kMaxSamples) + " (the standard error needs two samples), got " +
+                     std::string(text));
+  return static_cast<std::uint64_t>(n);
+}
+
+std::uint64_t seedOption(std::string_view command, std::string_view text) {
+  const long long seed = integerOption(command, "seed", text);
+  if (seed < 0)
+    throw UsageError(std::string(command) + ": --seed: expected a non-negative integer, got " +
+                     std::string(text));
+  return static_cast<std::uint64_t>(seed);
+}
+
 int bouncesOption(std::string_view command, std::string_view text) {
   const long long n = integerOption(command, "bounces", text);
   if (n < 0 || n > 1000)

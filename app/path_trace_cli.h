@@ -1,8 +1,9 @@
-// The path tracer (solver/path_tracer.h) on the command line, shared by
-// `isolux irradiance --reference pathtrace` and `isolux reference`: the
-// --bounces option and the CSV columns of its estimates.
+// The Monte Carlo references on the command line, shared by `isolux
+// irradiance --reference` and `isolux reference`: the --samples, --seed and
+// --bounces options, and the CSV columns of the path tracer's estimates.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -12,6 +13,11 @@
 
 namespace isolux {
 
+// --samples N: an integer from 2 (a standard error needs two samples) to
+// 1e8 (a bound so that a slip of the keyboard cannot start a run of days).
+std::uint64_t samplesOption(std::string_view command, std::string_view text);
+// --seed S: a non-negative integer.
+std::uint64_t seedOption(std::string_view command, std::string_view text);
 // --bounces B: an integer from 0 to 1000 (UsageError otherwise, naming
 // `command`).
 int bouncesOption(std::string_view command, std::string_view text);

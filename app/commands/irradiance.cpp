@@ -91,10 +91,6 @@ constexpr OptionSpec kOptions[] = {{"points", true},    {"out", true},     {"uno
                                    {"reference", true}, {"samples", true}, {"seed", true},
                                    {"bounces", true}};
 
-// A bound so that a slip of the keyboard cannot start a run of days: 1e8
-// shadow rays per point and emitter already take tens of seconds.
-constexpr long long kMaxSamples = 100'000'000;
-
 // What --reference asks for: nothing, the direct Monte Carlo reference, or
 // the path tracer, with their settings; every inconsistency is a
 // UsageError.
@@ -125,23 +121,12 @@ ReferenceChoice referenceSettings(const Arguments& arguments) {
   if (arguments.flag("unoccluded"))
     throw UsageError("irradiance: --reference " + *reference +
                      " traces shadow rays: it cannot be combined with --unoccluded");
-  if (const std::optional<std::string> text = arguments.value("samples")) {
-    const long long n = integerOption("irradiance", "samples", *text);
-    if (n < 2 || n > kMaxSamples)
-      throw UsageError("irradiance: --samples: expected 2 to " + std::to_string(kMaxSamples) +
-                       " (the standard error needs two samples), got " + *text);
-    choice.monteCarlo.samples = choice.pathTrace.samples = static_cast<std::uint64_t>(n);
-  } else {
-    choice.pathTrace.samples = choice.monteCarlo.samples;
-  }
-  if (const std::optional<std::string> text = arguments.value("seed")) {
-    const long long seed = integerOption("irradiance", "seed", *text);
-    if (seed < 0)
-      throw UsageError("irradiance: --seed: expected a non-negative integer, got " + *text);
-    choice.monteCarlo.seed = choice.pathTrace.seed = static_cast<std::uint64_t>(seed);
-  } else {
-    choice.pathTrace.seed = choice.monteCarlo.seed;
-  }
+  if (const std::optional<std::string> text = arguments.value("samples"))
+    choice.monteCarlo.samples = samplesOption("irradiance", *text);
+  if (const std::optional<std::string> text = arguments.value("seed"))
+    choice.monteCarlo.seed = seedOption("irradiance", *text);
+  choice.pathTrace.samples = choice.monteCarlo.samples;
+  choice.pathTrace.seed = choice.monteCarlo.seed;
   if (const std::optional<std::string> text = arguments.value("bounces")) {
     if (choice.kind != ReferenceChoice::Kind::kPathTrace)
       throw UsageError("irradiance: --bounces needs --reference pathtrace");

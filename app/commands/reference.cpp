@@ -92,18 +92,10 @@ int runReference(std::span<const std::string> args) {
   }
   PathTracerSettings settings;
   settings.samples = 4096;
-  if (const std::optional<std::string> text = arguments.value("samples")) {
-    const long long n = integerOption("reference", "samples", *text);
-    if (n < 2 || n > 100'000'000)
-      throw UsageError("reference: --samples: expected 2 to 100000000, got " + *text);
-    settings.samples = static_cast<std::uint64_t>(n);
-  }
-  if (const std::optional<std::string> text = arguments.value("seed")) {
-    const long long seed = integerOption("reference", "seed", *text);
-    if (seed < 0)
-      throw UsageError("reference: --seed: expected a non-negative integer, got " + *text);
-    settings.seed = static_cast<std::uint64_t>(seed);
-  }
+  if (const std::optional<std::string> text = arguments.value("samples"))
+    settings.samples = samplesOption("reference", *text);
+  if (const std::optional<std::string> text = arguments.value("seed"))
+    settings.seed = seedOption("reference", *text);
   if (const std::optional<std::string> text = arguments.value("bounces"))
     settings.maxBounces = bouncesOption("reference", *text);
 
