@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "io/csv_fields.h"
 #include "io/read_file.h"
 
 namespace isolux {
@@ -17,22 +18,8 @@ namespace {
 constexpr std::array<std::string_view, 9> kRequired = {
     "surface_id", "x", "y", "z", "nx", "ny", "nz", "E", "E_standard_error"};
 
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
-
-std::vector<std::string_view> splitFields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
+using csv::splitFields;
+using csv::trim;
 
 double parseNumber(std::string_view field, const std::string& path, const std::string& place) {
   double value = 0;
