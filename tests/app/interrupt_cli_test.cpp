@@ -62,11 +62,15 @@ TEST_F(InterruptCli, ProgressLinesUnlessQuietAndPhaseTimingsWhenVerbose) {
   EXPECT_EQ(both.status, 2);
   cli_testing::expectOneLineError(both, "solve: --quiet and --verbose exclude each other");
 
-  // The report's peak memory is this process's: more than the executable's
-  // own text (a lower bound any run exceeds), and a whole number of KiB.
+  // The report's peak memory is this process's, in bytes: more than 8 MiB
+  // (the shared libraries alone - Embree, VTK, TBB, libstdc++ - exceed it;
+  // the same figure taken as KiB would be 1024x smaller), and a whole
+  // number of KiB. Not the executable's file size: under the asan preset
+  // the file is mostly debug information that is never loaded (239 MB
+  // against a 167 MB peak).
   const json report = json::parse(read("a/report.json"));
   const auto peak = report.at("peak_memory_bytes").get<long long>();
-  EXPECT_GT(peak, static_cast<long long>(std::filesystem::file_size(ISOLUX_EXECUTABLE)));
+  EXPECT_GT(peak, 8ll << 20);
   EXPECT_EQ(peak % 1024, 0);
   EXPECT_TRUE(report.at("phases").contains("solve"));
 }
