@@ -76,6 +76,30 @@ class CliFixture : public isolux::testing::TempDirTest {
   }
 };
 
+// The numeric rows of a CSV after its header line (checked against
+// `header`; '#' comment lines before it are skipped).
+inline std::vector<std::vector<double>> rowsOf(const std::string& csv, const std::string& header) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line) && !line.empty() && line[0] == '#') {
+  }
+  EXPECT_EQ(line, header);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) {
+      double v = 0;
+      EXPECT_EQ(std::from_chars(field.data(), field.data() + field.size(), v).ec, std::errc())
+          << line;
+      row.push_back(v);
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 // The rows of an x,y,z,nx,ny,nz,E result CSV, checking its header; "nan" is
 // accepted in E only when allowNan (probe output off the field).
 inline std::vector<std::vector<double>> parseResultCsv(bool allowNan, const std::string& csv) {

@@ -44,28 +44,7 @@ constexpr const char* kPoints =
     "1.5,0,0,0,0,1\n"
     "0.1,0.1,1,0,0,-1\n";
 
-// The rows of a CSV with the given header.
-std::vector<std::vector<double>> rowsOf(const std::string& csv, const std::string& header) {
-  std::vector<std::vector<double>> rows;
-  std::istringstream in(csv);
-  std::string line;
-  while (std::getline(in, line) && !line.empty() && line[0] == '#') {
-  }
-  EXPECT_EQ(line, header);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::istringstream fields(line);
-    std::string field;
-    while (std::getline(fields, field, ',')) {
-      double v = 0;
-      EXPECT_EQ(std::from_chars(field.data(), field.data() + field.size(), v).ec, std::errc())
-          << line;
-      row.push_back(v);
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
+using cli_testing::rowsOf;
 
 TEST_F(PathTraceCli, DirectPartAgreesWithTheExactCommand) {
   write("s.json", kShadowScene);

@@ -42,24 +42,10 @@ constexpr const char* kShadowPoints =
 
 // The rows of an x,y,z,nx,ny,nz,E,E_standard_error CSV.
 std::vector<std::vector<double>> parseReferenceCsv(const std::string& csv) {
-  std::vector<std::vector<double>> rows;
-  std::istringstream in(csv);
-  std::string line;
-  EXPECT_TRUE(std::getline(in, line));
-  EXPECT_EQ(line, "x,y,z,nx,ny,nz,E,E_standard_error");
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::istringstream fields(line);
-    std::string field;
-    while (std::getline(fields, field, ',')) {
-      double v = 0;
-      const auto result = std::from_chars(field.data(), field.data() + field.size(), v);
-      EXPECT_EQ(result.ec, std::errc()) << line;
-      row.push_back(v);
-    }
-    EXPECT_EQ(row.size(), 8u) << line;
-    rows.push_back(row);
-  }
+  const std::vector<std::vector<double>> rows =
+      cli_testing::rowsOf(csv, "x,y,z,nx,ny,nz,E,E_standard_error");
+  for (const std::vector<double>& row : rows)
+    EXPECT_EQ(row.size(), 8u);
   return rows;
 }
 
