@@ -17,9 +17,6 @@ namespace {
 
 constexpr std::array<std::string_view, 6> kColumns = {"x", "y", "z", "nx", "ny", "nz"};
 
-using csv::splitFields;
-using csv::trim;
-
 std::string lineName(std::size_t line) {
   return "line " + std::to_string(line);
 }
@@ -55,20 +52,8 @@ ReceiverPoints parsePoints(std::string_view text, const std::string& path) {
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
   ReceiverPoints points;
   bool sawHeader = false;
-  std::size_t lineNumber = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    // Split off one line, without its LF and an optional CR.
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    start = end + 1;
-    ++lineNumber;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const std::string_view content = trim(line);
-    if (content.empty() || content.front() == '#') continue;
-
-    const std::vector<std::string_view> fields = splitFields(content);
+  csv::forEachRecord(text, [&](std::size_t lineNumber, std::string_view content,
+                               const std::vector<std::string_view>& fields) {
     if (!sawHeader) {
       bool matches = fields.size() == kColumns.size();
       for (std::size_t i = 0; matches && i < fields.size(); ++i)
@@ -79,7 +64,7 @@ ReceiverPoints parsePoints(std::string_view text, const std::string& path) {
             "the header must be exactly x,y,z,nx,ny,nz, not '" + std::string(content) + "'");
       }
       sawHeader = true;
-      continue;
+      return;
     }
     if (fields.size() != kColumns.size()) {
       throw InputError(
@@ -98,7 +83,7 @@ ReceiverPoints parsePoints(std::string_view text, const std::string& path) {
                        "the normal is zero");
     points.positions.push_back({v[0], v[1], v[2]});
     points.normals.push_back(normalize(normal / scale));
-  }
+  });
   if (!sawHeader) throw InputError(path, "", "no header line; expected x,y,z,nx,ny,nz");
   return points;
 }

@@ -18,9 +18,6 @@ namespace {
 constexpr std::array<std::string_view, 9> kRequired = {
     "surface_id", "x", "y", "z", "nx", "ny", "nz", "E", "E_standard_error"};
 
-using csv::splitFields;
-using csv::trim;
-
 double parseNumber(std::string_view field, const std::string& path, const std::string& place) {
   double value = 0;
   const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
@@ -38,18 +35,9 @@ ReferenceTable parseReferenceCsv(std::string_view text, const std::string& path)
   std::vector<std::string_view> header;
   std::array<std::size_t, kRequired.size()> columnOf{};
   std::optional<std::size_t> directColumn, directErrorColumn;
-  std::size_t lineNumber = 0, start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    start = end + 1;
-    ++lineNumber;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const std::string_view content = trim(line);
-    if (content.empty() || content.front() == '#') continue;
+  csv::forEachRecord(text, [&](std::size_t lineNumber, std::string_view,
+                               const std::vector<std::string_view>& fields) {
     const std::string place = "line " + std::to_string(lineNumber);
-    const std::vector<std::string_view> fields = splitFields(content);
     if (header.empty()) {
       // The header: find each required column.
       header = fields;
@@ -67,7 +55,7 @@ ReferenceTable parseReferenceCsv(std::string_view text, const std::string& path)
         directColumn = static_cast<std::size_t>(direct - header.begin());
         directErrorColumn = static_cast<std::size_t>(directError - header.begin());
       }
-      continue;
+      return;
     }
     if (fields.size() != header.size())
       throw InputError(path, place,
@@ -102,7 +90,7 @@ ReferenceTable parseReferenceCsv(std::string_view text, const std::string& path)
       table.direct.push_back(column(*directColumn, "E_direct"));
       table.directStandardError.push_back(column(*directErrorColumn, "E_direct_standard_error"));
     }
-  }
+  });
   if (header.empty()) throw InputError(path, "", "no header line: not a reference table");
   return table;
 }
