@@ -52,3 +52,9 @@ add_executable(isolux_bench_shadow_profile shadow_profile.cpp ${PROJECT_SOURCE_D
 target_include_directories(isolux_bench_shadow_profile PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(isolux_bench_shadow_profile PRIVATE isolux_io isolux_solver)
 isolux_warnings(isolux_bench_shadow_profile)
+
+# Many emitters: separate, merged and dominant-plus-merged on one scene
+# (issue #7).
+add_executable(isolux_bench_emitter_split emitter_split_bench.cpp)
+target_link_libraries(isolux_bench_emitter_split PRIVATE isolux_io isolux_solver isolux_sampling)
+isolux_warnings(isolux_bench_emitter_split)

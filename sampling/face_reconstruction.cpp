@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -190,7 +191,8 @@ void FaceReconstruction::makeCells(const std::vector<Segment>* segU,
 }
 
 FaceReconstruction reconstructFace(std::span<const Emitter> emitters,
-                                   std::span<const Vec3d> polygon, const LineOptions& options) {
+                                   std::span<const Vec3d> polygon, const LineOptions& options,
+                                   FaceLines lines) {
   FaceReconstruction r;
   const FaceFrame& f = r.frame_ = faceFrame(polygon);
 
@@ -199,13 +201,135 @@ FaceReconstruction reconstructFace(std::span<const Emitter> emitters,
   LineFunction lineV(emitters, f.point(0.5, 0), f.point(0.5, 1), f.normal);
   r.lineU_ = reconstructLine(lineU, options);
   r.lineV_ = reconstructLine(lineV, options);
+  EvaluationCounts spent;
+  if (lines == FaceLines::kThroughMaximum && r.lineU_.unimodal && r.lineV_.unimodal) {
+    // The maximum (s*, t*) from the midlines' peaks; then the lines
+    // through it, t = t* along u and s = s* along v.
+    const double s = r.lineU_.critical.tPeak, t = r.lineV_.critical.tPeak;
+    spent = r.lineU_.evaluations;
+    spent += r.lineV_.evaluations;
+    LineFunction peakU(emitters, f.point(0, t), f.point(1, t), f.normal);
+    LineFunction peakV(emitters, f.point(s, 0), f.point(s, 1), f.normal);
+    r.lineU_ = reconstructLine(peakU, options);
+    r.lineV_ = reconstructLine(peakV, options);
+  }
   nodesOf(r.lineU_.poly, r.knotsU_, r.degreeU_, r.firstNodeU_, r.nodesU_);
   nodesOf(r.lineV_.poly, r.knotsV_, r.degreeV_, r.firstNodeV_, r.nodesV_);
-  r.evaluations_ = r.lineU_.evaluations;
+  r.evaluations_ = spent;
+  r.evaluations_ += r.lineU_.evaluations;
   r.evaluations_ += r.lineV_.evaluations;
   // The tensor grid of nodes, then the cells with their bound estimates.
   r.evaluateGrid(emitters);
   r.makeCells(&r.lineU_.poly.segments(), &r.lineV_.poly.segments());
+  return r;
+}
+
+namespace {
+
+// The union of the parts' knots along one axis (merged within 1e-12), with
+// each interval's highest degree among the parts, and its nodes.
+void unionAxis(std::span<const FaceReconstruction> parts, bool alongU, std::vector<double>& knots,
+               std::vector<int>& degrees, std::vector<int>& first, std::vector<double>& nodes) {
+  std::vector<double> all;
+  for (const FaceReconstruction& p : parts) {
+    const std::vector<double>& k = alongU ? p.knotsU() : p.knotsV();
+    all.insert(all.end(), k.begin(), k.end());
+  }
+  std::sort(all.begin(), all.end());
+  for (double k : all)
+    if (knots.empty() || k - knots.back() > 1e-12) knots.push_back(k);
+  // The two ends are every part's ends (0 and 1): keep them exact.
+  knots.front() = all.front();
+  knots.back() = all.back();
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    const double mid = 0.5 * (knots[i] + knots[i + 1]);
+    int degree = 1;
+    for (const FaceReconstruction& p : parts) {
+      const std::vector<double>& k = alongU ? p.knotsU() : p.knotsV();
+      const auto it = std::upper_bound(k.begin() + 1, k.end() - 1, mid);
+      const std::size_t cell = static_cast<std::size_t>(it - k.begin()) - 1;
+      const std::vector<FaceCell>& cells = p.cells();
+      // Cells are row-major in v with (knots - 1) cells per row: the
+      // degree along this axis is the same in every row (column).
+      const std::size_t perRow = p.knotsU().size() - 1;
+      const FaceCell& c = alongU ? cells[cell] : cells[cell * perRow];
+      degree = std::max(degree, alongU ? c.degreeU : c.degreeV);
+    }
+    degrees.push_back(degree);
+    first.push_back(static_cast<int>(nodes.size()));
+    nodes.push_back(knots[i]);
+    if (degree == 2) nodes.push_back(mid);
+  }
+  nodes.push_back(knots.back());
+}
+
+}  // namespace
+
+FaceReconstruction sumOf(std::span<const FaceReconstruction> parts, double extraBound) {
+  ISOLUX_CHECK(!parts.empty());
+  ISOLUX_CHECK_GE(extraBound, 0.0);
+  if (parts.size() == 1 && extraBound == 0) return parts[0];
+  FaceReconstruction r;
+  r.frame_ = parts[0].frame();
+  r.lineU_ = parts[0].lineU();
+  r.lineV_ = parts[0].lineV();
+  for (const FaceReconstruction& p : parts)
+    r.evaluations_ += p.evaluations();
+  unionAxis(parts, true, r.knotsU_, r.degreeU_, r.firstNodeU_, r.nodesU_);
+  unionAxis(parts, false, r.knotsV_, r.degreeV_, r.firstNodeV_, r.nodesV_);
+  const std::size_t nu = r.nodesU_.size(), nv = r.nodesV_.size();
+  r.values_.assign(nu * nv, 0.0);
+  // Each part's interpolant at the union nodes: its cell and Lagrange
+  // weights per axis once, then the tensor combination.
+  struct AxisWeights {
+    std::vector<int> first, degree;
+    std::vector<std::array<double, 3>> w;
+  };
+  auto axisWeights = [](const std::vector<double>& nodes, const std::vector<double>& knots,
+                        const std::vector<int>& degrees, const std::vector<int>& firstNode) {
+    AxisWeights out;
+    for (double x : nodes) {
+      const int c = FaceReconstruction::locate(knots, x);
+      double w[3];
+      weights(degrees[c], (x - knots[c]) / (knots[c + 1] - knots[c]), w);
+      out.first.push_back(firstNode[c]);
+      out.degree.push_back(degrees[c]);
+      out.w.push_back({w[0], w[1], w[2]});
+    }
+    return out;
+  };
+  for (const FaceReconstruction& p : parts) {
+    const AxisWeights wu = axisWeights(r.nodesU_, p.knotsU_, p.degreeU_, p.firstNodeU_);
+    const AxisWeights wv = axisWeights(r.nodesV_, p.knotsV_, p.degreeV_, p.firstNodeV_);
+    const std::size_t stride = p.nodesU_.size();
+    for (std::size_t b = 0; b < nv; ++b)
+      for (std::size_t a = 0; a < nu; ++a) {
+        double sum = 0;
+        for (int jb = 0; jb <= wv.degree[b]; ++jb) {
+          const double* row = &p.values_[(static_cast<std::size_t>(wv.first[b] + jb)) * stride +
+                                         static_cast<std::size_t>(wu.first[a])];
+          double rowSum = 0;
+          for (int ja = 0; ja <= wu.degree[a]; ++ja)
+            rowSum += wu.w[a][static_cast<std::size_t>(ja)] * row[ja];
+          sum += wv.w[b][static_cast<std::size_t>(jb)] * rowSum;
+        }
+        r.values_[b * nu + a] += sum;
+      }
+  }
+  r.makeCells(nullptr, nullptr);
+  for (FaceCell& c : r.cells_) {
+    const double s = 0.5 * (r.knotsU_[c.i] + r.knotsU_[c.i + 1]);
+    const double t = 0.5 * (r.knotsV_[c.j] + r.knotsV_[c.j + 1]);
+    double bound = extraBound;
+    for (const FaceReconstruction& p : parts) {
+      const int i = FaceReconstruction::locate(p.knotsU_, s);
+      const int j = FaceReconstruction::locate(p.knotsV_, t);
+      bound += p.cells_[static_cast<std::size_t>(j) * (p.knotsU_.size() - 1) +
+                        static_cast<std::size_t>(i)]
+                   .bound;
+    }
+    c.bound = bound;
+  }
   return r;
 }
 

@@ -35,6 +35,17 @@ struct FaceFrame {
 // front; core/polygon.h).
 FaceFrame faceFrame(std::span<const Vec3d> polygon);
 
+// Which lines the one-dimensional analyses run on: the bounding rectangle's
+// midlines (seed Sec. 4.2, Fig. 5b), or the two lines through the
+// two-dimensional maximum that the midlines' maxima give (Sec. 4.2:
+// "unimodality allows us to find the one dimensional maxima in two
+// orthogonal directions, and immediately determine the overall two
+// dimensional maximum"). For one emitter whose peak lies far off the
+// midlines, the midlines see only the far side of its lobe and the tensor
+// grid is too coarse at the peak; the lines through the peak see its
+// structure. Used when both midlines are unimodal, else the midlines stay.
+enum class FaceLines { kMidlines, kThroughMaximum };
+
 // One cell of the tensor product: [knotsU[i], knotsU[i + 1]] x
 // [knotsV[j], knotsV[j + 1]] with 2 or 3 nodes per axis.
 struct FaceCell {
@@ -92,9 +103,10 @@ class FaceReconstruction {
 
  private:
   friend FaceReconstruction reconstructFace(std::span<const Emitter>, std::span<const Vec3d>,
-                                            const LineOptions&);
+                                            const LineOptions&, FaceLines);
   friend FaceReconstruction uniformFace(std::span<const Emitter>, std::span<const Vec3d>, int, int,
                                         int);
+  friend FaceReconstruction sumOf(std::span<const FaceReconstruction>, double);
   void evaluateGrid(std::span<const Emitter> emitters);
   // Cells of the knot grid; with the midlines' segments, their bound estimates.
   void makeCells(const std::vector<Segment>* segU, const std::vector<Segment>* segV);
@@ -109,9 +121,23 @@ class FaceReconstruction {
 };
 
 // The structured reconstruction over a face, for the given emitters (their
-// irradiance summed). options.tolerance applies to the midlines.
+// irradiance summed). options.tolerance applies to the lines.
 FaceReconstruction reconstructFace(std::span<const Emitter> emitters,
-                                   std::span<const Vec3d> polygon, const LineOptions& options);
+                                   std::span<const Vec3d> polygon, const LineOptions& options,
+                                   FaceLines lines = FaceLines::kMidlines);
+
+// The sum of reconstructions of one face (the same polygon, so the same
+// frame), as one reconstruction on the union of their knots: each union
+// interval takes the highest degree any part has there, so every part,
+// being a polynomial of at most that degree per axis on the union cell, is
+// reproduced exactly by the cell's Lagrange interpolation and the sum is
+// the sum of the parts to rounding (knots closer than 1e-12 are merged).
+// No kernel evaluation: node values are the parts' interpolants. A cell's
+// bound is the sum of the parts' bounds on the cells that contain it, plus
+// `extraBound` (W/m^2; an allowance for light left out of every part), NaN
+// if a part's is. Evaluations are the parts' summed; lineU()/lineV() are
+// the first part's. parts must not be empty.
+FaceReconstruction sumOf(std::span<const FaceReconstruction> parts, double extraBound = 0);
 
 // The uniform baseline: cellsU x cellsV equal cells, bilinear (degree 1) or
 // biquadratic (degree 2); (cellsU d + 1)(cellsV d + 1) value evaluations.

@@ -110,8 +110,9 @@ class Subdivider {
   }
 
   double allowed(const LineSample& a, const LineSample& b) const {
-    return options_.tolerance *
-           std::max(std::min(a.value, b.value), options_.floor * sampler_.maxValue());
+    return std::max(options_.tolerance *
+                        std::max(std::min(a.value, b.value), options_.floor * sampler_.maxValue()),
+                    options_.absolute);
   }
   bool accepted(double bound, const LineSample& a, const LineSample& b) const {
     return bound <= allowed(a, b);

@@ -25,8 +25,13 @@
 namespace isolux {
 
 struct LineOptions {
-  double tolerance = 0.05;                // relative error (0.05 = 5%)
-  double floor = 1e-3;                    // absolute floor, as a fraction of E_peak
+  double tolerance = 0.05;  // relative error (0.05 = 5%)
+  double floor = 1e-3;      // absolute floor, as a fraction of E_peak
+  // An absolute allowance (W/m^2): a segment whose bound is at most this is
+  // accepted whatever the relative rule says. 0 = none. Used for the merged
+  // interpolant of minor emitters (solver/emitter_split.h), whose share of
+  // the error budget is absolute.
+  double absolute = 0;
   double minLength = 1e-10;               // in t: no segment is split below this length
   std::uint64_t maxEvaluations = 100000;  // subdivision stops (not converged) past this
 };

@@ -11,7 +11,7 @@ find_package(TBB REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_library(isolux_solver STATIC direct.cpp direct_light.cpp enclosure.cpp face_mesh.cpp
+add_library(isolux_solver STATIC direct.cpp direct_light.cpp emitter_split.cpp enclosure.cpp face_mesh.cpp
                                  indirect_field.cpp monte_carlo.cpp path_tracer.cpp radiosity.cpp
                                  radiosity_dense.cpp radiosity_elements.cpp
                                  radiosity_visibility.cpp ray_scene.cpp ray_visibility.cpp

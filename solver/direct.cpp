@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <variant>
 
 #include "core/cancellation.h"
@@ -81,17 +82,49 @@ bool canLight(const Emitter& emitter, std::span<const Vec3d> receiver) {
 
 namespace {
 
-FaceReconstruction solveOne(std::span<const Emitter> emitters, const SurfaceInput& receiver,
-                            const DirectOptions& options) {
-  if (options.method == DirectOptions::kStructured) {
-    LineOptions line;
-    line.tolerance = options.tolerance;
-    return reconstructFace(emitters, receiver.vertices, line);
+// A receiver's reconstruction as parts, each of a group of emitters
+// (indices into the lighting emitters): the structured method's split (one
+// part per dominant emitter, one for the merged ones), or the uniform
+// method's one grid of every emitter.
+struct Parts {
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<FaceReconstruction> parts;
+};
+
+Parts solveParts(std::span<const Emitter> emitters, const SurfaceInput& receiver,
+                 const DirectOptions& options, const EmitterSplit& split) {
+  Parts out;
+  if (options.method != DirectOptions::kStructured) {
+    const int degree = options.method == DirectOptions::kUniformLinear ? 1 : 2;
+    const FaceFrame frame = faceFrame(receiver.vertices);
+    const UniformGrid g = uniformGrid(frame.width, frame.height, degree, options.budget);
+    out.groups.emplace_back(emitters.size());
+    std::iota(out.groups[0].begin(), out.groups[0].end(), std::size_t{0});
+    out.parts.push_back(uniformFace(emitters, receiver.vertices, g.cellsU, g.cellsV, degree));
+    return out;
   }
-  const int degree = options.method == DirectOptions::kUniformLinear ? 1 : 2;
-  const FaceFrame frame = faceFrame(receiver.vertices);
-  const UniformGrid g = uniformGrid(frame.width, frame.height, degree, options.budget);
-  return uniformFace(emitters, receiver.vertices, g.cellsU, g.cellsV, degree);
+  for (std::size_t e : split.dominant)
+    out.groups.push_back({e});
+  if (!split.merged.empty()) out.groups.push_back(split.merged);
+  if (out.groups.empty()) {
+    out.groups.emplace_back();
+    out.parts.push_back(reconstructFace({}, receiver.vertices, {}));
+    return out;
+  }
+  out.parts.resize(out.groups.size());
+  tbb::parallel_for(std::size_t{0}, out.groups.size(), [&](std::size_t g) {
+    LineOptions line;
+    line.tolerance = split.dominantTolerance;
+    const bool merged = !split.merged.empty() && g + 1 == out.groups.size();
+    if (merged) line.absolute = split.mergedAbsolute;
+    std::vector<Emitter> group;
+    for (std::size_t e : out.groups[g])
+      group.push_back(emitters[e]);
+    // One emitter: its lines through its own maximum.
+    out.parts[g] = reconstructFace(group, receiver.vertices, line,
+                                   merged ? FaceLines::kMidlines : FaceLines::kThroughMaximum);
+  });
+  return out;
 }
 
 Emitter withRadiance(Emitter e, double radiance) {
@@ -99,25 +132,32 @@ Emitter withRadiance(Emitter e, double radiance) {
   return e;
 }
 
-// The channels on the luminance reconstruction's grid: scaled when every
-// emitter has one chromaticity, else from each emitter's geometric factor
-// at the grid's nodes.
-void solveChannels(std::span<const Emitter> emitters, std::span<const Rgb> radiances,
-                   const std::optional<Rgb>& shared, SurfaceSolution& out) {
-  if (shared) {
+double radianceOf(const Emitter& e) {
+  return std::visit([](const auto& x) { return x.radiance; }, e);
+}
+
+// The channels of one part: its luminance scaled when it holds one emitter
+// (E_c = (L_c / Y) E_Y exactly, bounds included), else each emitter's
+// geometric factor at the part's nodes (no bound).
+std::array<FaceReconstruction, 3> partChannels(const FaceReconstruction& part,
+                                               std::span<const std::size_t> group,
+                                               std::span<const Emitter> emitters,
+                                               std::span<const Rgb> radiances,
+                                               EvaluationCounter& counter) {
+  std::array<FaceReconstruction, 3> out;
+  if (group.size() == 1) {
+    const std::size_t e = group[0];
     for (int c = 0; c < 3; ++c)
-      out.channels[c] = out.field.scaled(channel(*shared, c));
-    out.sharedChromaticity = true;
-    return;
+      out[c] = part.scaled(channel(radiances[e], c) / radianceOf(emitters[e]));
+    return out;
   }
-  const std::vector<Vec3d> points = out.field.nodePoints();
-  const Vec3d normals[1] = {out.field.frame().normal};
+  const std::vector<Vec3d> points = part.nodePoints();
+  const Vec3d normals[1] = {part.frame().normal};
   std::vector<double> g(points.size());
   std::vector<double> values[3];
   for (auto& v : values)
     v.assign(points.size(), 0.0);
-  EvaluationCounter counter;
-  for (std::size_t e = 0; e < emitters.size(); ++e) {
+  for (std::size_t e : group) {
     irradianceBatch(withRadiance(emitters[e], 1.0), points, normals, g, counter);
     for (int c = 0; c < 3; ++c) {
       const double l = channel(radiances[e], c);
@@ -126,7 +166,40 @@ void solveChannels(std::span<const Emitter> emitters, std::span<const Rgb> radia
     }
   }
   for (int c = 0; c < 3; ++c)
-    out.channels[c] = out.field.withNodeValues(std::move(values[c]));
+    out[c] = part.withNodeValues(std::move(values[c]));
+  return out;
+}
+
+// The luminance field and the channels of a receiver from its parts:
+// channels scaled from the field when every emitter has one chromaticity,
+// else the parts' channels summed on the field's grid, so that the
+// channels' luminance is the field.
+void assemble(const Parts& parts, const EmitterSplit& split, std::span<const Emitter> emitters,
+              std::span<const Rgb> radiances, std::span<const Vec3d> receiver,
+              const std::optional<Rgb>& shared, SurfaceSolution& out) {
+  out.field = sumOf(parts.parts, split.skippedBound);
+  if (shared) {
+    for (int c = 0; c < 3; ++c)
+      out.channels[c] = out.field.scaled(channel(*shared, c));
+    out.sharedChromaticity = true;
+    return;
+  }
+  EvaluationCounter counter;
+  std::array<std::vector<FaceReconstruction>, 3> channelParts;
+  for (std::size_t g = 0; g < parts.parts.size(); ++g) {
+    std::array<FaceReconstruction, 3> c =
+        partChannels(parts.parts[g], parts.groups[g], emitters, radiances, counter);
+    for (int k = 0; k < 3; ++k)
+      channelParts[k].push_back(std::move(c[k]));
+  }
+  for (int c = 0; c < 3; ++c) {
+    // The skipped emitters' bound, in this channel.
+    double extra = 0;
+    for (std::size_t e : split.skipped)
+      extra += irradianceUpperBound(emitters[e], receiver) * channel(radiances[e], c) /
+               radianceOf(emitters[e]);
+    out.channels[c] = sumOf(channelParts[c], extra);
+  }
   out.sharedChromaticity = false;
   out.channelEvaluations = counter.counts();
 }
@@ -180,14 +253,25 @@ std::vector<SurfaceSolution> solveDirect(std::span<const Emitter> emitters,
           // kernel is zero on it).
           std::vector<Emitter> lighting;
           std::vector<Rgb> lightingRadiances;
+          std::vector<std::size_t> lightingIndex;
           for (std::size_t e = 0; e < emitters.size(); ++e) {
             if (!canLight(emitters[e], receivers[i].vertices)) continue;
+            lightingIndex.push_back(e);
             lighting.push_back(emitters[e]);
             lightingRadiances.push_back(radiances[e]);
           }
           out[i].culledEmitters = emitters.size() - lighting.size();
-          out[i].field = solveOne(lighting, receivers[i], options);
-          solveChannels(lighting, lightingRadiances, shared, out[i]);
+          EmitterSplit& split = out[i].split;
+          if (options.method == DirectOptions::kStructured)
+            split =
+                splitEmitters(lighting, receivers[i].vertices, options.tolerance, options.split);
+          const Parts parts = solveParts(lighting, receivers[i], options, split);
+          assemble(parts, split, lighting, lightingRadiances, receivers[i].vertices, shared,
+                   out[i]);
+          // The split's indices, into the emitters given.
+          for (auto* list : {&split.dominant, &split.merged, &split.skipped})
+            for (std::size_t& e : *list)
+              e = lightingIndex[e];
           out[i].seconds =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           if (options.progress) options.progress(++done, receivers.size());

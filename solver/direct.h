@@ -29,6 +29,7 @@
 #include "core/vecmath.h"
 #include "sampling/emitter.h"
 #include "sampling/face_reconstruction.h"
+#include "solver/emitter_split.h"
 
 namespace isolux {
 
@@ -51,6 +52,11 @@ struct DirectOptions {
   // evaluations at most (with one emitter, the two are the same). As in
   // `isolux line --budget`. The cells are chosen by uniformGrid().
   int budget = 0;
+  // Structured: how the emitters lighting a receiver are grouped
+  // (solver/emitter_split.h): dominant ones each on its own reconstruction,
+  // minor ones merged, the weakest skipped. Uniform methods sum every
+  // emitter on their one grid.
+  EmitterSplitOptions split;
   // Called as surfaces finish: `done` of `total` receivers. May be called
   // from several threads at once, and with `done` out of order; empty for
   // none.
@@ -81,6 +87,10 @@ struct SurfaceSolution {
   double seconds = 0;  // wall-clock time of this surface's reconstruction
   // Emitters left out because they cannot light this receiver (canLight).
   std::size_t culledEmitters = 0;
+  // How the others were grouped (structured method; indices into the
+  // emitters given to solveDirect); its ranking evaluations are not in
+  // field's.
+  EmitterSplit split;
 };
 
 // One reconstruction per receiver, in order, each of the emitters' summed

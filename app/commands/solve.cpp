@@ -253,7 +253,7 @@ Json reportJson(const Scene& scene, const DirectOptions& options,
   EvaluationCounts total;
   std::size_t cells = 0;
   double maxBound = 0, seconds = 0;
-  std::size_t culledPairs = 0;
+  std::size_t culledPairs = 0, mergedPairs = 0, budgetSkipped = 0;
   for (std::size_t k = 0; k < solved.size(); ++k) {
     const FaceReconstruction& field = solved[k].field;
     double bound = 0;
@@ -261,6 +261,8 @@ Json reportJson(const Scene& scene, const DirectOptions& options,
       bound = std::max(bound, c.bound);
     EvaluationCounts evaluations = field.evaluations();
     evaluations += solved[k].channelEvaluations;
+    const EmitterSplit& split = solved[k].split;
+    evaluations += split.evaluations;
     std::size_t surfaceCells = field.cells().size();
     Json shadow = nullptr;
     if (shadows && shadows->counts[k].shadowed) {
@@ -273,16 +275,25 @@ Json reportJson(const Scene& scene, const DirectOptions& options,
                 {"triangles", c.triangles},
                 {"unresolved_triangles", c.unresolved}};
     }
-    surfaces.push_back({{"id", receivers[k].id},
-                        {"name", receivers[k].name},
-                        {"faces", receivers[k].faces.size()},
-                        {"evaluations", evaluationsJson(evaluations)},
-                        {"cells", surfaceCells},
-                        {"max_error_bound", bounded ? Json(bound) : Json(nullptr)},
-                        {"shadows", shadow},
-                        {"skipped_emitters", solved[k].culledEmitters},
-                        {"seconds", solved[k].seconds}});
+    surfaces.push_back(
+        {{"id", receivers[k].id},
+         {"name", receivers[k].name},
+         {"faces", receivers[k].faces.size()},
+         {"evaluations", evaluationsJson(evaluations)},
+         {"cells", surfaceCells},
+         {"max_error_bound", bounded ? Json(bound) : Json(nullptr)},
+         {"shadows", shadow},
+         {"skipped_emitters", solved[k].culledEmitters},
+         {"emitter_groups", bounded ? Json{{"dominant", split.dominant},
+                                           {"merged", split.merged.size()},
+                                           {"skipped", split.skipped.size()},
+                                           {"skipped_bound", split.skippedBound},
+                                           {"dominant_tolerance", split.dominantTolerance}}
+                                    : Json(nullptr)},
+         {"seconds", solved[k].seconds}});
     culledPairs += solved[k].culledEmitters;
+    mergedPairs += split.merged.size();
+    budgetSkipped += split.skipped.size();
     total += evaluations;
     cells += surfaceCells;
     maxBound = std::max(maxBound, bound);
@@ -313,6 +324,14 @@ Json reportJson(const Scene& scene, const DirectOptions& options,
       {"emitter_receiver_pairs_reason",
        "the emitter cannot light the receiver: it lies behind the receiver's plane or the "
        "receiver behind its own (back-face and horizon culling)"},
+      {"emitters_below_budget", budgetSkipped},
+      {"emitters_below_budget_reason",
+       "the emitters' summed upper bound on the receiver is within a tenth of the error budget "
+       "at its lowest level: left out of the reconstruction, the bound added to every cell's"},
+      {"merged_emitter_receiver_pairs", mergedPairs},
+      {"merged_emitter_receiver_pairs_reason",
+       "minor emitters: summed into one interpolant per receiver instead of one "
+       "reconstruction each (solver/emitter_split.h)"},
       {"receivers_without_shadows", shadows ? Json(unshadowed) : Json(nullptr)},
       {"receivers_without_shadows_reason",
        "no occluder in the shaft of any emitter that can light the receiver: no discontinuity "

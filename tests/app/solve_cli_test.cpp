@@ -64,7 +64,14 @@ TEST_F(SolveCli, WritesTheFieldAndAReportWhoseTotalsAddUp) {
   // The floor's figures are those of the reconstruction in memory.
   LineOptions options;
   options.tolerance = 0.05;
-  const FaceReconstruction field = reconstructFace(kLamp, kFloor, options);
+  // One emitter: dominant, on the lines through its maximum
+  // (solver/emitter_split.h).
+  const FaceReconstruction field =
+      reconstructFace(kLamp, kFloor, options, FaceLines::kThroughMaximum);
+  EXPECT_EQ(floor["emitter_groups"]["dominant"], json::array({0}));
+  EXPECT_EQ(floor["emitter_groups"]["merged"], 0);
+  EXPECT_EQ(floor["emitter_groups"]["skipped"], 0);
+  EXPECT_EQ(floor["emitter_groups"]["dominant_tolerance"], 0.05);
   EXPECT_EQ(floor["evaluations"]["value"], field.evaluations().values);
   EXPECT_EQ(floor["evaluations"]["derivative"], field.evaluations().derivatives);
   EXPECT_EQ(floor["cells"], field.cells().size());

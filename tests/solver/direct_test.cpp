@@ -31,7 +31,9 @@ TEST(SolveDirect, StructuredIsTheFaceReconstruction) {
   ASSERT_EQ(solved.size(), 1u);
   LineOptions line;
   line.tolerance = 0.02;
-  const FaceReconstruction direct = reconstructFace(kLamp, receivers[0].vertices, line);
+  // One emitter: dominant, on the lines through its maximum.
+  const FaceReconstruction direct =
+      reconstructFace(kLamp, receivers[0].vertices, line, FaceLines::kThroughMaximum);
   const FaceReconstruction& field = solved[0].field;
   EXPECT_EQ(field.knotsU(), direct.knotsU());
   EXPECT_EQ(field.knotsV(), direct.knotsV());
@@ -59,14 +61,21 @@ TEST(SolveDirect, SumsEveryEmitterAndKeepsTheReceiversOrder) {
     ASSERT_EQ(solved.size(), receivers.size());
     for (std::size_t k = 0; k < receivers.size(); ++k) {
       const FaceReconstruction& f = solved[k].field;
-      // The frame is the k-th receiver's, and every node holds the exact sum.
+      // The frame is the k-th receiver's, and every node holds the exact
+      // sum (uniform methods) or the sum of the emitters' own
+      // reconstructions, within the tolerance of it (structured: each
+      // emitter is dominant, solver/emitter_split.h).
       EXPECT_EQ(f.frame().origin, faceFrame(receivers[k].vertices).origin);
+      const double allowed = method == DirectOptions::kStructured ? options.tolerance : 1e-12;
       for (std::size_t b = 0; b < f.nodesV().size(); b += 3)
         for (std::size_t a = 0; a < f.nodesU().size(); a += 3) {
           const double e =
               irradiance(lamps, f.frame().point(f.nodesU()[a], f.nodesV()[b]), {0, 0, 1});
-          EXPECT_NEAR(f.node(a, b), e, 1e-12 * e);
+          EXPECT_NEAR(f.node(a, b), e, allowed * e);
         }
+      if (method == DirectOptions::kStructured) {
+        EXPECT_EQ(solved[k].split.dominant.size(), 2u);
+      }
     }
   }
 }

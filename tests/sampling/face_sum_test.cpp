@@ -1,0 +1,138 @@
+// Sums of reconstructions on one face (sumOf) and the lines through the
+// maximum (FaceLines::kThroughMaximum), the two pieces the many-emitter
+// split of solver/emitter_split.h is built on.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "sampling/face_error.h"
+#include "sampling/face_reconstruction.h"
+#include "sampling/irradiance.h"
+#include "sampling/line_function.h"
+#include "sampling/line_sampling.h"
+
+namespace isolux {
+namespace {
+
+std::vector<Vec3d> floorRectangle(double w, double h) {
+  return {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}};  // facing up
+}
+
+Emitter squareLamp(double x, double y, double z, double half, double radiance) {
+  // Facing down: clockwise seen from above.
+  return PolygonEmitter::fromVertices({{x - half, y - half, z},
+                                       {x - half, y + half, z},
+                                       {x + half, y + half, z},
+                                       {x + half, y - half, z}},
+                                      radiance);
+}
+
+TEST(SumOf, IsTheSumOfThePartsInterpolantsEverywhere) {
+  const std::vector<Vec3d> floor = floorRectangle(6, 4);
+  const std::vector<Emitter> a = {squareLamp(1.2, 1.0, 2.5, 0.3, 100)};
+  const std::vector<Emitter> b = {squareLamp(4.5, 3.1, 1.5, 0.2, 300)};
+  const std::vector<Emitter> c = {DiscEmitter{{3, 2, 2}, {0, 0, -1}, 0.25, 50}};
+  LineOptions line;
+  line.tolerance = 0.01;  // many quadratic and linear segments
+  const std::vector<FaceReconstruction> parts = {
+      reconstructFace(a, floor, line, FaceLines::kThroughMaximum),
+      reconstructFace(b, floor, line, FaceLines::kThroughMaximum), uniformFace(c, floor, 3, 5, 2)};
+  const double extra = 0.25;
+  const FaceReconstruction sum = sumOf(parts, extra);
+
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  double largest = 0, worst = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double s = u(rng), t = u(rng);
+    const double expected = parts[0](s, t) + parts[1](s, t) + parts[2](s, t);
+    largest = std::max(largest, expected);
+    worst = std::max(worst, std::abs(sum(s, t) - expected));
+  }
+  EXPECT_LT(worst, 1e-12 * largest);
+  // Knots: the union.
+  for (const FaceReconstruction& p : parts)
+    for (double k : p.knotsU())
+      EXPECT_TRUE(std::any_of(sum.knotsU().begin(), sum.knotsU().end(),
+                              [k](double x) { return std::abs(x - k) <= 1e-12; }));
+  // Bounds: the parts' on the cells containing each union cell, plus extra
+  // (the uniform part carries no bound: 0).
+  for (const FaceCell& cell : sum.cells()) {
+    const double s = 0.5 * (sum.knotsU()[cell.i] + sum.knotsU()[cell.i + 1]);
+    const double t = 0.5 * (sum.knotsV()[cell.j] + sum.knotsV()[cell.j + 1]);
+    double expected = extra;
+    for (const FaceReconstruction& p : parts)
+      for (const FaceCell& pc : p.cells())
+        if (p.knotsU()[pc.i] <= s && s < p.knotsU()[pc.i + 1] && p.knotsV()[pc.j] <= t &&
+            t < p.knotsV()[pc.j + 1])
+          expected += pc.bound;
+    EXPECT_NEAR(cell.bound, expected, 1e-12 * std::max(1.0, expected));
+  }
+  EXPECT_EQ(sum.evaluations().total(), parts[0].evaluations().total() +
+                                           parts[1].evaluations().total() +
+                                           parts[2].evaluations().total());
+}
+
+TEST(SumOf, OnePartWithoutExtraIsThatPart) {
+  const std::vector<Vec3d> floor = floorRectangle(3, 2);
+  const std::vector<Emitter> a = {squareLamp(1, 1, 2, 0.3, 100)};
+  const FaceReconstruction p = reconstructFace(a, floor, {});
+  const FaceReconstruction parts[] = {p};
+  const FaceReconstruction s = sumOf(parts);
+  EXPECT_EQ(s.knotsU(), p.knotsU());
+  EXPECT_EQ(s(0.3, 0.7), p(0.3, 0.7));
+}
+
+// A small lamp near a corner of a large floor: the midlines pass 4.5 m from
+// its peak and place the grid for the far side of its lobe; the lines
+// through the maximum resolve the peak. Measured against the exact kernel
+// on a raster.
+TEST(FaceLines, ThroughTheMaximumResolvesAnOffCentrePeak) {
+  const std::vector<Vec3d> floor = floorRectangle(12, 12);
+  const std::vector<Emitter> lamp = {squareLamp(1.5, 1.5, 3, 0.15, 1000)};
+  LineOptions line;
+  line.tolerance = 0.05;
+  const FaceRaster raster = exactRaster(lamp, floor, 96);
+  const FaceReconstruction mid = reconstructFace(lamp, floor, line, FaceLines::kMidlines);
+  const FaceReconstruction peak = reconstructFace(lamp, floor, line, FaceLines::kThroughMaximum);
+  const FaceError midError = measureFaceError(mid, raster);
+  const FaceError peakError = measureFaceError(peak, raster);
+  // The midlines' maxima locate the peak: the lines through it are unimodal
+  // and the reconstructed peak sits on the exact one's pixel or next to it.
+  EXPECT_TRUE(peak.lineU().unimodal);
+  EXPECT_TRUE(peak.lineV().unimodal);
+  EXPECT_LE(peakError.peakPositionError, 1.5 * 12.0 / 96);
+  EXPECT_LT(peakError.maxRelative, line.tolerance);
+  EXPECT_LT(peakError.maxRelative, midError.maxRelative);
+  EXPECT_LT(peakError.peakValueError, midError.peakValueError + 1e-12);
+}
+
+// LineOptions::absolute, the merged interpolant's allowance: segments
+// within it are accepted whatever the relative rule, and the line still
+// reports convergence.
+TEST(LineOptions, AnAbsoluteAllowanceAcceptsSegmentsWithinIt) {
+  const std::vector<Emitter> lamps = {squareLamp(1, 0, 2, 0.3, 100), squareLamp(3, 0, 2, 0.3, 100)};
+  LineFunction line(lamps, {0, 0, 0}, {4, 0, 0}, {0, 0, 1});
+  LineOptions strict;
+  strict.tolerance = 1e-4;
+  const LineReconstruction fine = reconstructLine(line, strict);
+  const double peak = irradiance(std::span<const Emitter>(lamps), {1, 0, 0}, {0, 0, 1});
+  LineOptions loose = strict;
+  loose.absolute = 0.01 * peak;
+  const LineReconstruction coarse = reconstructLine(line, loose);
+  EXPECT_TRUE(coarse.converged);
+  EXPECT_LT(coarse.poly.segments().size(), fine.poly.segments().size());
+  for (const Segment& s : coarse.poly.segments())
+    EXPECT_LE(s.bound, std::max(loose.absolute, 1e-4 * peak) * (1 + 1e-12));
+  // And the allowance holds against the exact function.
+  for (int k = 0; k <= 400; ++k) {
+    const double t = k / 400.0;
+    const double exact = irradiance(std::span<const Emitter>(lamps), {4 * t, 0, 0}, {0, 0, 1});
+    EXPECT_LE(std::abs(coarse.poly(t) - exact), loose.absolute + 1e-4 * exact);
+  }
+}
+
+}  // namespace
+}  // namespace isolux
