@@ -7,6 +7,7 @@
 //
 //   isolux_bench_emitter_split SCENE.json|--grid N [--tolerance T] [--raster N]
 //       [--repeat R] [--max-dominant K] [--merged-share S]   (EmitterSplitOptions)
+//       [--detail 1]   (each receiver's error too)
 //
 // --grid N: a 12 m x 12 m room, 3 m high, with N x N downlights (0.3 m
 // squares, 1000 W/(m^2 sr)) evenly over its ceiling; receivers the floor,
@@ -77,11 +78,13 @@ int main(int argc, char** argv) {
   double tolerance = 0.05;
   int raster = 48, repeat = 3;
   EmitterSplitOptions split;
+  bool detail = false;
   for (int i = std::string(argv[1]) == "--grid" ? 3 : 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--tolerance") tolerance = std::stod(value);
     if (flag == "--raster") raster = std::stoi(value);
     if (flag == "--repeat") repeat = std::stoi(value);
+    if (flag == "--detail") detail = value == "1";
     if (flag == "--max-dominant") split.maxDominant = std::stoi(value);
     if (flag == "--merged-share") split.mergedShare = std::stod(value);
   }
@@ -146,6 +149,11 @@ int main(int argc, char** argv) {
       if (r.exact.empty()) continue;
       const double peak = *std::max_element(r.exact.begin(), r.exact.end());
       if (peak <= 0) continue;
+      if (detail) {
+        const FaceError e = measureFaceError(s.field, r);
+        std::printf("  %-20s max %7.3f%% rms %7.3f%%\n", inputs[i].name.c_str(),
+                    100 * e.maxRelative, 100 * e.rmsRelative);
+      }
       for (std::size_t p = 0; p < r.exact.size(); ++p) {
         const double rel =
             std::abs(s.field(r.s[p], r.t[p]) - r.exact[p]) / std::max(r.exact[p], 1e-3 * peak);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "meshing/discontinuity_mesh_impl.h"
@@ -293,6 +294,44 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
     for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
       f->info() = -2;
     m.labelTriangles();
+  }
+
+  // Conformity: a linear triangle next to a quadratic one follows the chord
+  // along their common edge where the neighbour follows the parabola
+  // through the edge's midpoint value, so the field would jump along the
+  // edge by up to the tolerance (straight seams in renders). Such a
+  // triangle becomes quadratic: the common edges' midpoint values (its own
+  // check already compared them with the chord), the chord's midpoint on
+  // its other edges (linear neighbours keep meeting it). Edges on D0 lines
+  // keep their jump (their midpoints have one value per face).
+  auto edgeKey = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  std::set<std::pair<int, int>> quadraticEdges;
+  for (const ShadowTriangle& t : field.triangles)
+    if (t.degree == 2)
+      for (int i = 0; i < 3; ++i)
+        quadraticEdges.insert(edgeKey(t.nodes[static_cast<std::size_t>(i)],
+                                      t.nodes[static_cast<std::size_t>((i + 1) % 3)]));
+  for (ShadowTriangle& t : field.triangles) {
+    if (t.degree != 1 || umbra(t.face)) continue;
+    std::array<bool, 3> shared{};
+    for (int i = 0; i < 3; ++i) {
+      const int a = t.nodes[static_cast<std::size_t>(i)];
+      const int b = t.nodes[static_cast<std::size_t>((i + 1) % 3)];
+      shared[static_cast<std::size_t>(i)] =
+          quadraticEdges.count(edgeKey(a, b)) > 0 &&
+          midpointValues.count(std::make_tuple(std::min(a, b), std::max(a, b), -1)) > 0;
+    }
+    if (!shared[0] && !shared[1] && !shared[2]) continue;
+    t.degree = 2;
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      const double chord = 0.5 * (t.values[k] + t.values[(k + 1) % 3]);
+      if (shared[k]) {
+        t.errorEstimate = std::max(t.errorEstimate, std::abs(t.values[k + 3] - chord));
+      } else {
+        t.values[k + 3] = chord;
+      }
+    }
   }
 
   // Quadratic triangles' midpoint nodes become points of their own.

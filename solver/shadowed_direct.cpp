@@ -131,11 +131,13 @@ TriangleMesh ShadowedReceiver::cells(const DirectLight& light, std::span<const R
 
 ShadowedReceiver solveShadowedReceiver(const DirectLight& light, std::span<const Vec3d> receiver,
                                        int receiverId, const ShadowedOptions& options) {
-  LineOptions line;
-  line.tolerance = options.tolerance;
+  DirectOptions direct;
+  direct.tolerance = options.tolerance;
+  const SurfaceInput input{"", {receiver.begin(), receiver.end()}, 0};
   const int ids[] = {receiverId};
   return solveShadowedReceiver(light, {receiver, {}, ids},
-                               reconstructFace(light.emitters(), receiver, line), options);
+                               solveDirect(light.emitters(), {&input, 1}, direct)[0].field,
+                               options);
 }
 
 ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedInput& receiver,

@@ -84,7 +84,7 @@ struct ShadowedInput {
 ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedInput& receiver,
                                        FaceReconstruction unoccluded,
                                        const ShadowedOptions& options);
-// The same, reconstructing the unoccluded field itself.
+// The same, reconstructing the unoccluded field itself (as solveDirect does).
 ShadowedReceiver solveShadowedReceiver(const DirectLight& light, std::span<const Vec3d> receiver,
                                        int receiverId, const ShadowedOptions& options);
 

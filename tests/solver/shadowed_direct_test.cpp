@@ -78,6 +78,48 @@ TEST(ShadowedDirect, SquareOccluderWithinToleranceOnARaster) {
   EXPECT_EQ(e.darkMismatches, 0);
 }
 
+// Regression (make demo's desk render showed faint straight lines on the
+// floor and the back wall): where a linear triangle met a quadratic one,
+// one followed the chord along their common edge and the other the
+// parabola through its midpoint value, a jump of up to the tolerance (4%
+// here). Such triangles are now made quadratic on the common edges
+// (meshing/shadow_field.cpp): across every penumbra boundary the field is
+// continuous.
+TEST(ShadowedDirect, LitAndPenumbraFacesMeetWithoutAJump) {
+  Scene scene;
+  scene.blockers.push_back(rectangleUp(-0.35, 0.3, -0.25, 0.35, 1));
+  const DirectLight light = scene.light();
+  const ShadowedReceiver r = solveShadowedReceiver(light, scene.floor, 1, {});
+  ASSERT_TRUE(r.shadowed);
+  const ReceiverPlane& plane = r.mesh->receiver();
+  double largestJump = 0, largestStructuredError = 0;
+  int crossings = 0;
+  for (const DiscontinuitySegment& s : r.segments) {
+    if (!s.extremal) continue;
+    const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y, l = std::hypot(dx, dy);
+    if (l < 1e-3) continue;
+    const Vec2d normal{-dy / l, dx / l};
+    for (double f : {0.2, 0.35, 0.5, 0.65, 0.8}) {
+      const Vec2d q{s.a.x + f * dx, s.a.y + f * dy};
+      const double h = 1e-7;
+      const Vec3d plus = plane.toWorld({q.x + h * normal.x, q.y + h * normal.y});
+      const Vec3d minus = plane.toWorld({q.x - h * normal.x, q.y - h * normal.y});
+      const Vec3d on = plane.toWorld(q);
+      const double exact = light.irradiance(on, {0, 0, 1});
+      if (exact <= 0) continue;
+      ++crossings;
+      largestJump = std::max(largestJump, std::abs(r.at(plus) - r.at(minus)) / exact);
+      largestStructuredError =
+          std::max(largestStructuredError, std::abs(r.unoccluded.at(on) - exact) / exact);
+    }
+  }
+  ASSERT_GT(crossings, 20);
+  // Lit faces hold the structured reconstruction, the penumbra exact
+  // values: they differ near the boundary, so a node's value must be one.
+  ASSERT_GT(largestStructuredError, 1e-4);
+  EXPECT_LT(largestJump, 1e-5);
+}
+
 // The sides and top of a box standing on the floor (no bottom): the floor
 // inside its footprint is closed off and dark.
 void addBox(Scene& scene, double x0, double x1, double y0, double y1, double h) {
