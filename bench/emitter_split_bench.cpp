@@ -8,6 +8,7 @@
 //   isolux_bench_emitter_split SCENE.json|--grid N [--tolerance T] [--raster N]
 //       [--repeat R] [--max-dominant K] [--merged-share S]   (EmitterSplitOptions)
 //       [--detail 1]   (each receiver's error too)
+//       [--verify R]   (DirectOptions::verifyRounds; 0: the seed's tensor product alone)
 //
 // --grid N: a 12 m x 12 m room, 3 m high, with N x N downlights (0.3 m
 // squares, 1000 W/(m^2 sr)) evenly over its ceiling; receivers the floor,
@@ -79,12 +80,14 @@ int main(int argc, char** argv) {
   int raster = 48, repeat = 3;
   EmitterSplitOptions split;
   bool detail = false;
+  int verifyRounds = DirectOptions{}.verifyRounds;
   for (int i = std::string(argv[1]) == "--grid" ? 3 : 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--tolerance") tolerance = std::stod(value);
     if (flag == "--raster") raster = std::stoi(value);
     if (flag == "--repeat") repeat = std::stoi(value);
     if (flag == "--detail") detail = value == "1";
+    if (flag == "--verify") verifyRounds = std::stoi(value);
     if (flag == "--max-dominant") split.maxDominant = std::stoi(value);
     if (flag == "--merged-share") split.mergedShare = std::stod(value);
   }
@@ -126,6 +129,7 @@ int main(int argc, char** argv) {
     DirectOptions options;
     options.tolerance = tolerance;
     options.split = split;
+    options.verifyRounds = verifyRounds;
     options.split.grouping = g.grouping;
     std::vector<double> times;
     std::vector<SurfaceSolution> solved;

@@ -165,8 +165,20 @@ void FaceReconstruction::evaluateGrid(std::span<const Emitter> emitters) {
   evaluations_ += grid.counts();
 }
 
-void FaceReconstruction::makeCells(const std::vector<Segment>* segU,
-                                   const std::vector<Segment>* segV) {
+void FaceReconstruction::nodesOfIntervals(const std::vector<double>& knots,
+                                          const std::vector<int>& degree,
+                                          std::vector<int>& firstNode, std::vector<double>& nodes) {
+  firstNode.clear();
+  nodes.clear();
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    firstNode.push_back(static_cast<int>(nodes.size()));
+    nodes.push_back(knots[i]);
+    if (degree[i] == 2) nodes.push_back(0.5 * (knots[i] + knots[i + 1]));
+  }
+  nodes.push_back(knots.back());
+}
+
+void FaceReconstruction::makeCells(bool bounds) {
   cells_.clear();
   for (std::size_t j = 0; j + 1 < knotsV_.size(); ++j) {
     for (std::size_t i = 0; i + 1 < knotsU_.size(); ++i) {
@@ -175,15 +187,14 @@ void FaceReconstruction::makeCells(const std::vector<Segment>* segU,
       c.j = static_cast<int>(j);
       c.degreeU = degreeU_[i];
       c.degreeV = degreeV_[j];
-      if (segU && segV) {
+      if (bounds) {
         double peak = 0;
         for (int b = 0; b <= c.degreeV; ++b)
           for (int a = 0; a <= c.degreeU; ++a)
             peak = std::max(peak, node(firstNodeU_[i] + a, firstNodeV_[j] + b));
-        const Segment &su = (*segU)[i], &sv = (*segV)[j];
-        const double pu = segmentPeak(su), pv = segmentPeak(sv);
-        c.bound =
-            (pu > 0 ? su.bound * peak / pu : su.bound) + (pv > 0 ? sv.bound * peak / pv : sv.bound);
+        const double pu = peakU_[i], pv = peakV_[j];
+        c.bound = (pu > 0 ? boundU_[i] * peak / pu : boundU_[i]) +
+                  (pv > 0 ? boundV_[j] * peak / pv : boundV_[j]);
       }
       cells_.push_back(c);
     }
@@ -220,7 +231,15 @@ FaceReconstruction reconstructFace(std::span<const Emitter> emitters,
   r.evaluations_ += r.lineV_.evaluations;
   // The tensor grid of nodes, then the cells with their bound estimates.
   r.evaluateGrid(emitters);
-  r.makeCells(&r.lineU_.poly.segments(), &r.lineV_.poly.segments());
+  for (const Segment& g : r.lineU_.poly.segments()) {
+    r.boundU_.push_back(g.bound);
+    r.peakU_.push_back(segmentPeak(g));
+  }
+  for (const Segment& g : r.lineV_.poly.segments()) {
+    r.boundV_.push_back(g.bound);
+    r.peakV_.push_back(segmentPeak(g));
+  }
+  r.makeCells(true);
   return r;
 }
 
@@ -316,7 +335,7 @@ FaceReconstruction sumOf(std::span<const FaceReconstruction> parts, double extra
         r.values_[b * nu + a] += sum;
       }
   }
-  r.makeCells(nullptr, nullptr);
+  r.makeCells(false);
   for (FaceCell& c : r.cells_) {
     const double s = 0.5 * (r.knotsU_[c.i] + r.knotsU_[c.i + 1]);
     const double t = 0.5 * (r.knotsV_[c.j] + r.knotsV_[c.j + 1]);
@@ -353,7 +372,7 @@ FaceReconstruction uniformFace(std::span<const Emitter> emitters, std::span<cons
   axis(cellsU, r.knotsU_, r.degreeU_, r.firstNodeU_, r.nodesU_);
   axis(cellsV, r.knotsV_, r.degreeV_, r.firstNodeV_, r.nodesV_);
   r.evaluateGrid(emitters);
-  r.makeCells(nullptr, nullptr);
+  r.makeCells(false);
   return r;
 }
 

@@ -101,6 +101,22 @@ class FaceReconstruction {
   FaceReconstruction scaled(double k) const;
   FaceReconstruction withNodeValues(std::vector<double> values) const;
 
+  // A check of the whole face (sampling/face_verification.cpp). The seed
+  // carries the lines' bounds to every cell, which "is still not
+  // completely reliable" (Sec. 5): a lobe whose width changes across the
+  // face (an emitter near the receiver's plane, or far off the lines) is
+  // missed away from them. Each round evaluates the exact kernel at one
+  // point per cell off its nodes (the centre, or a quarter of the way along
+  // each side for biquadratic cells) and halves the knot intervals of the
+  // cells that miss options' rule (relative with its floor, or within the
+  // absolute allowance), re-evaluating only new nodes; halves keep their
+  // interval's degree and line bound. Stops when every cell passes, after
+  // `rounds` refinements (each followed by a check), or when the cells
+  // would exceed `maxCells`. Evaluations
+  // are counted in evaluations(). Returns how many cells still miss.
+  std::size_t verifyCells(std::span<const Emitter> emitters, const LineOptions& options, int rounds,
+                          std::size_t maxCells = 200000);
+
  private:
   friend FaceReconstruction reconstructFace(std::span<const Emitter>, std::span<const Vec3d>,
                                             const LineOptions&, FaceLines);
@@ -108,13 +124,20 @@ class FaceReconstruction {
                                         int);
   friend FaceReconstruction sumOf(std::span<const FaceReconstruction>, double);
   void evaluateGrid(std::span<const Emitter> emitters);
-  // Cells of the knot grid; with the midlines' segments, their bound estimates.
-  void makeCells(const std::vector<Segment>* segU, const std::vector<Segment>* segV);
+  // Cells of the knot grid; with `bounds`, their estimates from the
+  // intervals' line bounds (boundU_, peakU_, ...).
+  void makeCells(bool bounds);
+  // Nodes and first-node indices of the knot intervals and their degrees.
+  static void nodesOfIntervals(const std::vector<double>& knots, const std::vector<int>& degree,
+                               std::vector<int>& firstNode, std::vector<double>& nodes);
   static int locate(const std::vector<double>& knots, double x);
 
   FaceFrame frame_;
   std::vector<double> knotsU_, knotsV_, nodesU_, nodesV_, values_;
   std::vector<int> degreeU_, degreeV_, firstNodeU_, firstNodeV_;
+  // Per knot interval: its line segment's bound and peak node value (the
+  // cell bound estimates scale them); empty without bounds.
+  std::vector<double> boundU_, peakU_, boundV_, peakV_;
   std::vector<FaceCell> cells_;
   LineReconstruction lineU_, lineV_;
   EvaluationCounts evaluations_;

@@ -123,6 +123,7 @@ Parts solveParts(std::span<const Emitter> emitters, const SurfaceInput& receiver
     // One emitter: its lines through its own maximum.
     out.parts[g] = reconstructFace(group, receiver.vertices, line,
                                    merged ? FaceLines::kMidlines : FaceLines::kThroughMaximum);
+    if (options.verifyRounds > 0) out.parts[g].verifyCells(group, line, options.verifyRounds);
   });
   return out;
 }

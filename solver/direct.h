@@ -57,6 +57,10 @@ struct DirectOptions {
   // minor ones merged, the weakest skipped. Uniform methods sum every
   // emitter on their one grid.
   EmitterSplitOptions split;
+  // Structured: rounds of the whole-face check of each part
+  // (FaceReconstruction::verifyCells; 0 = the seed's tensor product as it
+  // is).
+  int verifyRounds = 4;
   // Called as surfaces finish: `done` of `total` receivers. May be called
   // from several threads at once, and with `done` out of order; empty for
   // none.

@@ -17,6 +17,7 @@
 #include "io/field_vtk.h"
 #include "sampling/face_reconstruction.h"
 #include "sampling/irradiance.h"
+#include "solver/direct.h"
 #include "tests/app/cli_fixture.h"
 
 namespace isolux {
@@ -65,9 +66,9 @@ TEST_F(SolveCli, WritesTheFieldAndAReportWhoseTotalsAddUp) {
   LineOptions options;
   options.tolerance = 0.05;
   // One emitter: dominant, on the lines through its maximum
-  // (solver/emitter_split.h).
-  const FaceReconstruction field =
-      reconstructFace(kLamp, kFloor, options, FaceLines::kThroughMaximum);
+  // (solver/emitter_split.h), checked over the whole face.
+  FaceReconstruction field = reconstructFace(kLamp, kFloor, options, FaceLines::kThroughMaximum);
+  field.verifyCells(kLamp, options, DirectOptions{}.verifyRounds);
   EXPECT_EQ(floor["emitter_groups"]["dominant"], json::array({0}));
   EXPECT_EQ(floor["emitter_groups"]["merged"], 0);
   EXPECT_EQ(floor["emitter_groups"]["skipped"], 0);

@@ -1,6 +1,7 @@
-// Sums of reconstructions on one face (sumOf) and the lines through the
-// maximum (FaceLines::kThroughMaximum), the two pieces the many-emitter
-// split of solver/emitter_split.h is built on.
+// Sums of reconstructions on one face (sumOf), the lines through the
+// maximum (FaceLines::kThroughMaximum) and the whole-face check
+// (verifyCells): the pieces the many-emitter split of
+// solver/emitter_split.h is built on.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -107,6 +108,45 @@ TEST(FaceLines, ThroughTheMaximumResolvesAnOffCentrePeak) {
   EXPECT_LT(peakError.maxRelative, line.tolerance);
   EXPECT_LT(peakError.maxRelative, midError.maxRelative);
   EXPECT_LT(peakError.peakValueError, midError.peakValueError + 1e-12);
+}
+
+// A wall whose top edge lies in the plane of a downlight 0.75 m in front
+// of it (the outer lamps of a grid of downlights): the lamp's lobe on the
+// wall narrows towards the top, so the tensor product of the two lines
+// through its maximum misses the tolerance near the top edge. The check
+// finds those cells and refines them until the raster is within it.
+TEST(VerifyCells, RefinesWhereTheTensorProductMissesTheTolerance) {
+  const std::vector<Vec3d> wall = {{0, 0, 0}, {0, 0, 3}, {12, 0, 3}, {12, 0, 0}};  // faces +y
+  const std::vector<Emitter> lamp = {squareLamp(3.75, 0.75, 3, 0.15, 1000)};
+  LineOptions line;
+  line.tolerance = 0.05;
+  const FaceRaster raster = exactRaster(lamp, wall, 96);
+  const FaceReconstruction plain = reconstructFace(lamp, wall, line, FaceLines::kThroughMaximum);
+  FaceReconstruction checked = plain;
+  const std::size_t missing = checked.verifyCells(lamp, line, 6);
+  const FaceError before = measureFaceError(plain, raster);
+  const FaceError after = measureFaceError(checked, raster);
+  EXPECT_GT(before.maxRelative, line.tolerance);
+  EXPECT_LT(after.maxRelative, line.tolerance);
+  EXPECT_EQ(missing, 0u);
+  EXPECT_GT(checked.cells().size(), plain.cells().size());
+  EXPECT_GT(checked.evaluations().total(), plain.evaluations().total());
+  // Refinement only adds knots; old nodes keep their (exact) values.
+  for (double k : plain.knotsU())
+    EXPECT_TRUE(std::binary_search(checked.knotsU().begin(), checked.knotsU().end(), k));
+  for (std::size_t b = 0; b < checked.nodesV().size(); b += 5)
+    for (std::size_t a = 0; a < checked.nodesU().size(); a += 5) {
+      const Vec3d p = checked.frame().point(checked.nodesU()[a], checked.nodesV()[b]);
+      const double e = irradiance(lamp[0], p, checked.frame().normal);
+      EXPECT_NEAR(checked.node(a, b), e, 1e-12 * std::max(e, 1.0));
+    }
+  // A face already within the tolerance is left as it is.
+  const std::vector<Vec3d> floor = floorRectangle(4, 3);
+  const std::vector<Emitter> above = {squareLamp(2, 1.5, 2.5, 0.5, 100)};
+  FaceReconstruction easy = reconstructFace(above, floor, line, FaceLines::kThroughMaximum);
+  const std::size_t cellsBefore = easy.cells().size();
+  EXPECT_EQ(easy.verifyCells(above, line, 4), 0u);
+  EXPECT_EQ(easy.cells().size(), cellsBefore);
 }
 
 // LineOptions::absolute, the merged interpolant's allowance: segments

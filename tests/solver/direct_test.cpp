@@ -31,9 +31,11 @@ TEST(SolveDirect, StructuredIsTheFaceReconstruction) {
   ASSERT_EQ(solved.size(), 1u);
   LineOptions line;
   line.tolerance = 0.02;
-  // One emitter: dominant, on the lines through its maximum.
-  const FaceReconstruction direct =
+  // One emitter: dominant, on the lines through its maximum and
+  // checked over the whole face as solveDirect does.
+  FaceReconstruction direct =
       reconstructFace(kLamp, receivers[0].vertices, line, FaceLines::kThroughMaximum);
+  direct.verifyCells(kLamp, line, options.verifyRounds);
   const FaceReconstruction& field = solved[0].field;
   EXPECT_EQ(field.knotsU(), direct.knotsU());
   EXPECT_EQ(field.knotsV(), direct.knotsV());
