@@ -7,6 +7,9 @@
 #include <set>
 #include <tuple>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "meshing/discontinuity_mesh_impl.h"
 
 namespace isolux {
@@ -162,8 +165,78 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
   auto allowed = [&](double v) {
     return options.tolerance * std::max(std::abs(v), options.floor * emax);
   };
+  // The check points of a triangle: (2/3, 1/6, 1/6) and its permutations,
+  // moved off the D0 lines.
+  auto checkPoint = [&](const std::array<Vec2d, 3>& p, const Vec2d& centroid, int face, int i) {
+    std::array<double, 3> l = {1.0 / 6, 1.0 / 6, 1.0 / 6};
+    l[static_cast<std::size_t>(i)] = 2.0 / 3;
+    const Vec2d q{l[0] * p[0].x + l[1] * p[1].x + l[2] * p[2].x,
+                  l[0] * p[0].y + l[1] * p[1].y + l[2] * p[2].y};
+    return contacts.empty() ? q : offContacts(q, centroid, face);
+  };
+  using TriangleKey = std::tuple<int, int, int, int>;
+  std::map<TriangleKey, std::array<double, 3>> checkValues;
+
+  // Each round's new values are evaluated in parallel before the
+  // triangles are decided (the decisions only read them): the points are
+  // found in the triangulation's order, the first triangle to ask for a
+  // node deciding where it is evaluated (as the decisions would), so the
+  // result does not depend on the threads.
+  struct Request {
+    int face;
+    Vec2d point;
+    double* slot;  // where the value goes (a map entry, stable)
+  };
+  auto evaluateRound = [&]() {
+    std::vector<Request> requests;
+    for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end();
+         ++f) {
+      const int face = f->info();
+      if (face < 0) continue;
+      const std::array<Cdt::Vertex_handle, 3> v = {f->vertex(0), f->vertex(1), f->vertex(2)};
+      std::array<int, 3> sorted = {v[0]->info(), v[1]->info(), v[2]->info()};
+      std::sort(sorted.begin(), sorted.end());
+      const TriangleKey key = std::make_tuple(sorted[0], sorted[1], sorted[2], face);
+      if (decisions.count(key) || umbra(face)) continue;
+      const std::array<Vec2d, 3> p = {toVec(v[0]->point()), toVec(v[1]->point()),
+                                      toVec(v[2]->point())};
+      const Vec2d centroid{(p[0].x + p[1].x + p[2].x) / 3, (p[0].y + p[1].y + p[2].y) / 3};
+      for (int i = 0; i < 3; ++i) {
+        const Cdt::Vertex_handle a = v[static_cast<std::size_t>(i)];
+        const Cdt::Vertex_handle b = v[static_cast<std::size_t>((i + 1) % 3)];
+        const auto vkey = std::make_pair(a->info(), sideOf(a, face));
+        if (!vertexValues.count(vkey)) {
+          double& slot = vertexValues[vkey];
+          requests.push_back({face, inward(toVec(a->point()), centroid, face), &slot});
+        }
+        const Vec2d mid = toVec(CGAL::midpoint(a->point(), b->point()));
+        const auto mkey = std::make_tuple(std::min(a->info(), b->info()),
+                                          std::max(a->info(), b->info()),
+                                          contactDistance(mid) <= onLine ? face : -1);
+        if (!midpointValues.count(mkey)) {
+          double& slot = midpointValues[mkey];
+          requests.push_back({face, inward(mid, centroid, face), &slot});
+        }
+      }
+      if (!checkValues.count(key)) {
+        std::array<double, 3>& slots = checkValues[key];
+        for (int i = 0; i < 3; ++i)
+          requests.push_back({face, checkPoint(p, centroid, face, i),
+                              &slots[static_cast<std::size_t>(i)]});
+      }
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, requests.size(), 16),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t k = range.begin(); k != range.end(); ++k)
+                          *requests[k].slot = value(requests[k].face, requests[k].point);
+                      });
+    field.evaluations += requests.size();
+    for (const Request& r : requests)
+      emax = std::max(emax, std::abs(*r.slot));
+  };
 
   for (field.rounds = 1;; ++field.rounds) {
+    evaluateRound();
     field.triangles.clear();
     field.unresolved = 0;
     std::map<std::pair<int, int>, std::pair<Cdt::Vertex_handle, Cdt::Vertex_handle>> splits;
@@ -206,13 +279,11 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
             edgeMiss[static_cast<std::size_t>(i)] = std::abs(mid - 0.5 * (a + b)) / allowed(mid);
             linearMiss = std::max(linearMiss, edgeMiss[static_cast<std::size_t>(i)]);
           }
+          const std::array<double, 3>& checks = checkValues.at(key);
           for (int i = 0; i < 3; ++i) {
             std::array<double, 3> l = {1.0 / 6, 1.0 / 6, 1.0 / 6};
             l[static_cast<std::size_t>(i)] = 2.0 / 3;
-            const Vec2d q{l[0] * p[0].x + l[1] * p[1].x + l[2] * p[2].x,
-                          l[0] * p[0].y + l[1] * p[1].y + l[2] * p[2].y};
-            const double exact =
-                evaluate(face, contacts.empty() ? q : offContacts(q, centroid, face));
+            const double exact = checks[static_cast<std::size_t>(i)];
             const double lin = l[0] * t.values[0] + l[1] * t.values[1] + l[2] * t.values[2];
             linearMiss = std::max(linearMiss, std::abs(exact - lin) / allowed(exact));
             quadraticMiss =

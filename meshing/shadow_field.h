@@ -61,7 +61,9 @@ struct ShadowField {
 };
 
 // `value(face, point)` is the function in mesh face `face` at the receiver
-// point (receiver frame); `umbra(face)` says it is identically zero there.
+// point (receiver frame), called from several threads at once (each
+// round's new values are evaluated in parallel, TBB; the result does not
+// depend on the threads); `umbra(face)` says it is identically zero there.
 ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
                                    const std::function<double(int face, const Vec2d& point)>& value,
                                    const std::function<bool(int face)>& umbra,

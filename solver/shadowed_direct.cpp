@@ -1,6 +1,7 @@
 #include "solver/shadowed_direct.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <numeric>
@@ -193,10 +194,12 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   out.seconds.classify = lap(clock);
 
   const std::vector<double> ones(emitterCount, 1.0);
+  // Called from several threads at once (reconstructShadowField).
+  std::atomic<std::uint64_t> exactCount{0};
   auto value = [&](int face, const Vec2d& q) {
     const MeshFace& f = mesh.faces()[static_cast<std::size_t>(face)];
     if (f.combined() == Region::kLit) return out.unoccluded.at(plane.toWorld(q));
-    ++out.exactEvaluations;
+    exactCount.fetch_add(1, std::memory_order_relaxed);
     return out.exact(light, ones, face, q);
   };
   auto umbra = [&](int face) {
@@ -213,6 +216,7 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
       peak = std::max(peak, out.unoccluded.node(a, b));
   fieldOptions.referenceMax = peak;
   out.field = reconstructShadowField(mesh, value, umbra, fieldOptions);
+  out.exactEvaluations = exactCount.load();
   out.seconds.field = lap(clock);
   return out;
 }

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <mutex>
+
 #include <algorithm>
 #include <cmath>
 
@@ -61,9 +63,11 @@ TEST(ShadowField, EvaluationPointsKeepOffTheFeetOfStandingOccluders) {
   ASSERT_FALSE(feet.empty());
   const double diameter = std::sqrt(32.0);
   double closest = 1e300;
+  std::mutex closestMutex;  // the field asks for values from several threads
   // A function with structure (so that the refinement works) that records
   // how close each point it is asked for lies to a foot.
   auto value = [&](int, const Vec2d& p) {
+    const std::lock_guard<std::mutex> lock(closestMutex);
     for (const auto& [a, b] : feet) {
       const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
       const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0);
