@@ -159,8 +159,8 @@ int main(int argc, char** argv) {
                     100 * e.maxRelative, 100 * e.rmsRelative);
       }
       for (std::size_t p = 0; p < r.exact.size(); ++p) {
-        const double rel =
-            std::abs(s.field(r.s[p], r.t[p]) - r.exact[p]) / std::max(r.exact[p], 1e-3 * peak);
+        const double rel = std::abs(s.field.at(r.frame.point(r.s[p], r.t[p])) - r.exact[p]) /
+                           std::max(r.exact[p], 1e-3 * peak);
         if (rel > t.maxRelative) t.worst = i;
         t.maxRelative = std::max(t.maxRelative, rel);
         t.sumSquares += rel * rel;

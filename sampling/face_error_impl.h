@@ -16,7 +16,13 @@ FaceError measureFaceError(const Field& field, const FaceRaster& raster, double 
   std::size_t exactArg = 0, approxArg = 0;
   std::vector<double> approx(count);
   for (std::size_t k = 0; k < count; ++k) {
-    approx[k] = field(raster.s[k], raster.t[k]);
+    // Through the point, where the field can (its frame may differ from the
+    // raster's: FaceReconstruction's u can follow an emitter's plane).
+    if constexpr (requires { field.at(raster.frame.point(0.0, 0.0)); }) {
+      approx[k] = field.at(raster.frame.point(raster.s[k], raster.t[k]));
+    } else {
+      approx[k] = field(raster.s[k], raster.t[k]);
+    }
     if (raster.exact[k] > exactMax) {
       exactMax = raster.exact[k];
       exactArg = k;

@@ -14,7 +14,7 @@
 
 namespace isolux {
 
-FaceFrame faceFrame(std::span<const Vec3d> polygon) {
+FaceFrame faceFrame(std::span<const Vec3d> polygon, const Vec3d* direction) {
   const std::size_t n = polygon.size();
   ISOLUX_CHECK_GE(n, 3u);
   std::size_t longest = 0;
@@ -29,6 +29,10 @@ FaceFrame faceFrame(std::span<const Vec3d> polygon) {
   FaceFrame f;
   f.normal = normalize(newellNormal(polygon));
   f.u = normalize(polygon[(longest + 1) % n] - polygon[longest]);
+  if (direction) {
+    const Vec3d inPlane = *direction - f.normal * dot(*direction, f.normal);
+    if (length(inPlane) > 1e-6 * length(*direction)) f.u = normalize(inPlane);
+  }
   f.v = cross(f.normal, f.u);
   const Vec3d& base = polygon[longest];
   double s0 = 0, s1 = 0, t0 = 0, t1 = 0;
@@ -203,9 +207,9 @@ void FaceReconstruction::makeCells(bool bounds) {
 
 FaceReconstruction reconstructFace(std::span<const Emitter> emitters,
                                    std::span<const Vec3d> polygon, const LineOptions& options,
-                                   FaceLines lines) {
+                                   FaceLines lines, const Vec3d* direction) {
   FaceReconstruction r;
-  const FaceFrame& f = r.frame_ = faceFrame(polygon);
+  const FaceFrame& f = r.frame_ = faceFrame(polygon, direction);
 
   // One-dimensional analysis along the two midlines (Fig. 5b).
   LineFunction lineU(emitters, f.point(0, 0.5), f.point(1, 0.5), f.normal);

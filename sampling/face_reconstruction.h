@@ -32,8 +32,10 @@ struct FaceFrame {
 };
 
 // The frame of a valid planar polygon (counter-clockwise seen from its
-// front; core/polygon.h).
-FaceFrame faceFrame(std::span<const Vec3d> polygon);
+// front; core/polygon.h): u along its longest edge, or along `direction`
+// (projected into the polygon's plane) when one is given and not normal to
+// the plane.
+FaceFrame faceFrame(std::span<const Vec3d> polygon, const Vec3d* direction = nullptr);
 
 // Which lines the one-dimensional analyses run on: the bounding rectangle's
 // midlines (seed Sec. 4.2, Fig. 5b), or the two lines through the
@@ -119,7 +121,7 @@ class FaceReconstruction {
 
  private:
   friend FaceReconstruction reconstructFace(std::span<const Emitter>, std::span<const Vec3d>,
-                                            const LineOptions&, FaceLines);
+                                            const LineOptions&, FaceLines, const Vec3d*);
   friend FaceReconstruction uniformFace(std::span<const Emitter>, std::span<const Vec3d>, int, int,
                                         int);
   friend FaceReconstruction sumOf(std::span<const FaceReconstruction>, double);
@@ -145,9 +147,15 @@ class FaceReconstruction {
 
 // The structured reconstruction over a face, for the given emitters (their
 // irradiance summed). options.tolerance applies to the lines.
+// `direction`: the frame's u axis (faceFrame), e.g. along the line where
+// an emitter's plane meets the receiver's, where the irradiance has a kink
+// (it falls to zero there): cells aligned with it resolve it, cells at an
+// angle to it do not (Cornell box's red wall, a triangle whose longest
+// edge is a diagonal: 45% error 1 cm under the light's plane).
 FaceReconstruction reconstructFace(std::span<const Emitter> emitters,
                                    std::span<const Vec3d> polygon, const LineOptions& options,
-                                   FaceLines lines = FaceLines::kMidlines);
+                                   FaceLines lines = FaceLines::kMidlines,
+                                   const Vec3d* direction = nullptr);
 
 // The sum of reconstructions of one face (the same polygon, so the same
 // frame), as one reconstruction on the union of their knots: each union

@@ -91,6 +91,33 @@ struct Parts {
   std::vector<FaceReconstruction> parts;
 };
 
+// The line where the plane of the strongest emitter that reaches the
+// receiver's plane within the polygon (some vertex on or behind it) meets
+// the receiver's plane: the irradiance falls to zero along it, so the
+// tensor grid is aligned with it (reconstructFace's `direction`).
+std::optional<Vec3d> kinkDirection(std::span<const Emitter> emitters,
+                                   std::span<const Vec3d> polygon, const EmitterSplit& split) {
+  const Vec3d n = normalize(newellNormal(polygon));
+  const double tol = 1e-9 * polygonDiameter(polygon);
+  for (const auto* list : {&split.dominant, &split.merged})
+    for (std::size_t e : *list) {
+      Vec3d normal, point;
+      if (const auto* p = std::get_if<PolygonEmitter>(&emitters[e])) {
+        normal = p->normal;
+        point = p->vertices[0];
+      } else {
+        normal = std::get<DiscEmitter>(emitters[e]).normal;
+        point = std::get<DiscEmitter>(emitters[e]).center;
+      }
+      double lowest = 1e300;
+      for (const Vec3d& v : polygon)
+        lowest = std::min(lowest, dot(normal, v - point));
+      const Vec3d line = cross(n, normal);
+      if (lowest <= tol && length(line) > 1e-6) return normalize(line);
+    }
+  return std::nullopt;
+}
+
 Parts solveParts(std::span<const Emitter> emitters, const SurfaceInput& receiver,
                  const DirectOptions& options, const EmitterSplit& split) {
   Parts out;
@@ -112,6 +139,7 @@ Parts solveParts(std::span<const Emitter> emitters, const SurfaceInput& receiver
     return out;
   }
   out.parts.resize(out.groups.size());
+  const std::optional<Vec3d> kink = kinkDirection(emitters, receiver.vertices, split);
   tbb::parallel_for(std::size_t{0}, out.groups.size(), [&](std::size_t g) {
     LineOptions line;
     line.tolerance = split.dominantTolerance;
@@ -122,7 +150,8 @@ Parts solveParts(std::span<const Emitter> emitters, const SurfaceInput& receiver
       group.push_back(emitters[e]);
     // One emitter: its lines through its own maximum.
     out.parts[g] = reconstructFace(group, receiver.vertices, line,
-                                   merged ? FaceLines::kMidlines : FaceLines::kThroughMaximum);
+                                   merged ? FaceLines::kMidlines : FaceLines::kThroughMaximum,
+                                   kink ? &*kink : nullptr);
     if (options.verifyRounds > 0) out.parts[g].verifyCells(group, line, options.verifyRounds);
   });
   return out;

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "core/polygon.h"
 #include "sampling/irradiance.h"
 
 namespace isolux {
@@ -179,6 +181,40 @@ TEST(UniformGrid, NeverExceedsTheSamplesAndFollowsTheAspect) {
       }
     }
   }
+}
+
+// Regression (found against the Cornell box's path-traced reference:
+// `left_wall #1`, 1 cm under the light's plane, 49% off while the field
+// claimed the tolerance): the red wall's lower triangle has its top edge in
+// the light's plane, where the irradiance falls to zero, and its longest
+// edge is the diagonal, so the tensor cells ran at 45 degrees to that kink.
+// The frame now follows the emitter's plane where it meets the receiver.
+TEST(SolveDirect, GridFollowsTheEmittersPlaneWhereItMeetsTheReceiver) {
+  const std::vector<Emitter> light = {PolygonEmitter::fromVertices({{0.343, 0.5488, 0.227},
+                                                                    {0.343, 0.5488, 0.332},
+                                                                    {0.213, 0.5488, 0.332},
+                                                                    {0.213, 0.5488, 0.227}},
+                                                                   1)};
+  const SurfaceInput wall{
+      "left_wall #1", {{0.5528, 0, 0}, {0.556, 0.5488, 0.5592}, {0.556, 0.5488, 0}}, 0.5};
+  const SurfaceSolution s = solveDirect(light, {&wall, 1}, {})[0];
+  // u along the light's plane (y constant) on the wall.
+  EXPECT_LT(std::abs(s.field.frame().u.y), 1e-9);
+  const Vec3d n = normalize(newellNormal(wall.vertices));
+  double worst = 0;
+  for (double below : {0.0104, 0.02})
+    for (double z : {0.2, 0.298, 0.4}) {
+      const double y = 0.5488 - below;
+      const Vec3d& a = wall.vertices[0];
+      const double x = a.x - (n.y * (y - a.y) + n.z * (z - a.z)) / n.x;
+      const Vec3d p{x, y, z};
+      const double exact = irradiance(light, p, n);
+      worst = std::max(worst, std::abs(s.field.at(p) - exact) / exact);
+    }
+  EXPECT_LT(worst, 0.05);
+  // Aligned: 184 cells. At 45 degrees the whole-face check alone needed
+  // 30,360 cells (4 rounds) and still had 207 cells beyond the tolerance.
+  EXPECT_LT(s.field.cells().size(), 2000u);
 }
 
 }  // namespace
