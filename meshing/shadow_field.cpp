@@ -210,9 +210,9 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
           requests.push_back({face, inward(toVec(a->point()), centroid, face), &slot});
         }
         const Vec2d mid = toVec(CGAL::midpoint(a->point(), b->point()));
-        const auto mkey = std::make_tuple(std::min(a->info(), b->info()),
-                                          std::max(a->info(), b->info()),
-                                          contactDistance(mid) <= onLine ? face : -1);
+        const auto mkey =
+            std::make_tuple(std::min(a->info(), b->info()), std::max(a->info(), b->info()),
+                            contactDistance(mid) <= onLine ? face : -1);
         if (!midpointValues.count(mkey)) {
           double& slot = midpointValues[mkey];
           requests.push_back({face, inward(mid, centroid, face), &slot});
@@ -221,8 +221,8 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
       if (!checkValues.count(key)) {
         std::array<double, 3>& slots = checkValues[key];
         for (int i = 0; i < 3; ++i)
-          requests.push_back({face, checkPoint(p, centroid, face, i),
-                              &slots[static_cast<std::size_t>(i)]});
+          requests.push_back(
+              {face, checkPoint(p, centroid, face, i), &slots[static_cast<std::size_t>(i)]});
       }
     }
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, requests.size(), 16),
