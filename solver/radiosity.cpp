@@ -225,6 +225,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
       candidates.push_back({sum.most, sum.best});
     }
     out.unshotRatio = worstRatio(unshot, balance.injected);
+    if (options.progress) options.progress(out.unshotRatio, out.shots);
     if (out.unshotRatio <= options.tolerance) {
       out.converged = true;
       break;

@@ -52,6 +52,11 @@ struct RadiosityOptions {
   // elements (a single shot is too short for a second thread to join;
   // BENCHMARKS.md). 1: classic progressive refinement, one at a time.
   int shotsPerPass = 8;
+  // Called after each pass (and once before the first) with the ratio
+  // unshot / injected flux reached (the worst channel; the solve stops at
+  // `tolerance`) and the shots so far; empty for none. For progress
+  // reports: the ratio falls roughly geometrically.
+  std::function<void(double unshotRatio, long long shots)> progress;
   // Visibility; null: chooseVisibility(surfaces) (the enclosure test, else
   // shadow rays).
   std::shared_ptr<const ElementVisibility> visibility;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -494,8 +495,18 @@ int runSolve(std::span<const std::string> args) {
   }
   std::optional<IndirectSolution> indirect;
   if (interreflection) {
+    // Progress as the unshot flux falls from all of it to the tolerance, on
+    // a log scale (its fall is roughly geometric, so the ETA holds).
+    Progress reflectProgress("isolux solve", "interreflection (log of unshot flux)", 100,
+                             verbosity);
+    radiosity.progress = [&reflectProgress, tolerance = radiosity.tolerance](double ratio,
+                                                                             long long) {
+      const double f = ratio >= 1 ? 0 : std::log(ratio) / std::log(tolerance);
+      reflectProgress.update(static_cast<std::size_t>(std::clamp(f, 0.0, 1.0) * 100));
+    };
     indirect =
         solveInterreflection(scene, receivers, solved, shadows ? &*shadows : nullptr, radiosity);
+    reflectProgress.finish();
     printPhase(verbosity, "isolux solve", "interreflection", indirect->seconds);
   }
   phases.solve = secondsSince(start);

@@ -41,6 +41,24 @@ std::string tiledFloor(int n) {
 
 class InterruptCli : public cli_testing::CliFixture {};
 
+// The interreflection pass reports its progress too (the corridor's takes
+// minutes): from all of the unshot flux to the tolerance on a log scale.
+TEST_F(InterruptCli, InterreflectionReportsItsProgress) {
+  const Result r = run("solve '" ISOLUX_SOURCE_DIR "/data/scenes/room.json' --out r");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("isolux solve: 0/100 interreflection (log of unshot flux) (0%)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(
+      r.err.find("isolux solve: 100/100 interreflection (log of unshot flux) (100%), done in "),
+      std::string::npos)
+      << r.err;
+  const Result off =
+      run("solve '" ISOLUX_SOURCE_DIR "/data/scenes/room.json' --out s --no-interreflection");
+  ASSERT_EQ(off.status, 0) << off.err;
+  EXPECT_EQ(off.err.find("interreflection (log"), std::string::npos) << off.err;
+}
+
 TEST_F(InterruptCli, ProgressLinesUnlessQuietAndPhaseTimingsWhenVerbose) {
   const Result normal = run("solve " + kSquareLamp + " --out a");
   ASSERT_EQ(normal.status, 0) << normal.err;
