@@ -1,7 +1,8 @@
 # Scene-level solving on top of meshing/ and sampling/: one reconstruction
 # per receiving surface (direct light, every emitter summed), exact direct
 # light past occluders, diffuse interreflection (progressive refinement, and
-# a dense Eigen solve that cross-checks it), the enclosure test that tells
+# a dense Eigen solve that cross-checks it), the uniform element-meshing
+# baseline's direct light at element vertices, the enclosure test that tells
 # when no surface can block light, the cell mesh of a reconstruction, a
 # Monte Carlo reference for direct light (shadow rays), and ray queries
 # (Embree, only in ray_scene.cpp; private, so that Embree's headers reach no
@@ -11,7 +12,7 @@ find_package(TBB REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_library(isolux_solver STATIC direct.cpp direct_light.cpp enclosure.cpp face_mesh.cpp
+add_library(isolux_solver STATIC direct.cpp direct_light.cpp element_direct.cpp enclosure.cpp face_mesh.cpp
                                  indirect_field.cpp monte_carlo.cpp path_tracer.cpp radiosity.cpp
                                  radiosity_dense.cpp radiosity_elements.cpp
                                  radiosity_visibility.cpp ray_scene.cpp ray_visibility.cpp

@@ -15,29 +15,6 @@ namespace isolux {
 
 namespace {
 
-using Patch = std::array<Vec3d, 3>;
-
-// The polygon's triangles, each cut into k x k equal triangles (the order
-// of radiosity_elements.h: rows of upright triangles, the inverted ones
-// between them), counter-clockwise like the polygon.
-std::vector<Patch> subPatches(std::span<const Vec3d> polygon, int k) {
-  std::vector<Patch> out;
-  for (const Triangle& t : triangulatePolygon(polygon)) {
-    const Vec3d a = polygon[static_cast<std::size_t>(t[0])];
-    const Vec3d u = (polygon[static_cast<std::size_t>(t[1])] - a) / static_cast<double>(k);
-    const Vec3d v = (polygon[static_cast<std::size_t>(t[2])] - a) / static_cast<double>(k);
-    auto at = [&](int i, int j) {
-      return a + static_cast<double>(i) * u + static_cast<double>(j) * v;
-    };
-    for (int i = 0; i < k; ++i)
-      for (int j = 0; i + j < k; ++j) {
-        out.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
-        if (i + j + 1 < k) out.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
-      }
-  }
-  return out;
-}
-
 // The rays RayScene::occluded traces in the calling thread (its block).
 constexpr std::size_t kOneBlock = 256;
 
@@ -60,7 +37,7 @@ class RayShot final : public ShotVisibility {
         tolerance_(tolerance),
         partial_(partial),
         patches_(subPatches(shooter.vertices, subdivisions)) {
-    for (const Patch& p : patches_)
+    for (const SubPatch& p : patches_)
       centroids_.push_back((p[0] + p[1] + p[2]) / 3.0);
   }
 
@@ -133,7 +110,7 @@ class RayShot final : public ShotVisibility {
   const RayScene& rays_;
   double tolerance_;
   RayVisibility::Partial partial_;
-  std::vector<Patch> patches_;
+  std::vector<SubPatch> patches_;
   std::vector<Vec3d> centroids_;
 };
 
@@ -145,6 +122,24 @@ RayScene rayScene(std::span<const RadiositySurface> surfaces) {
 }
 
 }  // namespace
+
+std::vector<SubPatch> subPatches(std::span<const Vec3d> polygon, int k) {
+  std::vector<SubPatch> out;
+  for (const Triangle& t : triangulatePolygon(polygon)) {
+    const Vec3d a = polygon[static_cast<std::size_t>(t[0])];
+    const Vec3d u = (polygon[static_cast<std::size_t>(t[1])] - a) / static_cast<double>(k);
+    const Vec3d v = (polygon[static_cast<std::size_t>(t[2])] - a) / static_cast<double>(k);
+    auto at = [&](int i, int j) {
+      return a + static_cast<double>(i) * u + static_cast<double>(j) * v;
+    };
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; i + j < k; ++j) {
+        out.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
+        if (i + j + 1 < k) out.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
+  }
+  return out;
+}
 
 RayVisibility::RayVisibility(std::span<const RadiositySurface> surfaces, int subdivisions,
                              Partial partial)

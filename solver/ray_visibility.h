@@ -26,6 +26,7 @@
 //    the element's candidates: exact wherever a ray is blocked.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -36,6 +37,14 @@
 #include "solver/ray_scene.h"
 
 namespace isolux {
+
+// A shooter's sub-patches for shadow rays: the polygon's triangles
+// (core/triangulate.h), each cut into k x k equal triangles (k >= 1; the
+// order of radiosity_elements.h: rows of upright triangles, the inverted
+// ones between them), counter-clockwise like the polygon. Also used by the
+// element baseline's direct light (solver/element_direct.h).
+using SubPatch = std::array<Vec3d, 3>;
+std::vector<SubPatch> subPatches(std::span<const Vec3d> polygon, int k);
 
 class RayVisibility final : public ElementVisibility {
  public:

@@ -18,6 +18,7 @@
 
 #include "app/arguments.h"
 #include "app/commands/commands.h"
+#include "app/element_solve.h"
 #include "app/interreflection.h"
 #include "app/occlusion.h"
 #include "app/option_values.h"
@@ -42,6 +43,7 @@ constexpr const char* kHelp =
     R"(Usage: isolux solve SCENE.json --out DIR
                     [--method structured|uniform-linear|uniform-quadratic]
                     [--tolerance 0.05] [--budget N] [--threads N] [--unoccluded]
+                    [--method elements --element-size H [--element-visibility rays|exact]]
                     [--events all|extremal] [--render [VIEW.exr]]
                     [--no-interreflection | [--element-size M] [--unshot R]]
                     [--quiet | --verbose]
@@ -62,6 +64,11 @@ scene's "settings" give defaults for --method,
   --method M        structured (default): error-bounded midline sampling.
                     uniform-linear, uniform-quadratic: the baselines, equal
                     cells near square, at most N samples per face; no bound.
+                    elements: uniform element-meshing radiosity (what
+                    isolux replaces): every surface cut into triangles of
+                    edge at most H (--element-size, required), direct light
+                    at their vertices, interreflection on the same
+                    elements, linear per element; no bound.
   --tolerance TOL   structured only: relative error, in (0, 1); default 0.05
   --budget N        uniform methods only, required: samples (grid nodes) per
                     face, at most; >= 4 for uniform-linear, >= 9 for
@@ -91,7 +98,12 @@ scene's "settings" give defaults for --method,
                     default) is accepted.
   --element-size M  the elements' longest edge, m (default: about 400
                     elements over the scene's area A, sqrt(4 A / 400) m, at
-                    most 1 m)
+                    most 1 m); with --method elements, required: the one
+                    mesh of direct and reflected light
+  --element-visibility V
+                    --method elements only: rays (default): shadow rays to
+                    4 x 4 sub-patches per emitter triangle; exact:
+                    backprojection at every vertex an occluder may shadow
   --unshot R        stop when unshot flux / reflected flux <= R (default
                     0.001)
   --quiet           no progress on stderr (only errors)
@@ -115,6 +127,7 @@ constexpr OptionSpec kOptions[] = {{"out", true},
                                    {"interreflection", false},
                                    {"no-interreflection", false},
                                    {"element-size", true},
+                                   {"element-visibility", true},
                                    {"unshot", true}};
 
 constexpr long long kMaxBudget = 1000000;  // samples per face
@@ -150,8 +163,8 @@ DirectOptions parseOptions(const Arguments& arguments, const SceneSettings& sett
   } else if (*method == "uniform-quadratic") {
     options.method = DirectOptions::kUniformQuadratic;
   } else {
-    usage("--method: expected structured, uniform-linear or uniform-quadratic, got '" + *method +
-          "'");
+    usage("--method: expected structured, uniform-linear, uniform-quadratic or elements, got '" +
+          *method + "'");
   }
   const std::optional<std::string> tolerance = arguments.value("tolerance");
   const std::optional<std::string> budget = arguments.value("budget");
@@ -352,6 +365,174 @@ std::optional<std::string> takeRender(std::span<const std::string> args,
   return render;
 }
 
+// The output files of one solve.
+struct SolveFiles {
+  std::string dir, field, report;
+  const std::optional<std::string>& render;
+  const ViewFiles& view;
+};
+
+// The element baseline's figures (docs/outputs.md): the structured
+// report's keys where they have a meaning, null where not (no tolerance,
+// no bounds).
+Json elementReportJson(const Scene& scene, const ElementSolveOptions& options,
+                       std::span<const Receiver> receivers, const ElementSolve& solved,
+                       const Phases& phases, const char* visibility) {
+  Json surfaces = Json::array();
+  std::uint64_t evaluations = 0, culled = 0;
+  std::size_t cells = 0;
+  for (std::size_t k = 0; k < receivers.size(); ++k) {
+    const std::uint64_t e = solved.direct.evaluations[k];
+    surfaces.push_back({{"id", receivers[k].id},
+                        {"name", receivers[k].name},
+                        {"faces", receivers[k].faces.size()},
+                        {"evaluations", {{"value", e}, {"derivative", 0}}},
+                        {"cells", solved.triangles[k].cells.size()},
+                        {"max_error_bound", nullptr},
+                        {"shadows", nullptr},
+                        {"skipped_emitters", solved.direct.culledEmitters[k]},
+                        {"seconds", nullptr}});
+    evaluations += e;
+    culled += solved.direct.culledEmitters[k];
+    cells += solved.triangles[k].cells.size();
+  }
+  Json out;
+  out["method"] = "elements";
+  out["tolerance"] = nullptr;
+  out["budget"] = nullptr;
+  out["unit"] = irradianceUnit(scene.units);
+  out["scene"] = scene.path;
+  out["field"] = "field.vtu";
+  out["emitters"] = scene.emitters().size();
+  out["surfaces"] = std::move(surfaces);
+  out["totals"] = {{"surfaces", receivers.size()},
+                   {"evaluations", {{"value", evaluations}, {"derivative", 0}}},
+                   {"cells", cells},
+                   {"max_error_bound", nullptr},
+                   {"seconds", solved.directSeconds}};
+  out["phases"] = {{"read", phases.read}, {"solve", phases.solve}, {"write", phases.write}};
+  // Over every mesh surface, the emitters' own (which reflect) included.
+  std::uint64_t allEvaluations = 0;
+  for (std::uint64_t e : solved.direct.evaluations)
+    allEvaluations += e;
+  out["elements"] = {
+      {"element_size", options.elementSize},     {"elements", solved.mesh.elements.size()},
+      {"vertices", solved.mesh.vertices.size()}, {"evaluations", allEvaluations},
+      {"shadow_rays", solved.direct.shadowRays}, {"backprojections", solved.direct.backprojections},
+      {"direct_seconds", solved.directSeconds}};
+  out["skipped"] = {
+      {"emitter_receiver_pairs", culled},
+      {"emitter_receiver_pairs_reason",
+       "the emitter cannot light the receiver: it lies behind the receiver's plane or the "
+       "receiver behind its own (back-face and horizon culling)"},
+      {"receivers_without_shadows", nullptr},
+      {"receivers_without_shadows_reason", "no discontinuity meshes in the element baseline"}};
+  out["visibility"] = visibility;
+  out["discontinuities"] = nullptr;
+  out["warnings"] = scene.warnings;
+  out["dropped_faces"] = scene.droppedFaces;
+  return out;
+}
+
+// `--method elements`: the uniform element-meshing baseline
+// (app/element_solve.h), everything read and checked but the output
+// directory; `phases.read` so far.
+int solveWithElements(const Arguments& arguments, const Scene& scene, const SolveFiles& files,
+                      Verbosity verbosity, std::optional<int> threads, Phases phases,
+                      std::chrono::steady_clock::time_point readStart) {
+  for (const char* structuredOnly : {"tolerance", "budget", "events"})
+    if (arguments.value(structuredOnly))
+      usage("--" + std::string(structuredOnly) +
+            " does not apply to --method elements (a uniform mesh of --element-size H; no "
+            "error bound)");
+  ElementSolveOptions options;
+  const std::optional<std::string> size = arguments.value("element-size");
+  if (!size) usage("--method elements needs --element-size H, the elements' longest edge in m");
+  options.elementSize = numberOption("solve", "element-size", *size);
+  if (!(options.elementSize >= 1e-3 && options.elementSize <= 1e3))
+    usage("--element-size: must be from 0.001 to 1000 m, got " + *size);
+  const bool unoccluded = arguments.flag("unoccluded");
+  const bool blocking = !unoccluded && !isConvexEnclosure(scene);
+  const std::optional<std::string> rule = arguments.value("element-visibility");
+  if (rule && *rule != "rays" && *rule != "exact")
+    usage("--element-visibility: expected rays or exact, got '" + *rule + "'");
+  if (rule && unoccluded) usage("--element-visibility does not apply with --unoccluded");
+  using Rule = ElementDirectOptions::Visibility;
+  options.direct.visibility = !blocking                  ? Rule::kNone
+                              : rule && *rule == "exact" ? Rule::kBackprojection
+                                                         : Rule::kRays;
+  options.interreflection = !arguments.flag("no-interreflection");
+  if (!options.interreflection && arguments.flag("interreflection"))
+    usage("--interreflection and --no-interreflection contradict each other");
+  if (const auto value = arguments.value("unshot")) {
+    if (!options.interreflection) usage("--unshot does not apply with --no-interreflection");
+    options.radiosity.tolerance = numberOption("solve", "unshot", *value);
+    if (!(options.radiosity.tolerance > 0 && options.radiosity.tolerance < 1))
+      usage("--unshot: must be in (0, 1), got " + *value);
+  }
+  if (unoccluded) options.radiosity.visibility = std::make_shared<UnoccludedVisibility>();
+  const std::vector<Receiver> receivers = receiversOf(scene);
+  phases.read = secondsSince(readStart);
+  printPhase(verbosity, "isolux solve", "read", phases.read);
+
+  makeOutputDirectory(files.dir);
+  AtomicFile report(files.report);
+  auto start = std::chrono::steady_clock::now();
+  std::optional<tbb::global_control> threadLimit;
+  if (threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *threads);
+  const ElementSolve solved = solveElements(scene, receivers, options);
+  printPhase(verbosity, "isolux solve", "direct", solved.directSeconds);
+  if (solved.indirect)
+    printPhase(verbosity, "isolux solve", "interreflection", solved.indirect->seconds);
+  phases.solve = secondsSince(start);
+  printPhase(verbosity, "isolux solve", "solve", phases.solve);
+  throwIfCancelled();
+
+  start = std::chrono::steady_clock::now();
+  static const FaceReconstruction kNoField{};  // the triangles carry the field
+  std::vector<FieldSurface> surfaces;
+  surfaces.reserve(receivers.size());
+  const bool reflected = solved.indirect && !solved.indirect->skipped;
+  for (std::size_t k = 0; k < receivers.size(); ++k) {
+    const Receiver& r = receivers[k];
+    std::function<Rgb(const Vec3d&)> indirect;
+    if (reflected)
+      indirect = [&field = solved.indirect->fields[k]](const Vec3d& p) {
+        return field.channelsAt(p);
+      };
+    surfaces.push_back({r.id, r.name, luminance(r.reflectance), r.outer, kNoField, nullptr,
+                        r.reflectance, r.holes, &solved.triangles[k], indirect});
+  }
+  writeFieldVtu(files.field, surfaces, irradianceUnit(scene.units));
+  // No events in this method: a file left by an earlier solve would not
+  // belong to this field.
+  std::error_code ignored;
+  std::filesystem::remove(std::filesystem::path(files.dir) / "discontinuities.vtp", ignored);
+  phases.write = secondsSince(start);
+  printPhase(verbosity, "isolux solve", "write", phases.write);
+
+  const char* visibility = options.direct.visibility == Rule::kRays             ? "rays"
+                           : options.direct.visibility == Rule::kBackprojection ? "exact"
+                                                                                : "none needed";
+  Json json = elementReportJson(scene, options, receivers, solved, phases, visibility);
+  json["interreflection"] =
+      interreflectionJson(solved.indirect ? &*solved.indirect : nullptr, options.elementSize);
+  json["peak_memory_bytes"] = peakMemoryBytes();
+  report.write(json.dump(2) + "\n");
+  report.commit();
+  std::printf(
+      "isolux solve: %zu surface%s, %zu elements, %llu evaluations in %.3g s; wrote %s and %s\n",
+      receivers.size(), receivers.size() == 1 ? "" : "s", solved.mesh.elements.size(),
+      json["totals"]["evaluations"]["value"].get<unsigned long long>(), phases.solve,
+      files.field.c_str(), files.report.c_str());
+  if (files.render) {
+    const ViewSummary rendered = renderFieldFile(scene, files.field, *scene.camera, files.view);
+    std::printf("isolux solve: rendered %dx%d in %.3g s; wrote %s and %s\n", rendered.width,
+                rendered.height, rendered.seconds, files.view.exr.c_str(), files.view.png->c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int runSolve(std::span<const std::string> args) {
@@ -399,13 +580,19 @@ int runSolve(std::span<const std::string> args) {
       checkNotAnInput(path, ours);
     }
   }
-  DirectOptions options = parseOptions(arguments, scene.settings);
   std::optional<int> threads = scene.settings.threads;
   if (const auto value = arguments.value("threads")) {
     const long long n = integerOption("solve", "threads", *value);
     if (n < 1 || n > 1024) usage("--threads: must be from 1 to 1024, got " + *value);
     threads = static_cast<int>(n);
   }
+  if (arguments.value("method") == std::optional<std::string>("elements")) {
+    return solveWithElements(arguments, scene, {*outDir, fieldPath, reportPath, render, view},
+                             verbosity, threads, phases, start);
+  }
+  if (arguments.value("element-visibility"))
+    usage("--element-visibility applies only to --method elements");
+  DirectOptions options = parseOptions(arguments, scene.settings);
   const std::vector<Receiver> receivers = receiversOf(scene);
   // Visibility when something may block light and the user did not say
   // otherwise.

@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Run time against error: isolux's structured solve at several tolerances
+and the uniform element-meshing baseline (`isolux solve --method elements`)
+at several element sizes, each measured against the scene's path-traced
+reference with `isolux compare --json` (total irradiance, all points).
+
+Drives the real executable, one run at a time. Writes one CSV row per run
+(wall and CPU time of the solve, its evaluations, RMS and max relative
+error over all reference points) to OUT.csv; with --append, adds to an
+existing file (several invocations, one table). Rows are flushed as they
+come into OUT.csv.partial, renamed to OUT.csv at the end.
+
+Example (BENCHMARKS.md, "Element meshing against isolux"):
+  nice -n 5 scripts/bench_element_baseline.py --scene office \\
+      --tolerances 0.2,0.1,0.05 --sizes 1,0.5,0.35 --exact-sizes 1 \\
+      --out docs/figures/element_baseline.csv
+"""
+import argparse
+import csv
+import json
+import os
+import resource
+import shutil
+import subprocess
+import sys
+import time
+
+COLUMNS = ["scene", "method", "parameter", "wall_s", "cpu_s", "evaluations", "rms_relative",
+           "max_relative", "points", "elements", "interreflection_s", "load1", "status"]
+
+# Extra solve options per scene: the office's shadows with the extremal
+# events only (its default all-events solve is far slower).
+SCENE_OPTIONS = {"office": ["--events", "extremal"]}
+
+
+def cpu_of_children():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def run_one(exe, scene, method, parameter, work, timeout, threads):
+    scene_path = f"data/scenes/{scene}/{scene}.json"
+    out = os.path.join(work, f"{scene}_{method}_{parameter}")
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [exe, "solve", scene_path, "--out", out, "--quiet"]
+    if threads:
+        cmd += ["--threads", str(threads)]
+    if method == "structured":
+        cmd += ["--tolerance", str(parameter)] + SCENE_OPTIONS.get(scene, [])
+    elif method == "elements":
+        cmd += ["--method", "elements", "--element-size", str(parameter)]
+    elif method == "elements-exact":
+        cmd += ["--method", "elements", "--element-size", str(parameter),
+                "--element-visibility", "exact"]
+    else:
+        raise SystemExit(f"unknown method {method}")
+    row = {"scene": scene, "method": method, "parameter": parameter,
+           "load1": f"{os.getloadavg()[0]:.2f}"}
+    print("+", " ".join(cmd), file=sys.stderr, flush=True)
+    cpu0, wall0 = cpu_of_children(), time.monotonic()
+    try:
+        subprocess.run(cmd, check=True, timeout=timeout, stdout=subprocess.DEVNULL)
+    except subprocess.TimeoutExpired:
+        row.update(wall_s=f"{time.monotonic() - wall0:.2f}", status=f"timeout {timeout} s")
+        return row
+    row["wall_s"] = f"{time.monotonic() - wall0:.3f}"
+    row["cpu_s"] = f"{cpu_of_children() - cpu0:.3f}"
+    with open(os.path.join(out, "report.json")) as f:
+        report = json.load(f)
+    e = report["totals"]["evaluations"]
+    row["evaluations"] = e["value"] + e["derivative"]
+    row["elements"] = (report.get("elements") or {}).get("elements", "")
+    ir = report.get("interreflection") or {}
+    row["interreflection_s"] = f"{ir['seconds']:.3f}" if ir.get("ran") else ""
+    compared = subprocess.run(
+        [exe, "compare", out, f"data/references/{scene}.csv", "--json"], check=True,
+        capture_output=True, text=True)
+    overall = json.loads(compared.stdout)["all"]
+    row["rms_relative"] = overall["rms_relative_error"]
+    row["max_relative"] = overall["max_relative_error"]
+    row["points"] = overall["points"]
+    row["status"] = "ok"
+    return row
+
+
+def numbers(text):
+    return [float(x) for x in text.split(",") if x]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--exe", default="build/release/app/isolux")
+    parser.add_argument("--scene", required=True, help="office, corridor, ... (data/scenes/)")
+    parser.add_argument("--tolerances", default="", help="structured runs, e.g. 0.2,0.1,0.05")
+    parser.add_argument("--sizes", default="", help="element runs (shadow rays), m")
+    parser.add_argument("--exact-sizes", default="", help="element runs, exact visibility, m")
+    parser.add_argument("--out", required=True, help="the CSV")
+    parser.add_argument("--append", action="store_true", help="add to an existing OUT.csv")
+    parser.add_argument("--work", default="out/bench_elements", help="solve directories")
+    parser.add_argument("--timeout", type=float, default=1800, help="per run, s")
+    parser.add_argument("--threads", type=int, default=0, help="--threads for every solve")
+    args = parser.parse_args()
+
+    runs = [("structured", t) for t in numbers(args.tolerances)]
+    runs += [("elements", h) for h in numbers(args.sizes)]
+    runs += [("elements-exact", h) for h in numbers(args.exact_sizes)]
+    os.makedirs(args.work, exist_ok=True)
+    partial = args.out + ".partial"
+    rows = []
+    if args.append and os.path.exists(args.out):
+        with open(args.out) as f:
+            rows = list(csv.DictReader(f))
+    with open(partial, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow(row)
+        f.flush()
+        for method, parameter in runs:
+            row = run_one(args.exe, args.scene, method, parameter, args.work, args.timeout,
+                          args.threads)
+            print(row, file=sys.stderr, flush=True)
+            writer.writerow(row)
+            f.flush()
+        os.fsync(f.fileno())
+    os.replace(partial, args.out)
+    print(f"wrote {args.out}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
