@@ -5,6 +5,7 @@
 #include <map>
 
 #include "app/occlusion.h"
+#include "core/cancellation.h"
 #include "core/error.h"
 #include "solver/monte_carlo.h"
 
@@ -92,6 +93,7 @@ ElementSolve solveElements(const Scene& scene, std::span<const Receiver> receive
   });
   out.directSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  throwIfCancelled();  // Ctrl-C during the direct light: stop before the long part
   for (std::size_t k = 0; k < receivers.size(); ++k)
     out.triangles.push_back(
         trianglesOf(out.mesh, k, out.direct.vertexIrradiance, out.direct.evaluations[k]));

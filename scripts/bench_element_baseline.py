@@ -8,7 +8,7 @@ Drives the real executable, one run at a time. Writes one CSV row per run
 (wall and CPU time of the solve, its evaluations, RMS and max relative
 error over all reference points) to OUT.csv; with --append, adds to an
 existing file (several invocations, one table). Rows are flushed as they
-come into OUT.csv.partial, renamed to OUT.csv at the end.
+come into WORK/OUT.csv.partial, moved to OUT.csv at the end.
 
 Example (BENCHMARKS.md, "Element meshing against isolux"):
   nice -n 5 scripts/bench_element_baseline.py --scene office \\
@@ -26,7 +26,8 @@ import sys
 import time
 
 COLUMNS = ["scene", "method", "parameter", "wall_s", "cpu_s", "evaluations", "rms_relative",
-           "max_relative", "points", "elements", "interreflection_s", "load1", "status"]
+           "max_relative", "points", "elements", "interreflection_s", "load1", "status",
+           "rms_except_ceiling", "max_except_ceiling"]
 
 # Extra solve options per scene: the office's shadows with the extremal
 # events only (its default all-events solve is far slower).
@@ -47,6 +48,10 @@ def run_one(exe, scene, method, parameter, work, timeout, threads):
         cmd += ["--threads", str(threads)]
     if method == "structured":
         cmd += ["--tolerance", str(parameter)] + SCENE_OPTIONS.get(scene, [])
+    elif method.startswith("structured-h"):
+        # isolux with a finer interreflection mesh than its default
+        cmd += ["--tolerance", str(parameter), "--element-size", method[len("structured-h"):]]
+        cmd += SCENE_OPTIONS.get(scene, [])
     elif method == "elements":
         cmd += ["--method", "elements", "--element-size", str(parameter)]
     elif method == "elements-exact":
@@ -72,15 +77,26 @@ def run_one(exe, scene, method, parameter, work, timeout, threads):
     row["elements"] = (report.get("elements") or {}).get("elements", "")
     ir = report.get("interreflection") or {}
     row["interreflection_s"] = f"{ir['seconds']:.3f}" if ir.get("ran") else ""
+    row.update(score(exe, scene, out))
+    row["status"] = "ok"
+    return row
+
+
+def score(exe, scene, out):
+    """RMS and max relative error over all points, and over all but the
+    surfaces named "ceiling" (lit by reflected light only)."""
     compared = subprocess.run(
         [exe, "compare", out, f"data/references/{scene}.csv", "--json"], check=True,
         capture_output=True, text=True)
-    overall = json.loads(compared.stdout)["all"]
-    row["rms_relative"] = overall["rms_relative_error"]
-    row["max_relative"] = overall["max_relative_error"]
-    row["points"] = overall["points"]
-    row["status"] = "ok"
-    return row
+    result = json.loads(compared.stdout)
+    overall = result["all"]
+    rest = [s for s in result["surfaces"] if s["name"] != "ceiling"]
+    n = sum(s["points"] for s in rest)
+    squares = sum(s["points"] * s["rms_relative_error"] ** 2 for s in rest)
+    return {"rms_relative": overall["rms_relative_error"],
+            "max_relative": overall["max_relative_error"], "points": overall["points"],
+            "rms_except_ceiling": (squares / n) ** 0.5 if n else "",
+            "max_except_ceiling": max((s["max_relative_error"] for s in rest), default="")}
 
 
 def numbers(text):
@@ -94,18 +110,39 @@ def main():
     parser.add_argument("--tolerances", default="", help="structured runs, e.g. 0.2,0.1,0.05")
     parser.add_argument("--sizes", default="", help="element runs (shadow rays), m")
     parser.add_argument("--exact-sizes", default="", help="element runs, exact visibility, m")
+    parser.add_argument("--fine-indirect", default="",
+                        help="SIZE:TOLERANCES, e.g. 0.5:0.05: isolux with --element-size SIZE")
     parser.add_argument("--out", required=True, help="the CSV")
     parser.add_argument("--append", action="store_true", help="add to an existing OUT.csv")
     parser.add_argument("--work", default="out/bench_elements", help="solve directories")
     parser.add_argument("--timeout", type=float, default=1800, help="per run, s")
     parser.add_argument("--threads", type=int, default=0, help="--threads for every solve")
+    parser.add_argument("--rescore", action="store_true",
+                        help="only compare OUT.csv's finished runs again (their WORK dirs)")
     args = parser.parse_args()
+    if args.rescore:
+        with open(args.out) as f:
+            rows = list(csv.DictReader(f))
+        for row in rows:
+            if row["status"] == "ok":
+                out = os.path.join(args.work, f"{row['scene']}_{row['method']}_{row['parameter']}")
+                row.update(score(args.exe, row["scene"], out))
+        partial = os.path.join(args.work, os.path.basename(args.out) + ".partial")
+        with open(partial, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=COLUMNS)
+            writer.writeheader()
+            writer.writerows(rows)
+        shutil.move(partial, args.out)
+        return
 
     runs = [("structured", t) for t in numbers(args.tolerances)]
     runs += [("elements", h) for h in numbers(args.sizes)]
     runs += [("elements-exact", h) for h in numbers(args.exact_sizes)]
+    if args.fine_indirect:
+        size, tolerances = args.fine_indirect.split(":")
+        runs += [(f"structured-h{size}", t) for t in numbers(tolerances)]
     os.makedirs(args.work, exist_ok=True)
-    partial = args.out + ".partial"
+    partial = os.path.join(args.work, os.path.basename(args.out) + ".partial")
     rows = []
     if args.append and os.path.exists(args.out):
         with open(args.out) as f:
@@ -123,7 +160,7 @@ def main():
             writer.writerow(row)
             f.flush()
         os.fsync(f.fileno())
-    os.replace(partial, args.out)
+    shutil.move(partial, args.out)
     print(f"wrote {args.out}", file=sys.stderr)
 
 

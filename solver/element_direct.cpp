@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <map>
 #include <optional>
 #include <variant>
 
@@ -114,11 +115,14 @@ ElementDirectResult elementDirect(std::span<const RadiositySurface> surfaces,
   ISOLUX_CHECK_GE(options.subdivisions, 1);
   using Rule = ElementDirectOptions::Visibility;
 
-  // The surface of every vertex (each surface has its own vertices).
+  // The surface of every vertex (each surface has its own vertices), and
+  // where its value is taken (see the header: boundary vertices just
+  // inside).
   std::vector<int> surfaceOf(mesh.vertices.size(), -1);
   for (const RadiosityElement& e : mesh.elements)
     for (int v : e.vertices)
       surfaceOf[static_cast<std::size_t>(v)] = e.surface;
+  const std::vector<Vec3d> at = vertexEvaluationPoints(mesh);
 
   // Every (surface, emitter) pair once: culled, clear of occluders, or
   // possibly shadowed.
@@ -160,7 +164,7 @@ ElementDirectResult elementDirect(std::span<const RadiositySurface> surfaces,
     const int surface = surfaceOf[v];
     if (surface < 0) return;  // a corner of dropped zero-area triangles only
     const auto s = static_cast<std::size_t>(surface);
-    const Vec3d& x = mesh.vertices[v];
+    const Vec3d& x = at[v];
     const Vec3d& n = mesh.normals[s];
     Rgb sum;
     std::uint64_t evaluated = 0, traced = 0, exact = 0;
@@ -193,6 +197,30 @@ ElementDirectResult elementDirect(std::span<const RadiositySurface> surfaces,
     out.evaluations.push_back(e.load());
   out.shadowRays = rays.load();
   out.backprojections = backprojections.load();
+  return out;
+}
+
+std::vector<Vec3d> vertexEvaluationPoints(const ElementMesh& mesh) {
+  constexpr double kInward = 1e-6;
+  std::map<std::pair<int, int>, int> edgeUses;
+  for (const RadiosityElement& e : mesh.elements)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const int a = e.vertices[c], b = e.vertices[(c + 1) % 3];
+      ++edgeUses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<Vec3d> out = mesh.vertices;
+  std::vector<bool> moved(out.size(), false);
+  for (const RadiosityElement& e : mesh.elements)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const int a = e.vertices[c], b = e.vertices[(c + 1) % 3];
+      if (edgeUses[{std::min(a, b), std::max(a, b)}] != 1) continue;
+      for (int v : {a, b}) {
+        const auto i = static_cast<std::size_t>(v);
+        if (moved[i]) continue;
+        out[i] = mesh.vertices[i] + kInward * (e.centroid - mesh.vertices[i]);
+        moved[i] = true;
+      }
+    }
   return out;
 }
 

@@ -14,6 +14,13 @@
 // evaluations buys a finer mesh. This is the stronger of the two
 // baselines.
 //
+// A vertex on a surface's boundary takes its value a millionth of the way
+// towards an element's centroid, just inside: the limit of the field from
+// inside the element. At the vertex itself the kernel can jump: where a
+// wall meets an emitting ceiling, the wall's top vertices lie in the
+// emitter's plane and would get 0 instead of the limit (about L pi / 2),
+// taking a third of the direct light off every element along the edge.
+//
 // Per (surface, emitter) pair: the pair is culled when the emitter cannot
 // light the surface (solver/direct.h canLight); the occluders in the shaft
 // of the emitter and the whole surface are found once (DirectLight::
@@ -71,6 +78,12 @@ ElementDirectResult elementDirect(std::span<const RadiositySurface> surfaces,
                                   std::span<const Rgb> radiances,
                                   std::span<const std::vector<int>> ownIds,
                                   const ElementDirectOptions& options);
+
+// Where elementDirect evaluates each vertex of the mesh: the vertex
+// itself, or for a vertex on its surface's boundary (an end of an edge that
+// only one element has) a point 1e-6 of the way towards the centroid of an
+// element around it.
+std::vector<Vec3d> vertexEvaluationPoints(const ElementMesh& mesh);
 
 // The mean of the three vertex values of every element: the Gouraud
 // interpolant at its centroid (the first bounce of interreflection).

@@ -79,14 +79,19 @@ TEST_F(ElementSolveCli, NodesCarryTheExactKernelAndCompareSeesConvergence) {
     for (const FieldFile::Cell& c : field.cells)
       EXPECT_EQ(c.type, 5);  // VTK_TRIANGLE: linear per element
     for (std::size_t i = 0; i < field.points.size(); ++i)
-      EXPECT_NEAR(field.irradiance[i], exactOnFloor(field.points[i]), 1e-12) << i;
+      // (boundary nodes are evaluated 1e-6 of an element inside)
+      EXPECT_NEAR(field.irradiance[i], exactOnFloor(field.points[i]),
+                  1e-5 * exactOnFloor(field.points[i]))
+          << i;
     // One evaluation per node (one emitter).
     EXPECT_EQ(report["totals"]["evaluations"]["value"].get<std::size_t>(), field.points.size());
     r = run("compare " + out + " ref.csv --json");
     ASSERT_EQ(r.status, 0) << r.err;
     const double rms = json::parse(r.out)["all"]["rms_relative_error"].get<double>();
     EXPECT_GT(rms, 0);
-    if (previous > 0) EXPECT_LT(rms, previous / 4) << previous << " " << rms;
+    if (previous > 0) {
+      EXPECT_LT(rms, previous / 4) << previous << " " << rms;
+    }
     previous = rms;
   }
   EXPECT_LT(previous, 0.01);
@@ -143,8 +148,11 @@ TEST_F(ElementSolveCli, ShadowsByRaysAndByBackprojection) {
     corner.push_back(e[1]);
   }
   // The rays' sub-patches, seen whole or not at all, against exact
-  // visibility.
-  EXPECT_NEAR(corner[0], corner[1], 0.05 * corner[1]);
+  // visibility: the visible part of the lamp is an L about 0.19 m wide,
+  // narrower than one sub-patch (0.25 m legs), so the rule errs by up to
+  // the partly hidden sub-patches' kernel (here 14%); they must differ.
+  EXPECT_NEAR(corner[0], corner[1], 0.2 * corner[1]);
+  EXPECT_NE(corner[0], corner[1]);
 }
 
 TEST_F(ElementSolveCli, OptionsAreValidated) {

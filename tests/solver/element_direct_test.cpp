@@ -68,13 +68,25 @@ TEST(ElementDirect, UnoccludedVerticesGetTheExactKernel) {
   options.visibility = ElementDirectOptions::Visibility::kNone;
   const ElementDirectResult r = elementDirect(scene, mesh, l.light, l.radiances, l.ownIds, options);
   const auto& lamp = std::get<PolygonEmitter>(l.light.emitters()[0]);
+  const std::vector<Vec3d> at = vertexEvaluationPoints(mesh);
   std::size_t floorVertices = 0;
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-    const Vec3d& x = mesh.vertices[v];
+    const Vec3d& x = at[v];
     if (x.z != 0) continue;  // the floor's
     ++floorVertices;
     const double exact = 3 * polygonFactor(lamp.vertices, lamp.normal, x, {0, 0, 1});
     EXPECT_NEAR(r.vertexIrradiance[v].g, exact, 1e-12 * exact) << v;
+    // Boundary vertices are evaluated 1e-6 of an element inside, the others
+    // where they are.
+    const bool boundary = mesh.vertices[v].x == 0 || mesh.vertices[v].y == 0 ||
+                          mesh.vertices[v].x == 2 || mesh.vertices[v].y == 2;
+    const double moved = length(x - mesh.vertices[v]);
+    if (boundary) {
+      EXPECT_GT(moved, 0) << v;
+      EXPECT_LT(moved, 1e-6 * 0.3) << v;
+    } else {
+      EXPECT_EQ(moved, 0) << v;
+    }
   }
   // One evaluation per floor vertex; the lamp cannot light itself.
   EXPECT_EQ(r.evaluations[0], floorVertices);
@@ -130,12 +142,13 @@ TEST(ElementDirect, ExactVisibilityIsBackprojectionPastEveryOtherSurface) {
   for (const RadiosityElement& e : mesh.elements)
     for (int v : e.vertices)
       surfaceOf[static_cast<std::size_t>(v)] = e.surface;
+  const std::vector<Vec3d> at = vertexEvaluationPoints(mesh);
   int umbra = 0, lit = 0, penumbra = 0;
   double differenceSquared = 0, referenceSquared = 0;
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     const auto s = static_cast<std::size_t>(surfaceOf[v]);
     if (s == 3) continue;  // the lamp
-    const Vec3d& x = mesh.vertices[v];
+    const Vec3d& x = at[v];
     const Vec3d& n = mesh.normals[s];
     std::vector<int> candidates;
     for (std::size_t k = 0; k < scene.size(); ++k)
