@@ -46,15 +46,19 @@ def run_one(exe, scene, method, parameter, work, timeout, threads):
     cmd = [exe, "solve", scene_path, "--out", out, "--quiet"]
     if threads:
         cmd += ["--threads", str(threads)]
-    if method == "structured":
+    direct = method.endswith("-direct")  # direct light only, against the reference's direct part
+    base = method[: -len("-direct")] if direct else method
+    if direct:
+        cmd += ["--no-interreflection"]
+    if base == "structured":
         cmd += ["--tolerance", str(parameter)] + SCENE_OPTIONS.get(scene, [])
-    elif method.startswith("structured-h"):
+    elif base.startswith("structured-h"):
         # isolux with a finer interreflection mesh than its default
-        cmd += ["--tolerance", str(parameter), "--element-size", method[len("structured-h"):]]
+        cmd += ["--tolerance", str(parameter), "--element-size", base[len("structured-h"):]]
         cmd += SCENE_OPTIONS.get(scene, [])
-    elif method == "elements":
+    elif base == "elements":
         cmd += ["--method", "elements", "--element-size", str(parameter)]
-    elif method == "elements-exact":
+    elif base == "elements-exact":
         cmd += ["--method", "elements", "--element-size", str(parameter),
                 "--element-visibility", "exact"]
     else:
@@ -77,17 +81,17 @@ def run_one(exe, scene, method, parameter, work, timeout, threads):
     row["elements"] = (report.get("elements") or {}).get("elements", "")
     ir = report.get("interreflection") or {}
     row["interreflection_s"] = f"{ir['seconds']:.3f}" if ir.get("ran") else ""
-    row.update(score(exe, scene, out))
+    row.update(score(exe, scene, out, "direct" if direct else "total"))
     row["status"] = "ok"
     return row
 
 
-def score(exe, scene, out):
+def score(exe, scene, out, part="total"):
     """RMS and max relative error over all points, and over all but the
     surfaces named "ceiling" (lit by reflected light only)."""
     compared = subprocess.run(
-        [exe, "compare", out, f"data/references/{scene}.csv", "--json"], check=True,
-        capture_output=True, text=True)
+        [exe, "compare", out, f"data/references/{scene}.csv", "--json", "--part", part],
+        check=True, capture_output=True, text=True)
     result = json.loads(compared.stdout)
     overall = result["all"]
     rest = [s for s in result["surfaces"] if s["name"] != "ceiling"]
@@ -112,6 +116,12 @@ def main():
     parser.add_argument("--exact-sizes", default="", help="element runs, exact visibility, m")
     parser.add_argument("--fine-indirect", default="",
                         help="SIZE:TOLERANCES, e.g. 0.5:0.05: isolux with --element-size SIZE")
+    parser.add_argument("--direct-tolerances", default="",
+                        help="structured runs without interreflection (against E_direct)")
+    parser.add_argument("--direct-sizes", default="",
+                        help="element runs without interreflection (against E_direct), m")
+    parser.add_argument("--direct-exact-sizes", default="",
+                        help="the same with exact visibility, m")
     parser.add_argument("--out", required=True, help="the CSV")
     parser.add_argument("--append", action="store_true", help="add to an existing OUT.csv")
     parser.add_argument("--work", default="out/bench_elements", help="solve directories")
@@ -126,7 +136,8 @@ def main():
         for row in rows:
             if row["status"] == "ok":
                 out = os.path.join(args.work, f"{row['scene']}_{row['method']}_{row['parameter']}")
-                row.update(score(args.exe, row["scene"], out))
+                part = "direct" if row["method"].endswith("-direct") else "total"
+                row.update(score(args.exe, row["scene"], out, part))
         partial = os.path.join(args.work, os.path.basename(args.out) + ".partial")
         with open(partial, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=COLUMNS)
@@ -138,6 +149,9 @@ def main():
     runs = [("structured", t) for t in numbers(args.tolerances)]
     runs += [("elements", h) for h in numbers(args.sizes)]
     runs += [("elements-exact", h) for h in numbers(args.exact_sizes)]
+    runs += [("structured-direct", t) for t in numbers(args.direct_tolerances)]
+    runs += [("elements-direct", h) for h in numbers(args.direct_sizes)]
+    runs += [("elements-exact-direct", h) for h in numbers(args.direct_exact_sizes)]
     if args.fine_indirect:
         size, tolerances = args.fine_indirect.split(":")
         runs += [(f"structured-h{size}", t) for t in numbers(tolerances)]

@@ -10,7 +10,12 @@ there is no interpolation: the row says which side, with the nearest run's
 figure as a bound (a baseline that is slower than every isolux run at its
 coarsest size cannot be interpolated at isolux's time).
 
-Usage: scripts/element_baseline_ratios.py [CSV] [--method elements|elements-exact]
+Each pair of methods is tabled when both were run: isolux (structured)
+against the elements (shadow rays; exact visibility), and the same with
+direct light only (the "-direct" methods, against the reference's direct
+part).
+
+Usage: scripts/element_baseline_ratios.py [CSV]
 """
 import csv
 import math
@@ -36,25 +41,24 @@ def interpolate(points, x):
 
 
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    path = args[0] if args else "docs/figures/element_baseline.csv"
-    method = "elements"
-    if "--method" in sys.argv:
-        method = sys.argv[sys.argv.index("--method") + 1]
-        args.remove(method)
+    path = sys.argv[1] if len(sys.argv) > 1 else "docs/figures/element_baseline.csv"
     with open(path) as f:
         rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]
-    for scene in sorted({r["scene"] for r in rows}, reverse=True):
-        ours = sorted((r for r in rows if r["scene"] == scene and r["method"] == "structured"),
+    pairs = [("structured", "elements"), ("structured", "elements-exact"),
+             ("structured-direct", "elements-direct"),
+             ("structured-direct", "elements-exact-direct")]
+    for scene, (isolux, method) in [(s, p) for s in sorted({r["scene"] for r in rows},
+                                                            reverse=True) for p in pairs]:
+        ours = sorted((r for r in rows if r["scene"] == scene and r["method"] == isolux),
                       key=lambda r: -float(r["parameter"]))
         base = [r for r in rows if r["scene"] == scene and r["method"] == method]
-        if not ours or not base:
+        if not ours or len(base) < 2:  # one element run gives no curve
             continue
         for error, label in (("rms_relative", "RMS over all points"),
                              ("rms_except_ceiling", "RMS over all points but the ceiling's")):
             if any(not r.get(error) for r in ours + base):
                 continue
-            print(f"\n{scene}, {label}: isolux against uniform elements ({method})\n")
+            print(f"\n{scene}, {label}: {isolux} against {method}\n")
             print("| tolerance | wall s | CPU s | evaluations | isolux | elements at equal wall time "
                   "| ratio | at equal CPU time | ratio | at equal evaluations | ratio |")
             print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
