@@ -44,7 +44,8 @@ def main():
     path = sys.argv[1] if len(sys.argv) > 1 else "docs/figures/element_baseline.csv"
     with open(path) as f:
         rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]
-    pairs = [("structured", "elements"), ("structured", "elements-exact"),
+    pairs = [("structured", "elements"), ("structured-h0.5", "elements"),
+             ("structured", "elements-exact"),
              ("structured-direct", "elements-direct"),
              ("structured-direct", "elements-exact-direct")]
     for scene, (isolux, method) in [(s, p) for s in sorted({r["scene"] for r in rows},

@@ -45,19 +45,19 @@ done
           y=5
           echo "set title '$s: total irradiance, all points but the ceiling'"
         fi
-        series=("structured|isolux|7" "structured-h0.5|isolux, 0.5 m interreflection elements|6"
-                "elements|elements, shadow rays|5" "elements-exact|elements, exact visibility|9")
+        series=("structured|isolux|7|#9400d3" "structured-h0.5|isolux, 0.5 m interreflection elements|6|#0072b2"
+                "elements|elements, shadow rays|5|#e69f00" "elements-exact|elements, exact visibility|9|#d62728")
       else
         echo "set title '$s: direct light only (--no-interreflection), against the direct part'"
-        series=("structured-direct|isolux|7" "elements-direct|elements, shadow rays|5"
-                "elements-exact-direct|elements, exact visibility|9")
+        series=("structured-direct|isolux|7|#9400d3" "elements-direct|elements, shadow rays|5|#e69f00"
+                "elements-exact-direct|elements, exact visibility|9|#d62728")
       fi
       plots=()
       for item in "${series[@]}"; do
-        IFS='|' read -r method title pt <<< "$item"
+        IFS='|' read -r method title pt colour <<< "$item"
         f="$tmp/${s}_$method.dat"
         [ -e "$f" ] || continue
-        plots+=("'$f' using $x:$y with linespoints lw 2 pt $pt ps 1.3 title '$title'")
+        plots+=("'$f' using $x:$y with linespoints lw 2 pt $pt ps 1.3 lc rgb '$colour' title '$title'")
         plots+=("'$f' using $x:$y:4 with labels offset 1.8,0.7 font ',8' notitle")
       done
       (IFS=,; echo "plot ${plots[*]}")
