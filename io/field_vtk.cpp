@@ -27,11 +27,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "solver/face_mesh.h"
+#include "solver/refined_mesh.h"
 
 namespace isolux {
 
@@ -158,28 +160,95 @@ void markHoles(const FieldSurface& s, FaceMesh& mesh) {
   }
 }
 
+// Refinement for the reflected light (solver/refined_mesh.h): the written
+// field follows it to 1% of the surface's largest total value at its
+// unrefined nodes, with cells down to 1/256 of the face's longer side.
+constexpr double kRefinementTolerance = 0.01;
+constexpr double kRefinementMinEdge = 1.0 / 256;
+
+AddedField indirectLuminance(const FieldSurface& s) {
+  return [&s](const Vec3d& p) { return luminance(s.indirect(p)); };
+}
+
+// The tolerance (W/m^2) and the smallest cell (m, from the nodes' extent).
+std::pair<double, double> indirectRefinement(const FieldSurface& s,
+                                             std::span<const Vec3d> positions,
+                                             std::span<const double> direct) {
+  double largest = 0;
+  Vec3d lo = positions.empty() ? Vec3d{} : positions[0], hi = lo;
+  for (std::size_t n = 0; n < positions.size(); ++n) {
+    largest = std::max(largest, direct[n] + luminance(s.indirect(positions[n])));
+    lo = {std::min(lo.x, positions[n].x), std::min(lo.y, positions[n].y),
+          std::min(lo.z, positions[n].z)};
+    hi = {std::max(hi.x, positions[n].x), std::max(hi.y, positions[n].y),
+          std::max(hi.z, positions[n].z)};
+  }
+  return {kRefinementTolerance * largest, length(hi - lo) * kRefinementMinEdge};
+}
+
+// Where a triangle mesh's nodes take the reflected light: a hair inside the
+// first cell that uses them. Nodes are doubled across the faces of the
+// discontinuity mesh, and the reflected light may jump there too (the
+// foot of a box, solver/element_footprints.h); a node exactly on the line
+// would take either side's value.
+std::vector<Vec3d> insideCells(const TriangleMesh& t) {
+  std::vector<Vec3d> out = t.positions;
+  std::vector<char> done(t.positions.size(), 0);
+  for (const TriangleMeshCell& c : t.cells) {
+    const Vec3d centre = (t.positions[static_cast<std::size_t>(c.nodes[0])] +
+                          t.positions[static_cast<std::size_t>(c.nodes[1])] +
+                          t.positions[static_cast<std::size_t>(c.nodes[2])]) /
+                         3.0;
+    for (int k = 0; k < c.nodeCount; ++k) {
+      const auto n = static_cast<std::size_t>(c.nodes[static_cast<std::size_t>(k)]);
+      if (done[n]) continue;
+      done[n] = 1;
+      out[n] = out[n] + 1e-6 * (centre - out[n]);
+    }
+  }
+  return out;
+}
+
 // The grid of every surface's cells, with the documented arrays (docs/outputs.md).
 vtkSmartPointer<vtkUnstructuredGrid> buildGrid(const std::vector<FieldSurface>& surfaces,
                                                std::string_view irradianceUnit) {
   std::vector<FaceMesh> meshes;
   std::vector<std::array<std::vector<double>, 3>> channelValues(surfaces.size());
+  // Shadowed receivers' triangles, refined for the reflected light.
+  std::vector<std::optional<TriangleMesh>> refined(surfaces.size());
   meshes.reserve(surfaces.size());
   vtkIdType pointCount = 0, cellCount = 0;
   for (std::size_t k = 0; k < surfaces.size(); ++k) {
     const FieldSurface& s = surfaces[k];
     if (s.triangles) {
       meshes.emplace_back();  // unused: the triangles are written
-      pointCount += static_cast<vtkIdType>(s.triangles->positions.size());
-      cellCount += static_cast<vtkIdType>(s.triangles->cells.size());
+      if (s.indirect) {
+        const auto [tolerance, minEdge] =
+            indirectRefinement(s, s.triangles->positions, s.triangles->irradiance);
+        refined[k] = refineTriangles(*s.triangles, indirectLuminance(s), tolerance, minEdge);
+      }
+      const TriangleMesh& t = refined[k] ? *refined[k] : *s.triangles;
+      pointCount += static_cast<vtkIdType>(t.positions.size());
+      cellCount += static_cast<vtkIdType>(t.cells.size());
       continue;
     }
     meshes.push_back(faceMesh(s.field, s.polygon));
+    std::optional<RefinedGrid> grid;
+    if (s.indirect) {
+      const FaceFrame& frame = s.field.frame();
+      auto [tolerance, minEdge] =
+          indirectRefinement(s, meshes.back().positions, meshes.back().irradiance);
+      minEdge = std::max(frame.width, frame.height) * kRefinementMinEdge;
+      grid = refineGrid(s.field, indirectLuminance(s), tolerance, minEdge);
+      meshes.back() = faceMesh(s.field, s.polygon, *grid);
+    }
     markHoles(s, meshes.back());
     // The channels share the grid, so their meshes have the same nodes in
     // the same order; only their values are kept.
     for (int c = 0; c < 3; ++c) {
-      channelValues[k][c] =
-          s.channels ? faceMesh((*s.channels)[c], s.polygon).irradiance : meshes.back().irradiance;
+      channelValues[k][c] = !s.channels ? meshes.back().irradiance
+                            : grid      ? faceMesh((*s.channels)[c], s.polygon, *grid).irradiance
+                                        : faceMesh((*s.channels)[c], s.polygon).irradiance;
       ISOLUX_CHECK_EQ(channelValues[k][c].size(), meshes.back().irradiance.size());
     }
     pointCount += static_cast<vtkIdType>(meshes.back().positions.size());
@@ -212,11 +281,12 @@ vtkSmartPointer<vtkUnstructuredGrid> buildGrid(const std::vector<FieldSurface>& 
     anyIndirect = anyIndirect || static_cast<bool>(s.indirect);
     const Rgb rho = s.reflectanceRgb ? *s.reflectanceRgb : grey(s.reflectance);
     if (s.triangles) {
-      const TriangleMesh& t = *s.triangles;
+      const TriangleMesh& t = refined[k] ? *refined[k] : *s.triangles;
+      const std::vector<Vec3d> probes = s.indirect ? insideCells(t) : std::vector<Vec3d>{};
       for (std::size_t n = 0; n < t.positions.size(); ++n) {
         const vtkIdType id = firstPoint + static_cast<vtkIdType>(n);
         points->SetPoint(id, t.positions[n].x, t.positions[n].y, t.positions[n].z);
-        const Rgb ind = s.indirect ? s.indirect(t.positions[n]) : Rgb{};
+        const Rgb ind = s.indirect ? s.indirect(probes[n]) : Rgb{};
         const Rgb e = Rgb{t.channels[0][n], t.channels[1][n], t.channels[2][n]} + ind;
         const Rgb b = rho * e;
         const double total = t.irradiance[n] + luminance(ind);

@@ -11,10 +11,10 @@ find_package(TBB REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_library(isolux_solver STATIC direct.cpp direct_light.cpp enclosure.cpp face_mesh.cpp
+add_library(isolux_solver STATIC direct.cpp direct_light.cpp element_footprints.cpp enclosure.cpp face_mesh.cpp
                                  indirect_field.cpp monte_carlo.cpp path_tracer.cpp radiosity.cpp
                                  radiosity_dense.cpp radiosity_elements.cpp
-                                 radiosity_visibility.cpp ray_scene.cpp ray_visibility.cpp
+                                 radiosity_visibility.cpp ray_scene.cpp refined_mesh.cpp ray_visibility.cpp
                                  shadow_segment.cpp shadowed_direct.cpp shot_occluders.cpp)
 # Eigen only inside radiosity_dense.cpp (the dense cross-check's LU solve).
 target_link_libraries(isolux_solver PUBLIC isolux_meshing PRIVATE TBB::tbb embree Eigen3::Eigen)

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/polygon.h"
 #include "core/triangulate.h"
+#include "solver/element_footprints.h"
 
 namespace isolux {
 
@@ -186,62 +187,76 @@ void bisectLongEdges(std::vector<Vec3d>& corners, std::vector<Triangle>& triangl
     }
 }
 
+// Elements of one planar region (outer loop and holes) of surface s, added
+// to `mesh` with vertices of their own; returns the subdivision count k.
+int meshRegion(std::span<const Vec3d> outer, std::span<const std::vector<Vec3d>> holes,
+               const Vec3d& normal, int s, double maxEdge, ElementMesh& mesh) {
+  // Triangulate, with every corner numbered outer first, then the holes.
+  std::vector<Vec3d> corners(outer.begin(), outer.end());
+  for (const auto& hole : holes)
+    corners.insert(corners.end(), hole.begin(), hole.end());
+  std::vector<Triangle> triangles = conforming(corners, triangulatePolygon(outer, holes));
+  // Around holes, ear clipping leaves long slivers from the holes to the
+  // corners; bisect them (and only there: on plain surfaces the uniform
+  // lattice is the better mesh, its centroid collocation closer).
+  if (!holes.empty()) bisectLongEdges(corners, triangles, maxEdge);
+
+  // One subdivision count for the region, from its longest triangle edge
+  // (1 after a bisection).
+  double longest = 0;
+  for (const Triangle& t : triangles)
+    for (int e = 0; e < 3; ++e)
+      longest = std::max(longest, length(corners[static_cast<std::size_t>(t[(e + 1) % 3])] -
+                                         corners[static_cast<std::size_t>(t[e])]));
+  const int k = std::max(1, static_cast<int>(std::ceil(longest / maxEdge * (1 - 1e-12))));
+
+  // Cut each triangle into k^2: upward (i, j), (i+1, j), (i, j+1) and
+  // downward (i+1, j), (i+1, j+1), (i, j+1), all counter-clockwise.
+  LatticeVertices lattice(corners, k, mesh.vertices);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const int ti = static_cast<int>(t);
+    auto add = [&](int p, int q, int r) {
+      RadiosityElement e;
+      e.vertices = {p, q, r};
+      const auto c = mesh.corners(e);
+      e.area = 0.5 * length(cross(c[1] - c[0], c[2] - c[0]));
+      if (!(e.area > 0)) return;
+      e.centroid = (c[0] + c[1] + c[2]) / 3.0;
+      e.normal = normal;
+      e.surface = s;
+      mesh.elements.push_back(e);
+    };
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; i + j < k; ++j) {
+        const int p00 = lattice.inTriangle(ti, triangles[t], i, j);
+        const int p10 = lattice.inTriangle(ti, triangles[t], i + 1, j);
+        const int p01 = lattice.inTriangle(ti, triangles[t], i, j + 1);
+        add(p00, p10, p01);
+        if (i + j + 1 < k) add(p10, lattice.inTriangle(ti, triangles[t], i + 1, j + 1), p01);
+      }
+  }
+  return k;
+}
+
 }  // namespace
 
 ElementMesh buildElementMesh(std::span<const RadiositySurface> surfaces, double maxEdge) {
   ISOLUX_CHECK(maxEdge > 0 && std::isfinite(maxEdge));
+  const std::vector<std::vector<std::vector<Vec3d>>> footprints =
+      elementFootprints(surfaces, maxEdge);
   ElementMesh mesh;
   for (std::size_t s = 0; s < surfaces.size(); ++s) {
     const RadiositySurface& surface = surfaces[s];
     const Vec3d normal = normalize(newellNormal(surface.outer));
     mesh.normals.push_back(normal);
-
-    // Triangulate, with every corner numbered outer first, then the holes.
-    std::vector<Vec3d> corners = surface.outer;
-    for (const auto& hole : surface.holes)
-      corners.insert(corners.end(), hole.begin(), hole.end());
-    std::vector<Triangle> triangles =
-        conforming(corners, triangulatePolygon(surface.outer, surface.holes));
-    // Around holes, ear clipping leaves long slivers from the holes to the
-    // corners; bisect them (and only there: on plain surfaces the uniform
-    // lattice is the better mesh, its centroid collocation closer).
-    if (!surface.holes.empty()) bisectLongEdges(corners, triangles, maxEdge);
-
-    // One subdivision count for the surface, from its longest triangle edge
-    // (1 after a bisection).
-    double longest = 0;
-    for (const Triangle& t : triangles)
-      for (int e = 0; e < 3; ++e)
-        longest = std::max(longest, length(corners[static_cast<std::size_t>(t[(e + 1) % 3])] -
-                                           corners[static_cast<std::size_t>(t[e])]));
-    const int k = std::max(1, static_cast<int>(std::ceil(longest / maxEdge * (1 - 1e-12))));
-    mesh.steps.push_back(k);
-
-    // Cut each triangle into k^2: upward (i, j), (i+1, j), (i, j+1) and
-    // downward (i+1, j), (i+1, j+1), (i, j+1), all counter-clockwise.
-    LatticeVertices lattice(corners, k, mesh.vertices);
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-      const int ti = static_cast<int>(t);
-      auto add = [&](int p, int q, int r) {
-        RadiosityElement e;
-        e.vertices = {p, q, r};
-        const auto c = mesh.corners(e);
-        e.area = 0.5 * length(cross(c[1] - c[0], c[2] - c[0]));
-        if (!(e.area > 0)) return;
-        e.centroid = (c[0] + c[1] + c[2]) / 3.0;
-        e.normal = normal;
-        e.surface = static_cast<int>(s);
-        mesh.elements.push_back(e);
-      };
-      for (int i = 0; i < k; ++i)
-        for (int j = 0; i + j < k; ++j) {
-          const int p00 = lattice.inTriangle(ti, triangles[t], i, j);
-          const int p10 = lattice.inTriangle(ti, triangles[t], i + 1, j);
-          const int p01 = lattice.inTriangle(ti, triangles[t], i, j + 1);
-          add(p00, p10, p01);
-          if (i + j + 1 < k) add(p10, lattice.inTriangle(ti, triangles[t], i + 1, j + 1), p01);
-        }
-    }
+    // The region less its footprints, then each footprint on its own.
+    std::vector<std::vector<Vec3d>> holes = surface.holes;
+    holes.insert(holes.end(), footprints[s].begin(), footprints[s].end());
+    const int si = static_cast<int>(s);
+    mesh.steps.push_back(meshRegion(surface.outer, holes, normal, si, maxEdge, mesh));
+    mesh.footprints.push_back(static_cast<int>(footprints[s].size()));
+    for (const std::vector<Vec3d>& f : footprints[s])
+      meshRegion(f, {}, normal, si, maxEdge, mesh);
     mesh.firstElement.push_back(mesh.elements.size());
   }
   return mesh;

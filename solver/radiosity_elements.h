@@ -9,8 +9,14 @@
 // One k per surface keeps the mesh conforming: triangles that share an edge
 // cut it at the same points, computed by one formula from the edge's
 // lower-numbered end, so shared vertices are shared bit for bit and each
-// surface's mesh is one connected set of vertices (solver/indirect_field.h
+// region's mesh is one connected set of vertices (solver/indirect_field.h
 // interpolates over it).
+//
+// Footprints (solver/element_footprints.h: the foot of a box standing on the
+// surface, a panel hung just in front of it) are cut out of the surface
+// and meshed as regions of their own, with vertices of their own, so that
+// the reflected light's jump at their edges is not averaged away; the mesh
+// is conforming within each region.
 //
 // Elements are uniform polygons for the solver: each carries one radiosity,
 // shoots as a polygon through the exact kernel (sampling/irradiance.h) and
@@ -53,8 +59,11 @@ struct ElementMesh {
   std::vector<std::size_t> firstElement{0};
   // Each surface's unit front normal (Newell's, of its outer loop).
   std::vector<Vec3d> normals;
-  // The subdivision count k of each surface.
+  // The subdivision count k of each surface (of its region less the
+  // footprints; each footprint has its own).
   std::vector<int> steps;
+  // The number of footprints meshed apart on each surface.
+  std::vector<int> footprints;
 
   std::size_t surfaceCount() const { return normals.size(); }
   std::span<const RadiosityElement> elementsOf(std::size_t surface) const {

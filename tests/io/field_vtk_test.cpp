@@ -142,6 +142,52 @@ TEST_F(FieldVtk, VtkShapeFunctionsAreTheReconstruction) {
   }
 }
 
+// Reflected light is added at the nodes of the direct light's grid, which
+// follows the direct light only: a shadow in the reflected light narrower
+// than the direct cells was lost between their nodes (the office's ceiling,
+// one cell of 8 x 6 m, was as bright above its panels as beside them: 150 lx
+// against the path tracer's 7). The writer now cuts cells for it (solver/
+// refined_mesh.h): what VTK shows is the direct reconstruction plus the
+// added field, to the writer's tolerance (1% of the surface's largest
+// value) away from the ramps (the direct part alone is unchanged:
+// tests/solver/refined_mesh_test.cpp).
+TEST_F(FieldVtk, ReflectedLightFinerThanTheDirectGridIsKept) {
+  // A 0.4 m square dip from 10 to 0.5 W/m^2 with 2 cm ramps, on the floor.
+  const auto ramp = [](double x, double lo, double hi) {
+    return std::clamp(std::min(x - lo, hi - x) / 0.02, 0.0, 1.0);
+  };
+  const auto dip = [&](const Vec3d& p) {
+    return 10 - 9.5 * ramp(p.x, 0.9, 1.3) * ramp(p.y, -0.3, 0.1);
+  };
+  surfaces[0].indirect = [&](const Vec3d& p) { return grey(dip(p)); };
+  const std::string path = (dir / "field.vtu").string();
+  writeFieldVtu(path, surfaces);
+  const FaceReconstruction& field = solved[0].field;
+  double largest = 0;
+  for (const Vec3d& p : field.nodePoints())
+    largest = std::max(largest, field.at(p) + dip(p));
+  std::vector<double> s, t;
+  const std::vector<Vec3d> points = pointsInside(0, 4000, s, t);
+  const std::vector<double> probed = probeFieldVtu(path, points);
+  double worst = 0;
+  int near = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3d& p = points[i];
+    const double edge = std::min(
+        {std::abs(p.x - 0.9), std::abs(p.x - 1.3), std::abs(p.y + 0.3), std::abs(p.y - 0.1)});
+    const bool inBox = p.x > 0.85 && p.x < 1.35 && p.y > -0.35 && p.y < 0.15;
+    if (inBox && edge < 0.05) {
+      ++near;
+      continue;
+    }
+    worst = std::max(worst, std::abs(probed[i] - (field(s[i], t[i]) + dip(p))));
+  }
+  EXPECT_GT(near, 0);
+  // Measured: 0.0 of the 1% tolerance (the cells away from the ramps
+  // interpolate the flat parts exactly).
+  EXPECT_LE(worst, 0.01 * largest) << worst / largest;
+}
+
 TEST_F(FieldVtk, EdgesNormalsAndPointsOffTheField) {
   const std::string path = (dir / "field.vtu").string();
   writeFieldVtu(path, surfaces);

@@ -1,0 +1,226 @@
+// Cell meshes refined for an added field (solver/refined_mesh.h).
+#include "solver/refined_mesh.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+#include "core/error.h"
+
+namespace isolux {
+
+namespace {
+
+// Knots with every interval cut into equal parts of at most `limit` (local units).
+std::vector<double> cutTo(const std::vector<double>& knots, double limit) {
+  std::vector<double> out = {knots.front()};
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    const double a = knots[i], b = knots[i + 1];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a) / limit * (1 - 1e-12))));
+    for (int m = 1; m < n; ++m)
+      out.push_back(a + (b - a) * m / n);
+    out.push_back(b);
+  }
+  return out;
+}
+
+// The interval of `knots` that holds x (as FaceReconstruction::locate).
+std::size_t intervalOf(const std::vector<double>& knots, double x) {
+  const auto it = std::upper_bound(knots.begin() + 1, knots.end() - 1, x);
+  return static_cast<std::size_t>(it - knots.begin()) - 1;
+}
+
+}  // namespace
+
+RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added, double tolerance,
+                       double minEdge) {
+  const FaceFrame& frame = field.frame();
+  const double longer = std::max(frame.width, frame.height);
+  RefinedGrid grid{cutTo(field.knotsU(), longer / 8 / frame.width),
+                   cutTo(field.knotsV(), longer / 8 / frame.height)};
+  constexpr double kChecks[3] = {0.25, 0.5, 0.75};
+  for (int round = 0; round < 64; ++round) {
+    const std::size_t ns = grid.s.size() - 1, nt = grid.t.size() - 1;
+    std::vector<char> cutS(ns, 0), cutT(nt, 0);
+    for (std::size_t j = 0; j < nt; ++j) {
+      for (std::size_t i = 0; i < ns; ++i) {
+        const double s0 = grid.s[i], s1 = grid.s[i + 1], t0 = grid.t[j], t1 = grid.t[j + 1];
+        const double w = (s1 - s0) * frame.width, h = (t1 - t0) * frame.height;
+        const bool canS = w > minEdge && w >= 0.5 * h, canT = h > minEdge && h >= 0.5 * w;
+        if (!canS && !canT) continue;
+        auto g = [&](double a, double b) {
+          return added(frame.point(s0 + a * (s1 - s0), t0 + b * (t1 - t0)));
+        };
+        const double c00 = g(0, 0), c10 = g(1, 0), c01 = g(0, 1), c11 = g(1, 1);
+        double miss = 0;
+        for (double a : kChecks)
+          for (double b : kChecks) {
+            const double linear =
+                (1 - a) * (1 - b) * c00 + a * (1 - b) * c10 + (1 - a) * b * c01 + a * b * c11;
+            miss = std::max(miss, std::abs(g(a, b) - linear));
+          }
+        if (!(miss > tolerance)) continue;
+        if (canS) cutS[i] = 1;
+        if (canT) cutT[j] = 1;
+      }
+    }
+    auto apply = [](std::vector<double>& knots, const std::vector<char>& cut) {
+      std::vector<double> out = {knots.front()};
+      bool any = false;
+      for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+        if (cut[i]) out.push_back(0.5 * (knots[i] + knots[i + 1])), any = true;
+        out.push_back(knots[i + 1]);
+      }
+      knots = std::move(out);
+      return any;
+    };
+    const bool changedS = apply(grid.s, cutS);
+    const bool changedT = apply(grid.t, cutT);
+    if (!changedS && !changedT) break;
+  }
+  return grid;
+}
+
+FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygon,
+                  const RefinedGrid& grid) {
+  const FaceFrame& frame = field.frame();
+  const std::size_t cellsU = field.knotsU().size() - 1;
+  const std::vector<FaceCell>& cells = field.cells();
+  const std::size_t ns = grid.s.size() - 1, nt = grid.t.size() - 1;
+  // Nodes on the doubled grid (knots at even indices, midpoints at odd ones),
+  // made on first use.
+  FaceMesh mesh;
+  const std::size_t stride = 2 * ns + 1;
+  std::vector<int> index(stride * (2 * nt + 1), -1);
+  auto coordinate = [](const std::vector<double>& knots, std::size_t a) {
+    return a % 2 == 0 ? knots[a / 2] : 0.5 * (knots[a / 2] + knots[a / 2 + 1]);
+  };
+  auto nodeAt = [&](std::size_t a, std::size_t b) {
+    int& k = index[b * stride + a];
+    if (k >= 0) return k;
+    const double s = coordinate(grid.s, a), t = coordinate(grid.t, b);
+    k = static_cast<int>(mesh.positions.size());
+    mesh.positions.push_back(frame.point(s, t));
+    mesh.s.push_back(s);
+    mesh.t.push_back(t);
+    mesh.irradiance.push_back(field(s, t));
+    return k;
+  };
+  constexpr int kOffsets[9][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 0},
+                                  {2, 1}, {1, 2}, {0, 1}, {1, 1}};
+  mesh.cells.reserve(ns * nt);
+  for (std::size_t j = 0; j < nt; ++j) {
+    const std::size_t pj = intervalOf(field.knotsV(), 0.5 * (grid.t[j] + grid.t[j + 1]));
+    for (std::size_t i = 0; i < ns; ++i) {
+      const std::size_t pi = intervalOf(field.knotsU(), 0.5 * (grid.s[i] + grid.s[i + 1]));
+      const FaceCell& parent = cells[pj * cellsU + pi];
+      FaceMeshCell m;
+      m.degreeU = parent.degreeU;
+      m.degreeV = parent.degreeV;
+      m.bound = parent.bound;
+      m.nodeCount = m.degreeU == 1 && m.degreeV == 1 ? 4 : 9;
+      for (int k = 0; k < m.nodeCount; ++k)
+        m.nodes[k] = nodeAt(2 * i + kOffsets[k][0], 2 * j + kOffsets[k][1]);
+      m.inside = insidePolygon(frame, polygon, coordinate(grid.s, 2 * i + 1),
+                               coordinate(grid.t, 2 * j + 1));
+      mesh.cells.push_back(m);
+    }
+  }
+  return mesh;
+}
+
+TriangleMesh refineTriangles(const TriangleMesh& in, const AddedField& added, double tolerance,
+                             double minEdge) {
+  TriangleMesh out = in;
+  out.cells.clear();
+  using Bary = std::array<double, 3>;
+  // A triangle being cut: its corner nodes and their barycentric coordinates
+  // in its original cell.
+  struct Piece {
+    std::array<int, 3> corner;
+    std::array<Bary, 3> at;
+  };
+  std::map<std::pair<int, int>, int> middle;  // an edge's (lower node first) midpoint node
+  for (const TriangleMeshCell& c : in.cells)
+    if (c.nodeCount == 6)
+      for (int e = 0; e < 3; ++e) {
+        const int a = c.nodes[e], b = c.nodes[(e + 1) % 3];
+        middle.emplace(std::minmax(a, b), c.nodes[3 + e]);
+      }
+  for (const TriangleMeshCell& cell : in.cells) {
+    // The parent's value of node array `v` at barycentric l.
+    auto shape = [&](const std::vector<double>& v, const Bary& l) {
+      const auto n = [&](int k) { return v[static_cast<std::size_t>(cell.nodes[k])]; };
+      if (cell.nodeCount == 3) return l[0] * n(0) + l[1] * n(1) + l[2] * n(2);
+      return l[0] * (2 * l[0] - 1) * n(0) + l[1] * (2 * l[1] - 1) * n(1) +
+             l[2] * (2 * l[2] - 1) * n(2) + 4 * l[0] * l[1] * n(3) + 4 * l[1] * l[2] * n(4) +
+             4 * l[2] * l[0] * n(5);
+    };
+    auto position = [&](const Bary& l) {
+      return l[0] * in.positions[static_cast<std::size_t>(cell.nodes[0])] +
+             l[1] * in.positions[static_cast<std::size_t>(cell.nodes[1])] +
+             l[2] * in.positions[static_cast<std::size_t>(cell.nodes[2])];
+    };
+    // The midpoint node of edge (a, b) at barycentric l, shared by edge.
+    auto midpoint = [&](int a, int b, const Bary& l) {
+      const auto [it, added_] = middle.emplace(std::minmax(a, b), 0);
+      if (!added_) return it->second;
+      it->second = static_cast<int>(out.positions.size());
+      out.positions.push_back(position(l));
+      out.irradiance.push_back(shape(in.irradiance, l));
+      for (int c = 0; c < 3; ++c)
+        out.channels[c].push_back(shape(in.channels[c], l));
+      return it->second;
+    };
+    auto mean = [](const Bary& p, const Bary& q) {
+      return Bary{0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])};
+    };
+    auto emit = [&](const Piece& p) {
+      TriangleMeshCell c = cell;
+      c.nodes = {p.corner[0], p.corner[1], p.corner[2], 0, 0, 0};
+      if (cell.nodeCount == 6)
+        for (int e = 0; e < 3; ++e)
+          c.nodes[3 + e] =
+              midpoint(p.corner[e], p.corner[(e + 1) % 3], mean(p.at[e], p.at[(e + 1) % 3]));
+      out.cells.push_back(c);
+    };
+    std::vector<Piece> work = {{{cell.nodes[0], cell.nodes[1], cell.nodes[2]},
+                                {Bary{1, 0, 0}, Bary{0, 1, 0}, Bary{0, 0, 1}}}};
+    while (!work.empty()) {
+      const Piece p = work.back();
+      work.pop_back();
+      const Vec3d a = position(p.at[0]), b = position(p.at[1]), c = position(p.at[2]);
+      const double longest = std::max({length(b - a), length(c - b), length(a - c)});
+      bool cut = longest > minEdge;
+      if (cut) {
+        // Corners a hair inside: the added field may jump across the
+        // doubled nodes of a face's boundary.
+        const Vec3d centre = (a + b + c) / 3.0;
+        auto inside = [&](const Vec3d& q) { return added(q + 1e-6 * (centre - q)); };
+        const double ga = inside(a), gb = inside(b), gc = inside(c);
+        const double miss = std::max({std::abs(inside(0.5 * (a + b)) - 0.5 * (ga + gb)),
+                                      std::abs(inside(0.5 * (b + c)) - 0.5 * (gb + gc)),
+                                      std::abs(inside(0.5 * (c + a)) - 0.5 * (gc + ga)),
+                                      std::abs(added(centre) - (ga + gb + gc) / 3)});
+        cut = miss > tolerance;
+      }
+      if (!cut) {
+        emit(p);
+        continue;
+      }
+      const std::array<Bary, 3> m = {mean(p.at[0], p.at[1]), mean(p.at[1], p.at[2]),
+                                     mean(p.at[2], p.at[0])};
+      const int m01 = midpoint(p.corner[0], p.corner[1], m[0]);
+      const int m12 = midpoint(p.corner[1], p.corner[2], m[1]);
+      const int m20 = midpoint(p.corner[2], p.corner[0], m[2]);
+      work.push_back({{p.corner[0], m01, m20}, {p.at[0], m[0], m[2]}});
+      work.push_back({{m01, p.corner[1], m12}, {m[0], p.at[1], m[1]}});
+      work.push_back({{m20, m12, p.corner[2]}, {m[2], m[1], p.at[2]}});
+      work.push_back({{m01, m12, m20}, {m[0], m[1], m[2]}});
+    }
+  }
+  return out;
+}
+
+}  // namespace isolux

@@ -1,0 +1,66 @@
+// The cell meshes of a receiver (solver/face_mesh.h) refined for a field
+// added at their nodes, so that the written field carries it: the
+// reflected light (solver/indirect_field.h) is added at the nodes of the
+// direct light's mesh, and that mesh follows the direct light only. A
+// ceiling that no lamp reaches is one cell (the office's, 8 x 6 m), and the
+// shadows of its panels in the reflected light were lost between its four
+// corners.
+//
+// Refinement never changes the direct part: a cell is cut into cells of the
+// same degrees whose node values are the parent's own interpolant there
+// (the restriction of a bilinear, biquadratic or mixed polynomial to a
+// sub-rectangle, or of a linear or quadratic triangle to a sub-triangle, is
+// in the same space), so the direct field written is the same function.
+//
+// Criterion: a cell is cut while the added field g differs by more than
+// `tolerance` (in g's unit) from the linear interpolant of g at the cell's
+// corners, at check points inside it (tensor cells: a 3 x 3 lattice at
+// quarters; triangles: the edge midpoints and the centroid), and the cell
+// is longer than `minEdge`. Before that, tensor cells are cut to at most
+// 1/8 of the face's longer side, so that check points lie at most 1/32 of
+// it apart: a feature of g narrower than that can be missed (an estimate,
+// not a bound).
+#pragma once
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "core/vecmath.h"
+#include "sampling/face_reconstruction.h"
+#include "solver/face_mesh.h"
+
+namespace isolux {
+
+// The added field at a point of the face, in the unit of `tolerance`.
+using AddedField = std::function<double(const Vec3d&)>;
+
+// The knots of a refined tensor grid, local coordinates in [0, 1],
+// increasing, every knot of the reconstruction among them.
+struct RefinedGrid {
+  std::vector<double> s, t;
+};
+
+// The refinement of `field`'s grid for `added` (see above); minEdge in
+// metres. Inserting a knot cuts every cell of its column or row (the grid
+// stays a tensor product, as io/field_lookup.h expects).
+RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added, double tolerance,
+                       double minEdge);
+
+// faceMesh(field, polygon) on the refined grid: each cell has the degrees
+// of the reconstruction's cell it lies in and node values from
+// field(s, t); `bound` is the parent's. Equal to faceMesh when the grid has
+// no new knot.
+FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygon,
+                  const RefinedGrid& grid);
+
+// `mesh` with its triangles cut in four (at edge midpoints) as the
+// criterion asks; new nodes take the parent's shape functions' values
+// (irradiance and channels), cells keep their parent's region, emitter and
+// error estimate. New nodes on an edge are shared by the two triangles of
+// the edge when both are cut; otherwise a node lies on its neighbour's edge
+// (the field may step there by at most the tolerance).
+TriangleMesh refineTriangles(const TriangleMesh& mesh, const AddedField& added, double tolerance,
+                             double minEdge);
+
+}  // namespace isolux
