@@ -31,6 +31,15 @@ std::size_t intervalOf(const std::vector<double>& knots, double x) {
   return static_cast<std::size_t>(it - knots.begin()) - 1;
 }
 
+// Lagrange weights on n = 2 (0, 1) or n = 3 (0, 1/2, 1) nodes at x.
+void shape(int n, double x, double (&w)[3]) {
+  if (n == 2) {
+    w[0] = 1 - x, w[1] = x, w[2] = 0;
+  } else {
+    w[0] = 2 * (x - 0.5) * (x - 1), w[1] = 4 * x * (1 - x), w[2] = 2 * x * (x - 0.5);
+  }
+}
+
 }  // namespace
 
 RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added, double tolerance,
@@ -52,13 +61,27 @@ RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
         auto g = [&](double a, double b) {
           return added(frame.point(s0 + a * (s1 - s0), t0 + b * (t1 - t0)));
         };
-        const double c00 = g(0, 0), c10 = g(1, 0), c01 = g(0, 1), c11 = g(1, 1);
+        // The cell is written with its parent's nodes: 4 (bilinear) or 9.
+        const FaceCell& parent =
+            field.cells()[intervalOf(field.knotsV(), 0.5 * (t0 + t1)) * (field.knotsU().size() - 1) +
+                          intervalOf(field.knotsU(), 0.5 * (s0 + s1))];
+        const bool nine = parent.degreeU == 2 || parent.degreeV == 2;
+        const int n = nine ? 3 : 2;
+        double node[3][3];
+        for (int a = 0; a < n; ++a)
+          for (int b = 0; b < n; ++b)
+            node[a][b] = g(a / (n - 1.0), b / (n - 1.0));
         double miss = 0;
         for (double a : kChecks)
           for (double b : kChecks) {
-            const double linear =
-                (1 - a) * (1 - b) * c00 + a * (1 - b) * c10 + (1 - a) * b * c01 + a * b * c11;
-            miss = std::max(miss, std::abs(g(a, b) - linear));
+            double wa[3], wb[3];
+            shape(n, a, wa);
+            shape(n, b, wb);
+            double interpolant = 0;
+            for (int p = 0; p < n; ++p)
+              for (int q = 0; q < n; ++q)
+                interpolant += wa[p] * wb[q] * node[p][q];
+            miss = std::max(miss, std::abs(g(a, b) - interpolant));
           }
         if (!(miss > tolerance)) continue;
         if (canS) cutS[i] = 1;
@@ -199,10 +222,28 @@ TriangleMesh refineTriangles(const TriangleMesh& in, const AddedField& added, do
         const Vec3d centre = (a + b + c) / 3.0;
         auto inside = [&](const Vec3d& q) { return added(q + 1e-6 * (centre - q)); };
         const double ga = inside(a), gb = inside(b), gc = inside(c);
-        const double miss = std::max({std::abs(inside(0.5 * (a + b)) - 0.5 * (ga + gb)),
-                                      std::abs(inside(0.5 * (b + c)) - 0.5 * (gb + gc)),
-                                      std::abs(inside(0.5 * (c + a)) - 0.5 * (gc + ga)),
-                                      std::abs(added(centre) - (ga + gb + gc) / 3)});
+        double miss;
+        if (cell.nodeCount == 3) {
+          miss = std::max({std::abs(inside(0.5 * (a + b)) - 0.5 * (ga + gb)),
+                           std::abs(inside(0.5 * (b + c)) - 0.5 * (gb + gc)),
+                           std::abs(inside(0.5 * (c + a)) - 0.5 * (gc + ga)),
+                           std::abs(added(centre) - (ga + gb + gc) / 3)});
+        } else {
+          // Quadratic: g at the corners and edge midpoints, checked at the
+          // centroid and at the midpoints of the four sub-triangles' inner
+          // edges, (1/2, 1/4, 1/4) and its turns.
+          const double mab = inside(0.5 * (a + b)), mbc = inside(0.5 * (b + c)),
+                       mca = inside(0.5 * (c + a));
+          auto quadratic = [&](double l0, double l1, double l2) {
+            return l0 * (2 * l0 - 1) * ga + l1 * (2 * l1 - 1) * gb + l2 * (2 * l2 - 1) * gc +
+                   4 * (l0 * l1 * mab + l1 * l2 * mbc + l2 * l0 * mca);
+          };
+          miss = std::abs(added(centre) - quadratic(1.0 / 3, 1.0 / 3, 1.0 / 3));
+          const double l[3][3] = {{0.5, 0.25, 0.25}, {0.25, 0.5, 0.25}, {0.25, 0.25, 0.5}};
+          for (const auto& w : l)
+            miss = std::max(miss, std::abs(added(w[0] * a + w[1] * b + w[2] * c) -
+                                           quadratic(w[0], w[1], w[2])));
+        }
         cut = miss > tolerance;
       }
       if (!cut) {

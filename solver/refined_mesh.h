@@ -13,10 +13,14 @@
 // in the same space), so the direct field written is the same function.
 //
 // Criterion: a cell is cut while the added field g differs by more than
-// `tolerance` (in g's unit) from the linear interpolant of g at the cell's
-// corners, at check points inside it (tensor cells: a 3 x 3 lattice at
-// quarters; triangles: the edge midpoints and the centroid), and the cell
-// is longer than `minEdge`. Before that, tensor cells are cut to at most
+// `tolerance` (in g's unit) from the interpolant of g at the cell's own
+// nodes (its shape functions: bilinear or 9-node biquadratic, linear or
+// quadratic triangle), at check points inside it (tensor cells: a 3 x 3
+// lattice at quarters; triangles: the edge midpoints and the centroid, or
+// for quadratic ones the centroid and (1/2, 1/4, 1/4) with its turns), and
+// the cell is longer than `minEdge`. Across a jump of g (a footprint's edge,
+// solver/element_footprints.h) cells go down to minEdge, and a quadratic
+// cell overshoots there, within minEdge of the jump. Before that, tensor cells are cut to at most
 // 1/8 of the face's longer side, so that check points lie at most 1/32 of
 // it apart: a feature of g narrower than that can be missed (an estimate,
 // not a bound).

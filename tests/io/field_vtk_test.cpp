@@ -183,7 +183,7 @@ TEST_F(FieldVtk, ReflectedLightFinerThanTheDirectGridIsKept) {
     worst = std::max(worst, std::abs(probed[i] - (field(s[i], t[i]) + dip(p))));
   }
   EXPECT_GT(near, 0);
-  // Measured: 0.0 of the 1% tolerance (the cells away from the ramps
+  // Measured: 1.4e-14 W/m^2, rounding only (the cells away from the ramps
   // interpolate the flat parts exactly).
   EXPECT_LE(worst, 0.01 * largest) << worst / largest;
 }

@@ -58,7 +58,7 @@ TEST(RefinedMesh, TensorCellsKeepTheReconstructionAndFollowTheAddedField) {
   ASSERT_EQ(mesh.cells.size(), (grid.s.size() - 1) * (grid.t.size() - 1));
   EXPECT_GT(mesh.cells.size(), 4 * field.cells().size());  // the cone asked for cells
   // Each cell's interpolant is the reconstruction, and the cone's values at
-  // its nodes, interpolated bilinearly, follow the cone.
+  // its nodes, interpolated by the same shape functions, follow the cone.
   std::vector<double> coneAtNodes;
   for (const Vec3d& p : mesh.positions)
     coneAtNodes.push_back(cone(p));
@@ -68,8 +68,6 @@ TEST(RefinedMesh, TensorCellsKeepTheReconstructionAndFollowTheAddedField) {
   for (const FaceMeshCell& c : mesh.cells) {
     const double s0 = mesh.s[c.nodes[0]], s1 = mesh.s[c.nodes[2]];
     const double t0 = mesh.t[c.nodes[0]], t1 = mesh.t[c.nodes[2]];
-    FaceMeshCell corners = c;
-    corners.nodeCount = 4;
     for (int n = 0; n < 4; ++n) {
       const double x = unit(rng), y = unit(rng);
       const double s = s0 + x * (s1 - s0), t = t0 + y * (t1 - t0);
@@ -77,13 +75,13 @@ TEST(RefinedMesh, TensorCellsKeepTheReconstructionAndFollowTheAddedField) {
       largest = std::max(largest, expected);
       worstDirect =
           std::max(worstDirect, std::abs(interpolate(mesh.irradiance, c, x, y) - expected));
-      worstAdded = std::max(worstAdded, std::abs(interpolate(coneAtNodes, corners, x, y) -
+      worstAdded = std::max(worstAdded, std::abs(interpolate(coneAtNodes, c, x, y) -
                                                  cone(field.frame().point(s, t))));
     }
   }
   EXPECT_LE(worstDirect, 1e-12 * largest);
   // The check points estimate, not bound, the miss between them; measured
-  // 0.055 W/m^2 for the 0.1 asked.
+  // 0.128 W/m^2 for the 0.1 asked (random points between the check points).
   EXPECT_LE(worstAdded, 1.5 * tolerance);
 
   // Without new knots, the mesh is faceMesh's, node for node.
