@@ -162,7 +162,8 @@ void markHoles(const FieldSurface& s, FaceMesh& mesh) {
 
 // Refinement for the reflected light (solver/refined_mesh.h): the written
 // field follows it to 1% of the surface's largest total value at its
-// unrefined nodes, with cells down to 1/256 of the face's longer side.
+// unrefined nodes, with cells down to 1/256 of the face's longer side (of
+// the nodes' extent, for triangles).
 constexpr double kRefinementTolerance = 0.01;
 constexpr double kRefinementMinEdge = 1.0 / 256;
 
@@ -240,7 +241,11 @@ vtkSmartPointer<vtkUnstructuredGrid> buildGrid(const std::vector<FieldSurface>& 
           indirectRefinement(s, meshes.back().positions, meshes.back().irradiance);
       minEdge = std::max(frame.width, frame.height) * kRefinementMinEdge;
       grid = refineGrid(s.field, indirectLuminance(s), tolerance, minEdge);
-      meshes.back() = faceMesh(s.field, s.polygon, *grid);
+      // No new knot: the plain mesh, bit for bit as without reflected light.
+      if (grid->s.size() == s.field.knotsU().size() && grid->t.size() == s.field.knotsV().size())
+        grid.reset();
+      else
+        meshes.back() = faceMesh(s.field, s.polygon, *grid);
     }
     markHoles(s, meshes.back());
     // The channels share the grid, so their meshes have the same nodes in

@@ -12,19 +12,6 @@ namespace isolux {
 
 namespace {
 
-// Knots with every interval cut into equal parts of at most `limit` (local units).
-std::vector<double> cutTo(const std::vector<double>& knots, double limit) {
-  std::vector<double> out = {knots.front()};
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    const double a = knots[i], b = knots[i + 1];
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a) / limit * (1 - 1e-12))));
-    for (int m = 1; m < n; ++m)
-      out.push_back(a + (b - a) * m / n);
-    out.push_back(b);
-  }
-  return out;
-}
-
 // The interval of `knots` that holds x (as FaceReconstruction::locate).
 std::size_t intervalOf(const std::vector<double>& knots, double x) {
   const auto it = std::upper_bound(knots.begin() + 1, knots.end() - 1, x);
@@ -45,10 +32,9 @@ void shape(int n, double x, double (&w)[3]) {
 RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added, double tolerance,
                        double minEdge) {
   const FaceFrame& frame = field.frame();
-  const double longer = std::max(frame.width, frame.height);
-  RefinedGrid grid{cutTo(field.knotsU(), longer / 8 / frame.width),
-                   cutTo(field.knotsV(), longer / 8 / frame.height)};
-  constexpr double kChecks[3] = {0.25, 0.5, 0.75};
+  // Check points at most 1/32 of the longer side apart, at least 3 per axis.
+  const double spacing = std::max(frame.width, frame.height) / 32;
+  RefinedGrid grid{field.knotsU(), field.knotsV()};
   for (int round = 0; round < 64; ++round) {
     const std::size_t ns = grid.s.size() - 1, nt = grid.t.size() - 1;
     std::vector<char> cutS(ns, 0), cutT(nt, 0);
@@ -63,8 +49,9 @@ RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
         };
         // The cell is written with its parent's nodes: 4 (bilinear) or 9.
         const FaceCell& parent =
-            field.cells()[intervalOf(field.knotsV(), 0.5 * (t0 + t1)) * (field.knotsU().size() - 1) +
-                          intervalOf(field.knotsU(), 0.5 * (s0 + s1))];
+            field
+                .cells()[intervalOf(field.knotsV(), 0.5 * (t0 + t1)) * (field.knotsU().size() - 1) +
+                         intervalOf(field.knotsU(), 0.5 * (s0 + s1))];
         const bool nine = parent.degreeU == 2 || parent.degreeV == 2;
         const int n = nine ? 3 : 2;
         double node[3][3];
@@ -72,8 +59,11 @@ RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
           for (int b = 0; b < n; ++b)
             node[a][b] = g(a / (n - 1.0), b / (n - 1.0));
         double miss = 0;
-        for (double a : kChecks)
-          for (double b : kChecks) {
+        const int na = std::max(3, static_cast<int>(std::ceil(w / spacing)));
+        const int nb = std::max(3, static_cast<int>(std::ceil(h / spacing)));
+        for (int ka = 1; ka <= na; ++ka)
+          for (int kb = 1; kb <= nb; ++kb) {
+            const double a = ka / (na + 1.0), b = kb / (nb + 1.0);
             double wa[3], wb[3];
             shape(n, a, wa);
             shape(n, b, wb);
@@ -108,8 +98,33 @@ RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
 FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygon,
                   const RefinedGrid& grid) {
   const FaceFrame& frame = field.frame();
+  // Values come from the written cells' own interpolants (not from
+  // field(s, t), which need not return a node's value where knots crowd at
+  // an edge): exact at the old nodes, the same function in between.
+  const FaceMesh plain = faceMesh(field, polygon);
   const std::size_t cellsU = field.knotsU().size() - 1;
-  const std::vector<FaceCell>& cells = field.cells();
+  std::vector<std::size_t> parentOf(plain.cells.size());
+  for (std::size_t k = 0; k < field.cells().size(); ++k)
+    parentOf[static_cast<std::size_t>(field.cells()[k].j) * cellsU +
+             static_cast<std::size_t>(field.cells()[k].i)] = k;
+  auto valueIn = [&](const FaceMeshCell& c, double s, double t) {
+    const double s0 = plain.s[c.nodes[0]], s1 = plain.s[c.nodes[2]];
+    const double t0 = plain.t[c.nodes[0]], t1 = plain.t[c.nodes[2]];
+    const double x = s1 > s0 ? (s - s0) / (s1 - s0) : 0, y = t1 > t0 ? (t - t0) / (t1 - t0) : 0;
+    const int n = c.nodeCount == 4 ? 2 : 3;
+    double wx[3], wy[3];
+    shape(n, x, wx);
+    shape(n, y, wy);
+    constexpr int kAt[9][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 0},
+                               {2, 1}, {1, 2}, {0, 1}, {1, 1}};
+    double v = 0;
+    for (int k = 0; k < c.nodeCount; ++k) {
+      const int a = n == 2 ? kAt[k][0] / 2 : kAt[k][0], b = n == 2 ? kAt[k][1] / 2 : kAt[k][1];
+      v += wx[a] * wy[b] * plain.irradiance[static_cast<std::size_t>(c.nodes[k])];
+    }
+    return v;
+  };
+
   const std::size_t ns = grid.s.size() - 1, nt = grid.t.size() - 1;
   // Nodes on the doubled grid (knots at even indices, midpoints at odd ones),
   // made on first use.
@@ -119,7 +134,7 @@ FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygo
   auto coordinate = [](const std::vector<double>& knots, std::size_t a) {
     return a % 2 == 0 ? knots[a / 2] : 0.5 * (knots[a / 2] + knots[a / 2 + 1]);
   };
-  auto nodeAt = [&](std::size_t a, std::size_t b) {
+  auto nodeAt = [&](std::size_t a, std::size_t b, const FaceMeshCell& parent) {
     int& k = index[b * stride + a];
     if (k >= 0) return k;
     const double s = coordinate(grid.s, a), t = coordinate(grid.t, b);
@@ -127,7 +142,7 @@ FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygo
     mesh.positions.push_back(frame.point(s, t));
     mesh.s.push_back(s);
     mesh.t.push_back(t);
-    mesh.irradiance.push_back(field(s, t));
+    mesh.irradiance.push_back(valueIn(parent, s, t));
     return k;
   };
   constexpr int kOffsets[9][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 0},
@@ -137,14 +152,14 @@ FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygo
     const std::size_t pj = intervalOf(field.knotsV(), 0.5 * (grid.t[j] + grid.t[j + 1]));
     for (std::size_t i = 0; i < ns; ++i) {
       const std::size_t pi = intervalOf(field.knotsU(), 0.5 * (grid.s[i] + grid.s[i + 1]));
-      const FaceCell& parent = cells[pj * cellsU + pi];
+      const FaceMeshCell& parent = plain.cells[parentOf[pj * cellsU + pi]];
       FaceMeshCell m;
       m.degreeU = parent.degreeU;
       m.degreeV = parent.degreeV;
       m.bound = parent.bound;
-      m.nodeCount = m.degreeU == 1 && m.degreeV == 1 ? 4 : 9;
+      m.nodeCount = parent.nodeCount;
       for (int k = 0; k < m.nodeCount; ++k)
-        m.nodes[k] = nodeAt(2 * i + kOffsets[k][0], 2 * j + kOffsets[k][1]);
+        m.nodes[k] = nodeAt(2 * i + kOffsets[k][0], 2 * j + kOffsets[k][1], parent);
       m.inside = insidePolygon(frame, polygon, coordinate(grid.s, 2 * i + 1),
                                coordinate(grid.t, 2 * j + 1));
       mesh.cells.push_back(m);

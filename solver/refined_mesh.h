@@ -15,15 +15,15 @@
 // Criterion: a cell is cut while the added field g differs by more than
 // `tolerance` (in g's unit) from the interpolant of g at the cell's own
 // nodes (its shape functions: bilinear or 9-node biquadratic, linear or
-// quadratic triangle), at check points inside it (tensor cells: a 3 x 3
-// lattice at quarters; triangles: the edge midpoints and the centroid, or
-// for quadratic ones the centroid and (1/2, 1/4, 1/4) with its turns), and
-// the cell is longer than `minEdge`. Across a jump of g (a footprint's edge,
+// quadratic triangle), at check points inside it, and the cell is longer
+// than `minEdge`. Tensor cells: an n x m lattice of interior points, at
+// least 3 x 3 (quarters) and at most 1/32 of the face's longer side apart,
+// so a feature of g wider than that is seen in any cell; triangles: the
+// edge midpoints and the centroid, or for quadratic ones the centroid and
+// (1/2, 1/4, 1/4) with its turns. An estimate, not a bound: g can differ
+// more between the check points. Across a jump of g (a footprint's edge,
 // solver/element_footprints.h) cells go down to minEdge, and a quadratic
-// cell overshoots there, within minEdge of the jump. Before that, tensor cells are cut to at most
-// 1/8 of the face's longer side, so that check points lie at most 1/32 of
-// it apart: a feature of g narrower than that can be missed (an estimate,
-// not a bound).
+// cell overshoots there, within minEdge of the jump.
 #pragma once
 
 #include <functional>
@@ -47,14 +47,15 @@ struct RefinedGrid {
 
 // The refinement of `field`'s grid for `added` (see above); minEdge in
 // metres. Inserting a knot cuts every cell of its column or row (the grid
-// stays a tensor product, as io/field_lookup.h expects).
+// stays a tensor product, as io/field_lookup.h expects). Where g needs
+// nothing, the grid is the reconstruction's own.
 RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added, double tolerance,
                        double minEdge);
 
-// faceMesh(field, polygon) on the refined grid: each cell has the degrees
-// of the reconstruction's cell it lies in and node values from
-// field(s, t); `bound` is the parent's. Equal to faceMesh when the grid has
-// no new knot.
+// faceMesh(field, polygon) on the refined grid: each cell has the degrees,
+// node count and bound of the cell of faceMesh(field, polygon) it lies in,
+// and node values from that cell's own interpolant (so the old nodes keep
+// their values exactly). Equal to faceMesh when the grid has no new knot.
 FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygon,
                   const RefinedGrid& grid);
 

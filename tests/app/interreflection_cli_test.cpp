@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
+#include "io/field_lookup.h"
 #include "io/field_vtk.h"
 #include "tests/app/cli_fixture.h"
 
@@ -51,14 +54,43 @@ TEST_F(InterreflectionCli, ReflectedLightIsAddedAndTheBalanceCloses) {
   EXPECT_EQ(off["reason"], "--no-interreflection");
 
   // Node by node: total = direct + indirect, the indirect part positive.
-  const FieldFile direct = readFieldVtu((dir / "direct/field.vtu").string());
+  // The total's cells are the direct ones cut where the reflected light
+  // needs it (docs/outputs.md): a node of the direct file keeps its value
+  // (the reconstruction's nodes crowd within 1e-10 m of the edges that meet
+  // the emitting ceiling, where E jumps to 0 in the plane itself), and a
+  // new node is looked up in the direct field on its own surface.
+  const std::string directPath = (dir / "direct/field.vtu").string();
+  const FieldFile direct = readFieldVtu(directPath);
   const FieldFile total = readFieldVtu((dir / "total/field.vtu").string());
-  ASSERT_EQ(direct.points.size(), total.points.size());
+  const FieldLookup lookup(direct, directPath);
+  std::vector<int> surfaceOf(total.points.size(), -1), directSurfaceOf(direct.points.size(), -1);
+  for (const FieldFile::Cell& c : total.cells)
+    for (long long n : c.nodes)
+      surfaceOf[static_cast<std::size_t>(n)] = c.surfaceId;
+  for (const FieldFile::Cell& c : direct.cells)
+    for (long long n : c.nodes)
+      directSurfaceOf[static_cast<std::size_t>(n)] = c.surfaceId;
+  std::map<std::tuple<int, double, double, double>, double> directNodes;
+  for (std::size_t i = 0; i < direct.points.size(); ++i)
+    directNodes[{directSurfaceOf[i], direct.points[i].x, direct.points[i].y, direct.points[i].z}] =
+        direct.irradiance[i];
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < total.points.size(); ++i) {
-    EXPECT_EQ(direct.points[i].x, total.points[i].x);
-    EXPECT_GT(total.irradiance[i], direct.irradiance[i]) << i;
+    const Vec3d& p = total.points[i];
+    const auto it = directNodes.find({surfaceOf[i], p.x, p.y, p.z});
+    double e;
+    if (it != directNodes.end()) {
+      e = it->second;
+      ++kept;
+    } else {
+      const FieldSample sample = lookup.sample(surfaceOf[i], p);
+      ASSERT_TRUE(sample) << i;
+      e = sample(direct.irradiance);
+    }
+    EXPECT_GT(total.irradiance[i], e) << i << " at " << p.x << " " << p.y << " " << p.z;
     EXPECT_NEAR(total.radiosity[i], 0.5 * total.irradiance[i], 1e-12 * total.irradiance[i]);
   }
+  EXPECT_EQ(kept, direct.points.size());  // every node of the direct field is still there
 }
 
 // --interreflection, the old way to ask for the pass, is still accepted:
