@@ -75,17 +75,27 @@ bool edgesMeet(const Loop& a, const Loop& b, double tol, bool same) {
   return false;
 }
 
-// The loops formed by chaining `edges` end to end (ends equal within tol);
-// open chains and branching ends are dropped.
-std::vector<Loop> closedLoops(const std::vector<std::pair<Vec2d, Vec2d>>& edges, double tol) {
+// An edge of another surface lying in the surface's plane, with how far
+// that surface reaches in front of the plane (m).
+struct ContactEdge {
+  Vec2d a, b;
+  double height = 0;
+};
+
+// The loops formed by chaining `edges` end to end (ends equal within tol),
+// each with the largest height of its edges; open chains and branching
+// ends are dropped.
+std::vector<std::pair<Loop, double>> closedLoops(const std::vector<ContactEdge>& edges,
+                                                 double tol) {
   const double t2 = tol * tol;
   std::vector<bool> used(edges.size(), false);
-  std::vector<Loop> out;
+  std::vector<std::pair<Loop, double>> out;
   for (std::size_t start = 0; start < edges.size(); ++start) {
     if (used[start]) continue;
     used[start] = true;
-    Loop loop = {edges[start].first};
-    Vec2d end = edges[start].second;
+    Loop loop = {edges[start].a};
+    Vec2d end = edges[start].b;
+    double height = edges[start].height;
     bool closed = false;
     for (;;) {
       if (distance2(end, loop.front()) <= t2) {
@@ -98,8 +108,8 @@ std::vector<Loop> closedLoops(const std::vector<std::pair<Vec2d, Vec2d>>& edges,
       bool reversed = false;
       for (std::size_t e = 0; e < edges.size(); ++e) {
         if (used[e]) continue;
-        const bool forward = distance2(edges[e].first, end) <= t2;
-        const bool backward = distance2(edges[e].second, end) <= t2;
+        const bool forward = distance2(edges[e].a, end) <= t2;
+        const bool backward = distance2(edges[e].b, end) <= t2;
         if (forward || backward) {
           ++count;
           next = e;
@@ -109,23 +119,44 @@ std::vector<Loop> closedLoops(const std::vector<std::pair<Vec2d, Vec2d>>& edges,
       if (count != 1) break;
       used[next] = true;
       loop.push_back(end);
-      end = reversed ? edges[next].first : edges[next].second;
+      end = reversed ? edges[next].a : edges[next].b;
+      height = std::max(height, edges[next].height);
     }
-    if (closed) out.push_back(std::move(loop));
+    if (closed) out.push_back({std::move(loop), height});
   }
   return out;
 }
 
+// True when one of `lids` lies at `height` (within tol, or 1e-6 of it) and
+// covers the loop (its vertices, pulled 1% towards the loop's centre,
+// inside the lid's outline): nothing can reach the loop's inside.
+bool closedAbove(const Loop& loop, double height, const std::vector<std::pair<Loop, double>>& lids,
+                 double tol) {
+  Vec2d centre;
+  for (const Vec2d& p : loop)
+    centre = {centre.x + p.x / static_cast<double>(loop.size()),
+              centre.y + p.y / static_cast<double>(loop.size())};
+  for (const auto& [lid, at] : lids) {
+    if (!(std::abs(at - height) <= std::max(tol, 1e-6 * height))) continue;
+    bool covered = true;
+    for (const Vec2d& p : loop)
+      covered =
+          covered && inside(lid, {p.x + 0.01 * (centre.x - p.x), p.y + 0.01 * (centre.y - p.y)});
+    if (covered) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
-std::vector<std::vector<std::vector<Vec3d>>> elementFootprints(
-    std::span<const RadiositySurface> surfaces, double maxEdge) {
+std::vector<SurfaceFootprints> elementFootprints(std::span<const RadiositySurface> surfaces,
+                                                 double maxEdge) {
   double scale = 0;
   for (const RadiositySurface& s : surfaces)
     scale = std::max(scale, polygonDiameter(s.outer));
   const double tol = 1e-9 * scale;
 
-  std::vector<std::vector<std::vector<Vec3d>>> result(surfaces.size());
+  std::vector<SurfaceFootprints> result(surfaces.size());
   for (std::size_t k = 0; k < surfaces.size(); ++k) {
     const RadiositySurface& surface = surfaces[k];
     const Vec3d normal = normalize(newellNormal(surface.outer));
@@ -145,9 +176,15 @@ std::vector<std::vector<std::vector<Vec3d>>> elementFootprints(
     for (const std::vector<Vec3d>& h : surface.holes)
       holes.push_back(flatLoop(h));
 
-    // Candidates: contact edges, and near parallel surfaces' outlines.
-    std::vector<std::pair<Vec2d, Vec2d>> contact;
-    std::vector<Loop> candidates;
+    // Candidates: contact edges, and near parallel surfaces' outlines; and
+    // every parallel surface in front, as a possible lid over a foot.
+    struct Candidate {
+      Loop loop;
+      double height = -1;  // a foot: how high its sides reach; -1: a hung outline
+    };
+    std::vector<ContactEdge> contact;
+    std::vector<Candidate> candidates;
+    std::vector<std::pair<Loop, double>> lids;
     for (std::size_t o = 0; o < surfaces.size(); ++o) {
       if (o == k) continue;
       const std::vector<Vec3d>& loop = surfaces[o].outer;
@@ -160,30 +197,42 @@ std::vector<std::vector<std::vector<Vec3d>>> elementFootprints(
       for (std::size_t i = 0; i < loop.size(); ++i) {
         const std::size_t j = (i + 1) % loop.size();
         if (std::abs(d[i]) <= tol && std::abs(d[j]) <= tol)
-          contact.push_back({flat(loop[i]), flat(loop[j])});
+          contact.push_back({flat(loop[i]), flat(loop[j]), highest});
       }
       const Vec3d n = normalize(newellNormal(loop));
+      const bool parallel = std::abs(dot(n, normal)) >= 1 - 1e-9 && lowest > tol;
       const double reach = std::min(0.5 * maxEdge, 0.25 * std::sqrt(polygonArea(loop)));
-      if (std::abs(dot(n, normal)) >= 1 - 1e-9 && lowest > tol && highest <= reach)
-        candidates.push_back(flatLoop(loop));
+      if (parallel && highest <= reach) candidates.push_back({flatLoop(loop)});
+      if (parallel) lids.push_back({flatLoop(loop), 0.5 * (lowest + highest)});
     }
-    for (Loop& loop : closedLoops(contact, tol))
-      candidates.push_back(std::move(loop));
+    for (auto& [loop, height] : closedLoops(contact, tol))
+      candidates.push_back({std::move(loop), height});
 
     // Keep the simple loops strictly inside the region, clear of the holes
     // and of each other.
     std::vector<Loop> kept;
-    for (Loop& loop : candidates) {
+    for (Candidate& candidate : candidates) {
+      Loop& loop = candidate.loop;
       const double area = signedArea(loop);
+      if (!(std::abs(area) > tol * scale)) continue;
+      if (area < 0) std::reverse(loop.begin(), loop.end());
       double perimeter = 0;
       for (std::size_t i = 0; i < loop.size(); ++i)
         perimeter += std::sqrt(distance2(loop[i], loop[(i + 1) % loop.size()]));
       // Too narrow for the elements (a desk's leg, a partition's foot at
       // 1 m): its own elements could not follow it, and the region around
       // it would get slivers whose centroids lie next to its walls
-      // (collocation there sends them more flux than the walls shoot).
-      if (!(2 * std::abs(area) / perimeter >= kNarrowest * maxEdge)) continue;
-      if (area < 0) std::reverse(loop.begin(), loop.end());
+      // (collocation there sends them more flux than the walls shoot). A
+      // foot closed above by a lid where its sides end is dark instead.
+      if (!(2 * std::abs(area) / perimeter >= kNarrowest * maxEdge)) {
+        if (candidate.height > 0 && closedAbove(loop, candidate.height, lids, tol)) {
+          std::vector<Vec3d> out;
+          for (const Vec2d& p : loop)
+            out.push_back(frame.toWorld({p.x, p.y, 0}));
+          result[k].dark.push_back(std::move(out));
+        }
+        continue;
+      }
       bool ok = !edgesMeet(loop, loop, tol, true) && !edgesMeet(loop, outer, tol, false);
       for (const Vec2d& p : loop)
         ok = ok && inside(outer, p);
@@ -203,7 +252,7 @@ std::vector<std::vector<std::vector<Vec3d>>> elementFootprints(
       std::vector<Vec3d> out;
       for (const Vec2d& p : loop)
         out.push_back(frame.toWorld({p.x, p.y, 0}));
-      result[k].push_back(std::move(out));
+      result[k].meshed.push_back(std::move(out));
     }
   }
   return result;

@@ -32,7 +32,8 @@
 // region around it would be cut into slivers whose centroids lie next to
 // the leg (measured in the office: more flux received than shot).
 // Others (a partition against a wall, overlapping feet) are dropped: the
-// elements are then as before there.
+// elements are then as before there. A narrow foot with a lid is kept as
+// dark (below).
 #pragma once
 
 #include <span>
@@ -43,10 +44,20 @@
 
 namespace isolux {
 
-// For each surface (same order), its footprints: loops in its plane,
-// counter-clockwise seen from its front, m. `maxEdge` is the element size
-// (m, > 0). The tolerance is 1e-9 of the largest surface's diameter.
-std::vector<std::vector<std::vector<Vec3d>>> elementFootprints(
-    std::span<const RadiositySurface> surfaces, double maxEdge);
+// A surface's footprints: loops in its plane, counter-clockwise seen from
+// its front, m.
+struct SurfaceFootprints {
+  std::vector<std::vector<Vec3d>> meshed;  // meshed as regions of their own
+  // Feet too narrow to mesh but closed above (a lid parallel to the surface
+  // where the foot's sides end, covering it: a partition's top, a desk's
+  // top over its legs): no light reaches inside them (the indirect field
+  // is 0 there, solver/indirect_field.h).
+  std::vector<std::vector<Vec3d>> dark;
+};
+
+// For each surface (same order), its footprints. `maxEdge` is the element
+// size (m, > 0). The tolerance is 1e-9 of the largest surface's diameter.
+std::vector<SurfaceFootprints> elementFootprints(std::span<const RadiositySurface> surfaces,
+                                                 double maxEdge);
 
 }  // namespace isolux

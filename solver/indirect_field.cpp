@@ -32,6 +32,23 @@ double nearestOnSegment(const Vec2d& a, const Vec2d& b, const Vec2d& p) {
   return std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0);
 }
 
+// Crossing number, and off every edge by more than 1e-12 of the loop's
+// extent (a point on a foot's edge belongs to the lit floor beside it).
+bool strictlyInside(const std::vector<Vec2d>& loop, const Vec2d& p) {
+  double extent = 0;
+  for (const Vec2d& a : loop)
+    extent = std::max({extent, std::abs(a.x - loop[0].x), std::abs(a.y - loop[0].y)});
+  bool in = false;
+  for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+    const Vec2d &a = loop[i], &b = loop[j];
+    const double s = nearestOnSegment(a, b, p);
+    const double dx = a.x + s * (b.x - a.x) - p.x, dy = a.y + s * (b.y - a.y) - p.y;
+    if (dx * dx + dy * dy <= 1e-24 * extent * extent) return false;
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x)) in = !in;
+  }
+  return in;
+}
+
 }  // namespace
 
 IndirectField::IndirectField(const ElementMesh& mesh, std::size_t surface,
@@ -66,6 +83,16 @@ IndirectField::IndirectField(const ElementMesh& mesh, std::size_t surface,
       weights[static_cast<std::size_t>(t[c])] += e.area;
     }
     triangles_.push_back(t);
+  }
+  const auto noFeet = std::vector<std::vector<Vec3d>>{};
+  for (const std::vector<Vec3d>& foot :
+       surface < mesh.darkFeet.size() ? mesh.darkFeet[surface] : noFeet) {
+    std::vector<Vec2d>& loop = dark_.emplace_back();
+    for (const Vec3d& p : foot) {
+      const Vec3d q = frame_.toLocal(p);
+      loop.push_back({q.x, q.y});
+    }
+    lower_ = channelMin(lower_, Rgb{});
   }
   values_.resize(points_.size());
   for (std::size_t v = 0; v < points_.size(); ++v)
@@ -152,6 +179,8 @@ Rgb IndirectField::channelsAt(const Vec3d& point) const {
   if (triangles_.empty()) return {};
   const Vec3d q = frame_.toLocal(point);
   const Vec2d p{q.x, q.y};
+  for (const std::vector<Vec2d>& foot : dark_)
+    if (strictlyInside(foot, p)) return {};
   // The triangle of the bucket that holds p most surely (largest smallest
   // barycentric coordinate); inside means that one is >= 0 up to rounding.
   const int u = std::clamp(static_cast<int>(std::floor((p.x - lowerCorner_.x) / cellSize_.x)), 0,

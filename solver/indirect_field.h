@@ -43,7 +43,9 @@ class IndirectField {
   IndirectField(const ElementMesh& mesh, std::size_t surface, std::span<const Rgb> elementValues);
 
   // E_ind at a point of the surface (W/m^2 per channel). A point off the
-  // surface's plane is projected onto it; a point outside every element
+  // surface's plane is projected onto it; a point strictly inside one of
+  // the surface's dark feet (ElementMesh::darkFeet: a closed object's foot,
+  // which no light reaches) gets 0; a point outside every element
   // (rounding at the boundary, or a point in a hole) takes the value at the
   // nearest point of the nearest element.
   Rgb channelsAt(const Vec3d& point) const;
@@ -64,6 +66,7 @@ class IndirectField {
   std::vector<Vec2d> points_;                  // the surface's vertices in the frame
   std::vector<Rgb> values_;                    // at those vertices
   std::vector<std::array<int, 3>> triangles_;  // local vertex indices
+  std::vector<std::vector<Vec2d>> dark_;       // the dark feet in the frame
   // A uniform grid of buckets over the bounding rectangle, each holding the
   // triangles whose box meets it.
   Vec2d lowerCorner_, cellSize_;

@@ -242,21 +242,22 @@ int meshRegion(std::span<const Vec3d> outer, std::span<const std::vector<Vec3d>>
 
 ElementMesh buildElementMesh(std::span<const RadiositySurface> surfaces, double maxEdge) {
   ISOLUX_CHECK(maxEdge > 0 && std::isfinite(maxEdge));
-  const std::vector<std::vector<std::vector<Vec3d>>> footprints =
-      elementFootprints(surfaces, maxEdge);
+  const std::vector<SurfaceFootprints> footprints = elementFootprints(surfaces, maxEdge);
   ElementMesh mesh;
   for (std::size_t s = 0; s < surfaces.size(); ++s) {
     const RadiositySurface& surface = surfaces[s];
     const Vec3d normal = normalize(newellNormal(surface.outer));
     mesh.normals.push_back(normal);
     // The region less its footprints, then each footprint on its own.
+    const std::vector<std::vector<Vec3d>>& meshed = footprints[s].meshed;
     std::vector<std::vector<Vec3d>> holes = surface.holes;
-    holes.insert(holes.end(), footprints[s].begin(), footprints[s].end());
+    holes.insert(holes.end(), meshed.begin(), meshed.end());
     const int si = static_cast<int>(s);
     mesh.steps.push_back(meshRegion(surface.outer, holes, normal, si, maxEdge, mesh));
-    mesh.footprints.push_back(static_cast<int>(footprints[s].size()));
-    for (const std::vector<Vec3d>& f : footprints[s])
+    mesh.footprints.push_back(static_cast<int>(meshed.size()));
+    for (const std::vector<Vec3d>& f : meshed)
       meshRegion(f, {}, normal, si, maxEdge, mesh);
+    mesh.darkFeet.push_back(footprints[s].dark);
     mesh.firstElement.push_back(mesh.elements.size());
   }
   return mesh;

@@ -64,6 +64,8 @@ struct ElementMesh {
   std::vector<int> steps;
   // The number of footprints meshed apart on each surface.
   std::vector<int> footprints;
+  // Each surface's dark feet (solver/element_footprints.h), in its plane.
+  std::vector<std::vector<std::vector<Vec3d>>> darkFeet;
 
   std::size_t surfaceCount() const { return normals.size(); }
   std::span<const RadiosityElement> elementsOf(std::size_t surface) const {

@@ -32,14 +32,20 @@ void addBox(std::vector<RadiositySurface>& scene, double x0, double y0, double w
 
 // A closed 4 x 4 x 3 m room, reflectance 0.5, a 0.6 m lamp panel hung
 // `gap` under the ceiling (facing down, black), a 0.5 m box standing on the
-// floor at (2.5, 2.5), a 1 m upright partition quad, and a box against the
-// wall x = 0.
+// floor at (2.5, 2.5), a 1 m upright partition quad, a box against the
+// wall x = 0, and a 0.06 m square post 1.5 m high at (3.3, 0.6) with a
+// 0.3 m shelf on top (a foot too narrow to mesh at these sizes, closed
+// above).
 std::vector<RadiositySurface> furnishedRoom(double gap) {
   std::vector<RadiositySurface> room = test::closedBox(4, 4, 3, grey(0.5), {});
   room.push_back({quad({1.7, 1.7, 3 - gap}, {0, 0.6, 0}, {0.6, 0, 0}), {}, {}, grey(100)});
   addBox(room, 2.5, 2.5, 0.5, 0.5, grey(0.5));
   room.push_back({quad({1, 3.5, 0}, {1, 0, 0}, {0, 0, 1}), {}, grey(0.5), {}});
   addBox(room, 0, 0.5, 0.4, 0.4, grey(0.5));
+  addBox(room, 3.3, 0.6, 0.06, 1.5, grey(0.5));
+  room.pop_back();  // the post's own top: the shelf closes it
+  room.push_back({quad({3.18, 0.48, 1.5}, {0.3, 0, 0}, {0, 0.3, 0}), {}, grey(0.5), {}});
+  room.push_back({quad({3.18, 0.48, 1.5}, {0, 0.3, 0}, {0.3, 0, 0}), {}, grey(0.5), {}});
   return room;
 }
 
@@ -49,28 +55,39 @@ TEST(ElementFootprints, FeetAndHangingPanelsOnly) {
   ASSERT_EQ(footprints.size(), room.size());
   // The floor: the free box's foot only (the partition is one quad, an open
   // chain; the other box touches the wall's foot, i.e. the floor's edge).
-  ASSERT_EQ(footprints[0].size(), 1u);
-  EXPECT_NEAR(polygonArea(footprints[0][0]), 0.25, 1e-12);
-  EXPECT_GT(newellNormal(footprints[0][0]).z, 0);
-  for (const Vec3d& p : footprints[0][0]) {
+  ASSERT_EQ(footprints[0].meshed.size(), 1u);
+  EXPECT_NEAR(polygonArea(footprints[0].meshed[0]), 0.25, 1e-12);
+  EXPECT_GT(newellNormal(footprints[0].meshed[0]).z, 0);
+  for (const Vec3d& p : footprints[0].meshed[0]) {
     EXPECT_NEAR(p.z, 0, 1e-12);
     EXPECT_TRUE((std::abs(p.x - 2.5) < 1e-12 || std::abs(p.x - 3) < 1e-12) &&
                 (std::abs(p.y - 2.5) < 1e-12 || std::abs(p.y - 3) < 1e-12))
         << p.x << " " << p.y;
   }
   // The ceiling: the panel's outline in its plane, facing down like it.
-  ASSERT_EQ(footprints[1].size(), 1u);
-  EXPECT_NEAR(polygonArea(footprints[1][0]), 0.36, 1e-12);
-  EXPECT_LT(newellNormal(footprints[1][0]).z, 0);
-  for (const Vec3d& p : footprints[1][0])
+  ASSERT_EQ(footprints[1].meshed.size(), 1u);
+  EXPECT_NEAR(polygonArea(footprints[1].meshed[0]), 0.36, 1e-12);
+  EXPECT_LT(newellNormal(footprints[1].meshed[0]).z, 0);
+  for (const Vec3d& p : footprints[1].meshed[0])
     EXPECT_NEAR(p.z, 3, 1e-12);
+  EXPECT_TRUE(footprints[1].dark.empty());
+  // The post's foot is too narrow to mesh, and dark: the shelf closes it.
+  ASSERT_EQ(footprints[0].dark.size(), 1u);
+  EXPECT_NEAR(polygonArea(footprints[0].dark[0]), 0.0036, 1e-12);
+  // Without the shelf (open above) it is neither.
+  auto open = furnishedRoom(0.05);
+  open.resize(open.size() - 2);
+  EXPECT_TRUE(elementFootprints(open, 1.0)[0].dark.empty());
+  // The shelf's underside over the post is dark too: the post is a tube
+  // closed by the floor at its other end.
+  EXPECT_EQ(footprints.back().dark.size(), 1u);
   // Nothing else anywhere.
-  for (std::size_t s = 2; s < room.size(); ++s)
-    EXPECT_TRUE(footprints[s].empty()) << s;
+  for (std::size_t s = 2; s + 1 < room.size(); ++s)
+    EXPECT_TRUE(footprints[s].meshed.empty() && footprints[s].dark.empty()) << s;
   // A panel hung lower than a quarter of its width, or than half an element,
   // casts no sharp shadow: not a footprint.
-  EXPECT_TRUE(elementFootprints(furnishedRoom(0.2), 1.0)[1].empty());
-  EXPECT_TRUE(elementFootprints(furnishedRoom(0.05), 0.08)[1].empty());
+  EXPECT_TRUE(elementFootprints(furnishedRoom(0.2), 1.0)[1].meshed.empty());
+  EXPECT_TRUE(elementFootprints(furnishedRoom(0.05), 0.08)[1].meshed.empty());
   // The mesh: the region less the footprints, and each footprint, cover
   // the surface; no element crosses a footprint's edge.
   const ElementMesh mesh = buildElementMesh(room, 1.0);
@@ -106,6 +123,10 @@ TEST(ElementFootprints, NoReflectedLightUnderABox) {
     for (double y : {2.51, 2.75, 2.99})
       EXPECT_EQ(floor.at({x, y, 0}), 0) << x << " " << y;
   EXPECT_GT(floor.at({2.4, 2.75, 0}), 0);
+  // Inside the post's foot too (dark, not meshed), and lit beside it.
+  for (double x : {3.301, 3.33, 3.359})
+    EXPECT_EQ(floor.at({x, 0.63, 0}), 0) << x;
+  EXPECT_GT(floor.at({3.25, 0.63, 0}), 0);
 }
 
 // The ceiling above a panel hung 5 cm under it sees only the grazing light
