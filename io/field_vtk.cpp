@@ -187,29 +187,6 @@ std::pair<double, double> indirectRefinement(const FieldSurface& s,
   return {kRefinementTolerance * largest, length(hi - lo) * kRefinementMinEdge};
 }
 
-// Where a triangle mesh's nodes take the reflected light: a hair inside the
-// first cell that uses them. Nodes are doubled across the faces of the
-// discontinuity mesh, and the reflected light may jump there too (the
-// foot of a box, solver/element_footprints.h); a node exactly on the line
-// would take either side's value.
-std::vector<Vec3d> insideCells(const TriangleMesh& t) {
-  std::vector<Vec3d> out = t.positions;
-  std::vector<char> done(t.positions.size(), 0);
-  for (const TriangleMeshCell& c : t.cells) {
-    const Vec3d centre = (t.positions[static_cast<std::size_t>(c.nodes[0])] +
-                          t.positions[static_cast<std::size_t>(c.nodes[1])] +
-                          t.positions[static_cast<std::size_t>(c.nodes[2])]) /
-                         3.0;
-    for (int k = 0; k < c.nodeCount; ++k) {
-      const auto n = static_cast<std::size_t>(c.nodes[static_cast<std::size_t>(k)]);
-      if (done[n]) continue;
-      done[n] = 1;
-      out[n] = out[n] + 1e-6 * (centre - out[n]);
-    }
-  }
-  return out;
-}
-
 // The grid of every surface's cells, with the documented arrays (docs/outputs.md).
 vtkSmartPointer<vtkUnstructuredGrid> buildGrid(const std::vector<FieldSurface>& surfaces,
                                                std::string_view irradianceUnit) {
@@ -287,7 +264,7 @@ vtkSmartPointer<vtkUnstructuredGrid> buildGrid(const std::vector<FieldSurface>& 
     const Rgb rho = s.reflectanceRgb ? *s.reflectanceRgb : grey(s.reflectance);
     if (s.triangles) {
       const TriangleMesh& t = refined[k] ? *refined[k] : *s.triangles;
-      const std::vector<Vec3d> probes = s.indirect ? insideCells(t) : std::vector<Vec3d>{};
+      const std::vector<Vec3d> probes = s.indirect ? pointsInsideCells(t) : std::vector<Vec3d>{};
       for (std::size_t n = 0; n < t.positions.size(); ++n) {
         const vtkIdType id = firstPoint + static_cast<vtkIdType>(n);
         points->SetPoint(id, t.positions[n].x, t.positions[n].y, t.positions[n].z);

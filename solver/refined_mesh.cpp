@@ -279,4 +279,22 @@ TriangleMesh refineTriangles(const TriangleMesh& in, const AddedField& added, do
   return out;
 }
 
+std::vector<Vec3d> pointsInsideCells(const TriangleMesh& mesh) {
+  std::vector<Vec3d> out = mesh.positions;
+  std::vector<char> done(mesh.positions.size(), 0);
+  for (const TriangleMeshCell& c : mesh.cells) {
+    const Vec3d centre = (mesh.positions[static_cast<std::size_t>(c.nodes[0])] +
+                          mesh.positions[static_cast<std::size_t>(c.nodes[1])] +
+                          mesh.positions[static_cast<std::size_t>(c.nodes[2])]) /
+                         3.0;
+    for (int k = 0; k < c.nodeCount; ++k) {
+      const auto n = static_cast<std::size_t>(c.nodes[static_cast<std::size_t>(k)]);
+      if (done[n]) continue;
+      done[n] = 1;
+      out[n] = out[n] + 1e-6 * (centre - out[n]);
+    }
+  }
+  return out;
+}
+
 }  // namespace isolux

@@ -68,4 +68,12 @@ FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygo
 TriangleMesh refineTriangles(const TriangleMesh& mesh, const AddedField& added, double tolerance,
                              double minEdge);
 
+// Each node of `mesh` moved a hair (1e-6 of the way) towards the centroid of
+// the first cell that uses it: where a field added at the nodes should be
+// read. Nodes are doubled across the faces of a discontinuity mesh, and the
+// added field may jump there too (the reflected light at a box's foot,
+// solver/element_footprints.h); a node exactly on the line would take
+// either side's value.
+std::vector<Vec3d> pointsInsideCells(const TriangleMesh& mesh);
+
 }  // namespace isolux

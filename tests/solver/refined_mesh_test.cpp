@@ -145,5 +145,21 @@ TEST(RefinedMesh, TrianglesKeepTheirShapeFunctions) {
   EXPECT_LE(worstAdded, tolerance);
 }
 
+// Two faces meeting along x = 1 with doubled nodes there (a D0 line): each
+// node reads an added field inside its own face.
+TEST(RefinedMesh, DoubledNodesReadTheirOwnSide) {
+  TriangleMesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}};
+  mesh.cells = {{3, {0, 1, 2, 0, 0, 0}, 0, 0, -1}, {3, {3, 4, 5, 0, 0, 0}, 0, 0, -1}};
+  const std::vector<Vec3d> probes = pointsInsideCells(mesh);
+  ASSERT_EQ(probes.size(), mesh.positions.size());
+  for (std::size_t n = 0; n < probes.size(); ++n) {
+    EXPECT_LT(length(probes[n] - mesh.positions[n]), 1e-5) << n;
+    if (mesh.positions[n].x == 1) {
+      EXPECT_EQ(probes[n].x < 1, n < 3) << n;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace isolux
