@@ -196,10 +196,13 @@ int meshRegion(std::span<const Vec3d> outer, std::span<const std::vector<Vec3d>>
   for (const auto& hole : holes)
     corners.insert(corners.end(), hole.begin(), hole.end());
   std::vector<Triangle> triangles = conforming(corners, triangulatePolygon(outer, holes));
-  // Around holes, ear clipping leaves long slivers from the holes to the
-  // corners; bisect them (and only there: on plain surfaces the uniform
-  // lattice is the better mesh, its centroid collocation closer).
-  if (!holes.empty()) bisectLongEdges(corners, triangles, maxEdge);
+  // Around holes and notches, ear clipping leaves long slivers from the
+  // holes to the corners (or along a notched edge); bisect them (and only
+  // there: on convex surfaces the uniform lattice is the better mesh, its
+  // centroid collocation closer). Without it the corridor's walls, notched
+  // by their doors, got one k from a 40 m sliver: 7200 elements each at
+  // 2 m.
+  if (!holes.empty() || !isConvex(outer)) bisectLongEdges(corners, triangles, maxEdge);
 
   // One subdivision count for the region, from its longest triangle edge
   // (1 after a bisection).
@@ -249,11 +252,31 @@ ElementMesh buildElementMesh(std::span<const RadiositySurface> surfaces, double 
     const Vec3d normal = normalize(newellNormal(surface.outer));
     mesh.normals.push_back(normal);
     // The region less its footprints, then each footprint on its own.
-    const std::vector<std::vector<Vec3d>>& meshed = footprints[s].meshed;
+    std::vector<std::vector<Vec3d>> meshed = footprints[s].meshed;
     std::vector<std::vector<Vec3d>> holes = surface.holes;
     holes.insert(holes.end(), meshed.begin(), meshed.end());
     const int si = static_cast<int>(s);
-    mesh.steps.push_back(meshRegion(surface.outer, holes, normal, si, maxEdge, mesh));
+    const std::size_t vertexCount = mesh.vertices.size(), elementCount = mesh.elements.size();
+    int k = meshRegion(surface.outer, holes, normal, si, maxEdge, mesh);
+    // A long, thin region with footprints as holes can come out of ear
+    // clipping as slivers whose bisection never ends well (the corridor's
+    // 40 x 2.5 m ceiling around its 20 luminaires: 17,054 elements at 1 m).
+    // Past 16 times the fewest elements of edge maxEdge that cover the
+    // region (sqrt(3) / 4 maxEdge^2 each), it is meshed without them (the
+    // office's ceiling with its 12 panels' footprints: 7.3 times; the
+    // corridor's: 77 times).
+    double area = polygonArea(surface.outer);
+    for (const std::vector<Vec3d>& h : holes)
+      area -= polygonArea(h);
+    const double fewest = area / (std::sqrt(3.0) / 4 * maxEdge * maxEdge);
+    if (!meshed.empty() &&
+        static_cast<double>(mesh.elements.size() - elementCount) > 16 * std::max(fewest, 1.0)) {
+      mesh.vertices.resize(vertexCount);
+      mesh.elements.resize(elementCount);
+      meshed.clear();
+      k = meshRegion(surface.outer, surface.holes, normal, si, maxEdge, mesh);
+    }
+    mesh.steps.push_back(k);
     mesh.footprints.push_back(static_cast<int>(meshed.size()));
     for (const std::vector<Vec3d>& f : meshed)
       meshRegion(f, {}, normal, si, maxEdge, mesh);
