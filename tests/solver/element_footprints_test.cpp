@@ -107,6 +107,23 @@ TEST(ElementFootprints, FeetAndHangingPanelsOnly) {
   }
 }
 
+// A long, thin ceiling with many hung panels (the corridor's: 40 x 2.5 m,
+// 20 luminaires 5 cm under it): as holes, the panels' footprints made ear
+// clipping's slivers bisect into 17,054 elements at 1 m; the ceiling is
+// then meshed without them, as before.
+TEST(ElementFootprints, ABlowUpFallsBackToThePlainMesh) {
+  std::vector<RadiositySurface> corridor = {
+      {quad({0, 0, 3}, {0, 2.5, 0}, {40, 0, 0}), {}, grey(0.7), {}}};  // facing down
+  for (int i = 0; i < 20; ++i)
+    corridor.push_back(
+        {quad({0.7 + 2 * i, 1.1, 2.95}, {0, 0.3, 0}, {0.6, 0, 0}), {}, {}, grey(100)});
+  ASSERT_EQ(elementFootprints(corridor, 1.0)[0].meshed.size(), 20u);
+  const ElementMesh mesh = buildElementMesh(corridor, 1.0);
+  EXPECT_EQ(mesh.footprints[0], 0);
+  const ElementMesh plain = buildElementMesh(std::span(corridor).first(1), 1.0);
+  EXPECT_EQ(mesh.elementsOf(0).size(), plain.elementsOf(0).size());
+}
+
 // Nothing can reach the floor inside the foot of a box that stands on it:
 // the reflected light there is exactly zero (the oracle). Before the
 // footprints, the foot's elements shared vertices with the lit floor

@@ -88,6 +88,38 @@ TEST(RadiosityElements, AWallWithAHoleGetsElementsByItsArea) {
   }
 }
 
+// A notched surface (no holes, not convex) is bisected too: the corridor's
+// walls, notched by their doors from the floor up, got one k from a 40 m
+// sliver of the ear clipping (7200 elements each at 2 m: 111 times the
+// fewest elements of that size). Measured now: 8.6 and 6.6 times at 2 and
+// 1 m (the bisection of ear clipping's slivers keeps some of their thin
+// angles).
+TEST(RadiosityElements, ANotchedWallGetsElementsByItsArea) {
+  // 40 x 3 m, facing -y (counter-clockwise seen from there), with four
+  // 1 x 2 m door notches from the floor.
+  std::vector<Vec3d> outer = {{0, 0, 0}};
+  for (double c : {6.0, 14.0, 22.0, 30.0}) {
+    outer.push_back({c - 0.5, 0, 0});
+    outer.push_back({c - 0.5, 0, 2});
+    outer.push_back({c + 0.5, 0, 2});
+    outer.push_back({c + 0.5, 0, 0});
+  }
+  outer.push_back({40, 0, 0});
+  outer.push_back({40, 0, 3});
+  outer.push_back({0, 0, 3});
+  const std::vector<RadiositySurface> wall = {{outer, {}, grey(0.5), {}}};
+  ASSERT_LT(newellNormal(outer).y, 0);
+  for (double size : {2.0, 1.0}) {
+    const ElementMesh mesh = buildElementMesh(wall, size);
+    const double area = 120 - 4 * 2, least = area / (std::sqrt(3.0) / 4 * size * size);
+    double sum = 0;
+    for (const RadiosityElement& e : mesh.elements)
+      sum += e.area;
+    EXPECT_NEAR(sum, area, 1e-9 * area);
+    EXPECT_LE(static_cast<double>(mesh.elements.size()), 10 * least) << size;
+  }
+}
+
 TEST(IndirectField, UniformLightIsExactAndBoundsHold) {
   const auto surfaces = surfacesWithHoleAndNotch();
   const ElementMesh mesh = buildElementMesh(surfaces, 0.25);
