@@ -5,6 +5,7 @@
 #include <map>
 #include <tuple>
 
+#include "core/clip.h"
 #include "core/error.h"
 #include "core/polygon.h"
 #include "core/triangulate.h"
@@ -241,6 +242,52 @@ int meshRegion(std::span<const Vec3d> outer, std::span<const std::vector<Vec3d>>
   return k;
 }
 
+// A convex region with footprints, cut across the direction of its longest
+// edge into slabs between the footprints (no footprint is cut): each slab
+// with the footprints inside it as holes. Empty when there is no gap
+// between footprints along that direction.
+std::vector<std::pair<std::vector<Vec3d>, std::vector<std::vector<Vec3d>>>> slabsBetween(
+    const std::vector<Vec3d>& outer, const std::vector<std::vector<Vec3d>>& footprints) {
+  Vec3d axis;
+  double longest = 0;
+  for (std::size_t i = 0; i < outer.size(); ++i) {
+    const Vec3d e = outer[(i + 1) % outer.size()] - outer[i];
+    if (length(e) > longest) longest = length(e), axis = e / length(e);
+  }
+  struct Span {
+    double lo, hi;
+    std::size_t index;
+  };
+  std::vector<Span> spans;
+  for (std::size_t f = 0; f < footprints.size(); ++f) {
+    Span span{1e300, -1e300, f};
+    for (const Vec3d& p : footprints[f])
+      span.lo = std::min(span.lo, dot(p, axis)), span.hi = std::max(span.hi, dot(p, axis));
+    spans.push_back(span);
+  }
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.lo < b.lo; });
+  std::vector<double> cuts;
+  double reach = spans.front().hi;
+  for (std::size_t i = 1; i < spans.size(); ++i) {
+    if (spans[i].lo > reach) cuts.push_back(0.5 * (reach + spans[i].lo));
+    reach = std::max(reach, spans[i].hi);
+  }
+  std::vector<std::pair<std::vector<Vec3d>, std::vector<std::vector<Vec3d>>>> out;
+  if (cuts.empty()) return out;
+  for (std::size_t k = 0; k <= cuts.size(); ++k) {
+    std::vector<Vec3d> slab = outer;
+    if (k > 0) slab = clipConvexPolygon(slab, Plane{axis, cuts[k - 1]});
+    if (k < cuts.size()) slab = clipConvexPolygon(slab, Plane{-1.0 * axis, -cuts[k]});
+    if (slab.size() < 3) continue;
+    std::vector<std::vector<Vec3d>> holes;
+    for (const Span& span : spans)
+      if ((k == 0 || span.lo > cuts[k - 1]) && (k == cuts.size() || span.hi < cuts[k]))
+        holes.push_back(footprints[span.index]);
+    out.push_back({std::move(slab), std::move(holes)});
+  }
+  return out;
+}
+
 }  // namespace
 
 ElementMesh buildElementMesh(std::span<const RadiositySurface> surfaces, double maxEdge) {
@@ -262,15 +309,26 @@ ElementMesh buildElementMesh(std::span<const RadiositySurface> surfaces, double 
     // clipping as slivers whose bisection never ends well (the corridor's
     // 40 x 2.5 m ceiling around its 20 luminaires: 17,054 elements at 1 m).
     // Past 16 times the fewest elements of edge maxEdge that cover the
-    // region (sqrt(3) / 4 maxEdge^2 each), it is meshed without them (the
-    // office's ceiling with its 12 panels' footprints: 7.3 times; the
-    // corridor's: 77 times).
+    // region (sqrt(3) / 4 maxEdge^2 each; the office's ceiling with its 12
+    // panels' footprints: 7.3 times; the corridor's: 77 times), it is cut
+    // into slabs, or, failing that, meshed without them.
     double area = polygonArea(surface.outer);
     for (const std::vector<Vec3d>& h : holes)
       area -= polygonArea(h);
     const double fewest = area / (std::sqrt(3.0) / 4 * maxEdge * maxEdge);
-    if (!meshed.empty() &&
-        static_cast<double>(mesh.elements.size() - elementCount) > 16 * std::max(fewest, 1.0)) {
+    const auto blownUp = [&] {
+      return static_cast<double>(mesh.elements.size() - elementCount) > 16 * std::max(fewest, 1.0);
+    };
+    // First, a convex region without holes of its own is cut into slabs
+    // between its footprints (the corridor's ceiling: 2 m slabs, one
+    // luminaire each), meshed apart (the field is continuous within each).
+    if (!meshed.empty() && blownUp() && surface.holes.empty() && isConvex(surface.outer)) {
+      mesh.vertices.resize(vertexCount);
+      mesh.elements.resize(elementCount);
+      for (const auto& [slab, inside] : slabsBetween(surface.outer, meshed))
+        k = meshRegion(slab, inside, normal, si, maxEdge, mesh);
+    }
+    if (!meshed.empty() && (blownUp() || mesh.elements.size() == elementCount)) {
       mesh.vertices.resize(vertexCount);
       mesh.elements.resize(elementCount);
       meshed.clear();

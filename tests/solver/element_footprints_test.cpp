@@ -109,9 +109,11 @@ TEST(ElementFootprints, FeetAndHangingPanelsOnly) {
 
 // A long, thin ceiling with many hung panels (the corridor's: 40 x 2.5 m,
 // 20 luminaires 5 cm under it): as holes, the panels' footprints made ear
-// clipping's slivers bisect into 17,054 elements at 1 m; the ceiling is
-// then meshed without them, as before.
-TEST(ElementFootprints, ABlowUpFallsBackToThePlainMesh) {
+// clipping's slivers bisect into 17,054 elements at 1 m. The ceiling is
+// then cut into slabs between the panels, each meshed with its panel's
+// footprint as a hole: about as many elements as the area needs, and the
+// footprints still meshed apart.
+TEST(ElementFootprints, ALongCeilingIsCutIntoSlabsBetweenItsPanels) {
   std::vector<RadiositySurface> corridor = {
       {quad({0, 0, 3}, {0, 2.5, 0}, {40, 0, 0}), {}, grey(0.7), {}}};  // facing down
   for (int i = 0; i < 20; ++i)
@@ -119,9 +121,17 @@ TEST(ElementFootprints, ABlowUpFallsBackToThePlainMesh) {
         {quad({0.7 + 2 * i, 1.1, 2.95}, {0, 0.3, 0}, {0.6, 0, 0}), {}, {}, grey(100)});
   ASSERT_EQ(elementFootprints(corridor, 1.0)[0].meshed.size(), 20u);
   const ElementMesh mesh = buildElementMesh(corridor, 1.0);
-  EXPECT_EQ(mesh.footprints[0], 0);
-  const ElementMesh plain = buildElementMesh(std::span(corridor).first(1), 1.0);
-  EXPECT_EQ(mesh.elementsOf(0).size(), plain.elementsOf(0).size());
+  EXPECT_EQ(mesh.footprints[0], 20);
+  double area = 0, inside = 0;
+  for (const RadiosityElement& e : mesh.elementsOf(0)) {
+    area += e.area;
+    const double x = std::fmod(e.centroid.x - 0.7, 2.0);
+    if (x > 0 && x < 0.6 && e.centroid.y > 1.1 && e.centroid.y < 1.4) inside += e.area;
+  }
+  EXPECT_NEAR(area, 100, 1e-9);
+  EXPECT_NEAR(inside, 20 * 0.18, 1e-9);
+  const double fewest = 100 / (std::sqrt(3.0) / 4);
+  EXPECT_LE(static_cast<double>(mesh.elementsOf(0).size()), 16 * fewest);
 }
 
 // Nothing can reach the floor inside the foot of a box that stands on it:
