@@ -16,7 +16,11 @@
 // surface, a panel hung just in front of it) are cut out of the surface
 // and meshed as regions of their own, with vertices of their own, so that
 // the reflected light's jump at their edges is not averaged away; the mesh
-// is conforming within each region.
+// is conforming within each region. Where that blows the element count up
+// (ear clipping's slivers in a long thin surface), a convex surface is cut
+// into slabs between its footprints, or else meshed without them
+// (docs/radiosity.md). Non-convex surfaces are bisected like surfaces with
+// holes.
 //
 // Elements are uniform polygons for the solver: each carries one radiosity,
 // shoots as a polygon through the exact kernel (sampling/irradiance.h) and
