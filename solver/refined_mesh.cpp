@@ -202,8 +202,8 @@ TriangleMesh refineTriangles(const TriangleMesh& in, const AddedField& added, do
     };
     // The midpoint node of edge (a, b) at barycentric l, shared by edge.
     auto midpoint = [&](int a, int b, const Bary& l) {
-      const auto [it, added_] = middle.emplace(std::minmax(a, b), 0);
-      if (!added_) return it->second;
+      const auto [it, isNew] = middle.emplace(std::minmax(a, b), 0);
+      if (!isNew) return it->second;
       it->second = static_cast<int>(out.positions.size());
       out.positions.push_back(position(l));
       out.irradiance.push_back(shape(in.irradiance, l));
