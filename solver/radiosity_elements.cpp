@@ -5,9 +5,11 @@
 #include <map>
 #include <tuple>
 
+#include "core/clip.h"
 #include "core/error.h"
 #include "core/polygon.h"
 #include "core/triangulate.h"
+#include "solver/element_footprints.h"
 
 namespace isolux {
 
@@ -186,62 +188,157 @@ void bisectLongEdges(std::vector<Vec3d>& corners, std::vector<Triangle>& triangl
     }
 }
 
+// Elements of one planar region (outer loop and holes) of surface s, added
+// to `mesh` with vertices of their own; returns the subdivision count k.
+int meshRegion(std::span<const Vec3d> outer, std::span<const std::vector<Vec3d>> holes,
+               const Vec3d& normal, int s, double maxEdge, ElementMesh& mesh) {
+  // Triangulate, with every corner numbered outer first, then the holes.
+  std::vector<Vec3d> corners(outer.begin(), outer.end());
+  for (const auto& hole : holes)
+    corners.insert(corners.end(), hole.begin(), hole.end());
+  std::vector<Triangle> triangles = conforming(corners, triangulatePolygon(outer, holes));
+  // Around holes and notches, ear clipping leaves long slivers from the
+  // holes to the corners (or along a notched edge); bisect them (and only
+  // there: on convex surfaces the uniform lattice is the better mesh, its
+  // centroid collocation closer). Without it the corridor's walls, notched
+  // by their doors, got one k from a 40 m sliver: 7200 elements each at
+  // 2 m.
+  if (!holes.empty() || !isConvex(outer)) bisectLongEdges(corners, triangles, maxEdge);
+
+  // One subdivision count for the region, from its longest triangle edge
+  // (1 after a bisection).
+  double longest = 0;
+  for (const Triangle& t : triangles)
+    for (int e = 0; e < 3; ++e)
+      longest = std::max(longest, length(corners[static_cast<std::size_t>(t[(e + 1) % 3])] -
+                                         corners[static_cast<std::size_t>(t[e])]));
+  const int k = std::max(1, static_cast<int>(std::ceil(longest / maxEdge * (1 - 1e-12))));
+
+  // Cut each triangle into k^2: upward (i, j), (i+1, j), (i, j+1) and
+  // downward (i+1, j), (i+1, j+1), (i, j+1), all counter-clockwise.
+  LatticeVertices lattice(corners, k, mesh.vertices);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const int ti = static_cast<int>(t);
+    auto add = [&](int p, int q, int r) {
+      RadiosityElement e;
+      e.vertices = {p, q, r};
+      const auto c = mesh.corners(e);
+      e.area = 0.5 * length(cross(c[1] - c[0], c[2] - c[0]));
+      if (!(e.area > 0)) return;
+      e.centroid = (c[0] + c[1] + c[2]) / 3.0;
+      e.normal = normal;
+      e.surface = s;
+      mesh.elements.push_back(e);
+    };
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; i + j < k; ++j) {
+        const int p00 = lattice.inTriangle(ti, triangles[t], i, j);
+        const int p10 = lattice.inTriangle(ti, triangles[t], i + 1, j);
+        const int p01 = lattice.inTriangle(ti, triangles[t], i, j + 1);
+        add(p00, p10, p01);
+        if (i + j + 1 < k) add(p10, lattice.inTriangle(ti, triangles[t], i + 1, j + 1), p01);
+      }
+  }
+  return k;
+}
+
+// A convex region with footprints, cut across the direction of its longest
+// edge into slabs between the footprints (no footprint is cut): each slab
+// with the footprints inside it as holes. Empty when there is no gap
+// between footprints along that direction.
+std::vector<std::pair<std::vector<Vec3d>, std::vector<std::vector<Vec3d>>>> slabsBetween(
+    const std::vector<Vec3d>& outer, const std::vector<std::vector<Vec3d>>& footprints) {
+  Vec3d axis;
+  double longest = 0;
+  for (std::size_t i = 0; i < outer.size(); ++i) {
+    const Vec3d e = outer[(i + 1) % outer.size()] - outer[i];
+    if (length(e) > longest) longest = length(e), axis = e / length(e);
+  }
+  struct Span {
+    double lo, hi;
+    std::size_t index;
+  };
+  std::vector<Span> spans;
+  for (std::size_t f = 0; f < footprints.size(); ++f) {
+    Span span{1e300, -1e300, f};
+    for (const Vec3d& p : footprints[f])
+      span.lo = std::min(span.lo, dot(p, axis)), span.hi = std::max(span.hi, dot(p, axis));
+    spans.push_back(span);
+  }
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.lo < b.lo; });
+  std::vector<double> cuts;
+  double reach = spans.front().hi;
+  for (std::size_t i = 1; i < spans.size(); ++i) {
+    if (spans[i].lo > reach) cuts.push_back(0.5 * (reach + spans[i].lo));
+    reach = std::max(reach, spans[i].hi);
+  }
+  std::vector<std::pair<std::vector<Vec3d>, std::vector<std::vector<Vec3d>>>> out;
+  if (cuts.empty()) return out;
+  for (std::size_t k = 0; k <= cuts.size(); ++k) {
+    std::vector<Vec3d> slab = outer;
+    if (k > 0) slab = clipConvexPolygon(slab, Plane{axis, cuts[k - 1]});
+    if (k < cuts.size()) slab = clipConvexPolygon(slab, Plane{-1.0 * axis, -cuts[k]});
+    if (slab.size() < 3) continue;
+    std::vector<std::vector<Vec3d>> holes;
+    for (const Span& span : spans)
+      if ((k == 0 || span.lo > cuts[k - 1]) && (k == cuts.size() || span.hi < cuts[k]))
+        holes.push_back(footprints[span.index]);
+    out.push_back({std::move(slab), std::move(holes)});
+  }
+  return out;
+}
+
 }  // namespace
 
 ElementMesh buildElementMesh(std::span<const RadiositySurface> surfaces, double maxEdge) {
   ISOLUX_CHECK(maxEdge > 0 && std::isfinite(maxEdge));
+  const std::vector<SurfaceFootprints> footprints = elementFootprints(surfaces, maxEdge);
   ElementMesh mesh;
   for (std::size_t s = 0; s < surfaces.size(); ++s) {
     const RadiositySurface& surface = surfaces[s];
     const Vec3d normal = normalize(newellNormal(surface.outer));
     mesh.normals.push_back(normal);
-
-    // Triangulate, with every corner numbered outer first, then the holes.
-    std::vector<Vec3d> corners = surface.outer;
-    for (const auto& hole : surface.holes)
-      corners.insert(corners.end(), hole.begin(), hole.end());
-    std::vector<Triangle> triangles =
-        conforming(corners, triangulatePolygon(surface.outer, surface.holes));
-    // Around holes, ear clipping leaves long slivers from the holes to the
-    // corners; bisect them (and only there: on plain surfaces the uniform
-    // lattice is the better mesh, its centroid collocation closer).
-    if (!surface.holes.empty()) bisectLongEdges(corners, triangles, maxEdge);
-
-    // One subdivision count for the surface, from its longest triangle edge
-    // (1 after a bisection).
-    double longest = 0;
-    for (const Triangle& t : triangles)
-      for (int e = 0; e < 3; ++e)
-        longest = std::max(longest, length(corners[static_cast<std::size_t>(t[(e + 1) % 3])] -
-                                           corners[static_cast<std::size_t>(t[e])]));
-    const int k = std::max(1, static_cast<int>(std::ceil(longest / maxEdge * (1 - 1e-12))));
-    mesh.steps.push_back(k);
-
-    // Cut each triangle into k^2: upward (i, j), (i+1, j), (i, j+1) and
-    // downward (i+1, j), (i+1, j+1), (i, j+1), all counter-clockwise.
-    LatticeVertices lattice(corners, k, mesh.vertices);
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-      const int ti = static_cast<int>(t);
-      auto add = [&](int p, int q, int r) {
-        RadiosityElement e;
-        e.vertices = {p, q, r};
-        const auto c = mesh.corners(e);
-        e.area = 0.5 * length(cross(c[1] - c[0], c[2] - c[0]));
-        if (!(e.area > 0)) return;
-        e.centroid = (c[0] + c[1] + c[2]) / 3.0;
-        e.normal = normal;
-        e.surface = static_cast<int>(s);
-        mesh.elements.push_back(e);
-      };
-      for (int i = 0; i < k; ++i)
-        for (int j = 0; i + j < k; ++j) {
-          const int p00 = lattice.inTriangle(ti, triangles[t], i, j);
-          const int p10 = lattice.inTriangle(ti, triangles[t], i + 1, j);
-          const int p01 = lattice.inTriangle(ti, triangles[t], i, j + 1);
-          add(p00, p10, p01);
-          if (i + j + 1 < k) add(p10, lattice.inTriangle(ti, triangles[t], i + 1, j + 1), p01);
-        }
+    // The region less its footprints, then each footprint on its own.
+    std::vector<std::vector<Vec3d>> meshed = footprints[s].meshed;
+    std::vector<std::vector<Vec3d>> holes = surface.holes;
+    holes.insert(holes.end(), meshed.begin(), meshed.end());
+    const int si = static_cast<int>(s);
+    const std::size_t vertexCount = mesh.vertices.size(), elementCount = mesh.elements.size();
+    int k = meshRegion(surface.outer, holes, normal, si, maxEdge, mesh);
+    // A long, thin region with footprints as holes can come out of ear
+    // clipping as slivers whose bisection never ends well (the corridor's
+    // 40 x 2.5 m ceiling around its 20 luminaires: 17,054 elements at 1 m).
+    // Past 16 times the fewest elements of edge maxEdge that cover the
+    // region (sqrt(3) / 4 maxEdge^2 each; the office's ceiling with its 12
+    // panels' footprints: 7.3 times; the corridor's: 77 times), it is cut
+    // into slabs, or, failing that, meshed without them.
+    double area = polygonArea(surface.outer);
+    for (const std::vector<Vec3d>& h : holes)
+      area -= polygonArea(h);
+    const double fewest = area / (std::sqrt(3.0) / 4 * maxEdge * maxEdge);
+    const auto blownUp = [&] {
+      return static_cast<double>(mesh.elements.size() - elementCount) > 16 * std::max(fewest, 1.0);
+    };
+    // First, a convex region without holes of its own is cut into slabs
+    // between its footprints (the corridor's ceiling: 2 m slabs, one
+    // luminaire each), meshed apart (the field is continuous within each).
+    if (!meshed.empty() && blownUp() && surface.holes.empty() && isConvex(surface.outer)) {
+      mesh.vertices.resize(vertexCount);
+      mesh.elements.resize(elementCount);
+      for (const auto& [slab, inside] : slabsBetween(surface.outer, meshed))
+        k = meshRegion(slab, inside, normal, si, maxEdge, mesh);
     }
+    if (!meshed.empty() && (blownUp() || mesh.elements.size() == elementCount)) {
+      mesh.vertices.resize(vertexCount);
+      mesh.elements.resize(elementCount);
+      meshed.clear();
+      k = meshRegion(surface.outer, surface.holes, normal, si, maxEdge, mesh);
+    }
+    mesh.steps.push_back(k);
+    mesh.footprints.push_back(static_cast<int>(meshed.size()));
+    for (const std::vector<Vec3d>& f : meshed)
+      meshRegion(f, {}, normal, si, maxEdge, mesh);
+    mesh.darkFeet.push_back(footprints[s].dark);
     mesh.firstElement.push_back(mesh.elements.size());
   }
   return mesh;
