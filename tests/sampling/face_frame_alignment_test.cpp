@@ -7,10 +7,11 @@
 // tensor cells run at about 45 degrees to that edge. The oracle is the
 // exact kernel (sampling/irradiance.h).
 //
-// The control (the wall as a rectangle, frame along the plane) passes
-// today; the triangle is DISABLED_ until faceFrame (or the reconstruction)
-// aligns the grid with the emitter plane's trace: 45% too high at z = 0.298
-// m today (BENCHMARKS.md, "Reflected light where it is sharp").
+// The control (the wall as a rectangle, frame along the plane) passes;
+// the triangle with its longest-edge frame was 45% too high at z = 0.298 m;
+// with the frame along the emitter plane's trace (reconstructFace's
+// `direction`, which solveDirect sets: solver/direct.cpp kinkDirection) it
+// is within the tolerance.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,10 +32,11 @@ const std::vector<Emitter> kCornellLight = {PolygonEmitter::fromVertices({{0.343
 // The largest relative error of the reconstruction of `polygon` at points
 // 1 and 2 cm under the light's plane, at z = 0.2, 0.298 and 0.4 m (on the
 // polygon's plane: x from it).
-double worstNearThePlane(const std::vector<Vec3d>& polygon) {
+double worstNearThePlane(const std::vector<Vec3d>& polygon, const Vec3d* direction = nullptr) {
   LineOptions options;
   options.tolerance = 0.05;
-  const FaceReconstruction field = reconstructFace(kCornellLight, polygon, options);
+  const FaceReconstruction field =
+      reconstructFace(kCornellLight, polygon, options, FaceLines::kMidlines, direction);
   const Vec3d n = normalize(newellNormal(polygon));
   double worst = 0;
   for (double below : {0.0104, 0.02})
@@ -56,8 +58,14 @@ TEST(FaceFrameAlignment, RectangleAlongTheEmittersPlane) {
             0.1);
 }
 
-TEST(FaceFrameAlignment, DISABLED_TriangleAtAnAngleToTheEmittersPlane) {
-  EXPECT_LT(worstNearThePlane({{0.5528, 0, 0}, {0.556, 0.5488, 0.5592}, {0.556, 0.5488, 0}}), 0.1);
+TEST(FaceFrameAlignment, TriangleAtAnAngleToTheEmittersPlane) {
+  const std::vector<Vec3d> triangle = {{0.5528, 0, 0}, {0.556, 0.5488, 0.5592}, {0.556, 0.5488, 0}};
+  // The longest edge's frame (the diagonal): the grid at 45 degrees to the
+  // kink misses it.
+  EXPECT_GT(worstNearThePlane(triangle), 0.3);
+  // Along the light plane's trace on the wall.
+  const Vec3d trace = cross(normalize(newellNormal(triangle)), Vec3d{0, -1, 0});
+  EXPECT_LT(worstNearThePlane(triangle, &trace), 0.05);
 }
 
 }  // namespace
