@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The isolux demo: direct irradiance on a floor grid under a square lamp.
+# The isolux demo: direct irradiance on a floor grid under a square lamp,
+# a room with a desk, then the default scene, the office.
 #
 # Usage: scripts/demo.sh BUILD_DIR   (e.g. build/release; `make demo` passes it)
 # Writes out/demo/irradiance.csv under the repository root and prints a
@@ -70,3 +71,16 @@ room_out=out/demo/room
 echo "isolux demo: the room with its desk's shadow"
 echo "  output:   $room_out/field.vtu, $room_out/discontinuities.vtp (ParaView)"
 echo "            $room_out/view.png, $room_out/desk.png (renders; .exr beside them)"
+
+# The default scene: an office with 12 ceiling panels, desks and partitions
+# (data/scenes/office, thousands of OBJ faces): exact shadows (extremal
+# events), many emitters as dominant plus merged, interreflection; about a
+# minute on 2 cores (BENCHMARKS.md "End of session 4"). Then its camera view.
+office_out=out/demo/office
+echo "isolux demo: solving the office (about a minute on 2 cores)..."
+"$isolux" solve data/scenes/office/office.json --events extremal --out "$office_out" \
+  --render "$office_out/view.exr"
+echo "isolux demo: the office, direct and reflected light with exact shadows"
+echo "  output:   $office_out/field.vtu, $office_out/discontinuities.vtp (ParaView)"
+echo "            $office_out/view.png (render; view.exr beside it), $office_out/report.json"
+echo "  compare:  $isolux compare $office_out data/references/office.csv"
