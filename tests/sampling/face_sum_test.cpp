@@ -13,25 +13,18 @@
 #include "sampling/irradiance.h"
 #include "sampling/line_function.h"
 #include "sampling/line_sampling.h"
+#include "tests/sampling/helpers.h"
 
 namespace isolux {
 namespace {
 
-std::vector<Vec3d> floorRectangle(double w, double h) {
-  return {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}};  // facing up
-}
-
 Emitter squareLamp(double x, double y, double z, double half, double radiance) {
-  // Facing down: clockwise seen from above.
-  return PolygonEmitter::fromVertices({{x - half, y - half, z},
-                                       {x - half, y + half, z},
-                                       {x + half, y + half, z},
-                                       {x + half, y - half, z}},
-                                      radiance);
+  return PolygonEmitter::fromVertices(
+      testing::rectangleDown(x - half, x + half, y - half, y + half, z), radiance);
 }
 
 TEST(SumOf, IsTheSumOfThePartsInterpolantsEverywhere) {
-  const std::vector<Vec3d> floor = floorRectangle(6, 4);
+  const std::vector<Vec3d> floor = testing::rectangleUp(0, 6, 0, 4, 0);
   const std::vector<Emitter> a = {squareLamp(1.2, 1.0, 2.5, 0.3, 100)};
   const std::vector<Emitter> b = {squareLamp(4.5, 3.1, 1.5, 0.2, 300)};
   const std::vector<Emitter> c = {DiscEmitter{{3, 2, 2}, {0, 0, -1}, 0.25, 50}};
@@ -77,7 +70,7 @@ TEST(SumOf, IsTheSumOfThePartsInterpolantsEverywhere) {
 }
 
 TEST(SumOf, OnePartWithoutExtraIsThatPart) {
-  const std::vector<Vec3d> floor = floorRectangle(3, 2);
+  const std::vector<Vec3d> floor = testing::rectangleUp(0, 3, 0, 2, 0);
   const std::vector<Emitter> a = {squareLamp(1, 1, 2, 0.3, 100)};
   const FaceReconstruction p = reconstructFace(a, floor, {});
   const FaceReconstruction parts[] = {p};
@@ -91,7 +84,7 @@ TEST(SumOf, OnePartWithoutExtraIsThatPart) {
 // through the maximum resolve the peak. Measured against the exact kernel
 // on a raster.
 TEST(FaceLines, ThroughTheMaximumResolvesAnOffCentrePeak) {
-  const std::vector<Vec3d> floor = floorRectangle(12, 12);
+  const std::vector<Vec3d> floor = testing::rectangleUp(0, 12, 0, 12, 0);
   const std::vector<Emitter> lamp = {squareLamp(1.5, 1.5, 3, 0.15, 1000)};
   LineOptions line;
   line.tolerance = 0.05;
@@ -141,7 +134,7 @@ TEST(VerifyCells, RefinesWhereTheTensorProductMissesTheTolerance) {
       EXPECT_NEAR(checked.node(a, b), e, 1e-12 * std::max(e, 1.0));
     }
   // A face already within the tolerance is left as it is.
-  const std::vector<Vec3d> floor = floorRectangle(4, 3);
+  const std::vector<Vec3d> floor = testing::rectangleUp(0, 4, 0, 3, 0);
   const std::vector<Emitter> above = {squareLamp(2, 1.5, 2.5, 0.5, 100)};
   FaceReconstruction easy = reconstructFace(above, floor, line, FaceLines::kThroughMaximum);
   const std::size_t cellsBefore = easy.cells().size();

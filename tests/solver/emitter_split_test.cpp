@@ -15,20 +15,14 @@
 #include "sampling/face_error.h"
 #include "sampling/irradiance.h"
 #include "solver/direct.h"
+#include "tests/sampling/helpers.h"
 
 namespace isolux {
 namespace {
 
 Emitter downlight(double x, double y, double z, double half, double radiance) {
-  return PolygonEmitter::fromVertices({{x - half, y - half, z},
-                                       {x - half, y + half, z},
-                                       {x + half, y + half, z},
-                                       {x + half, y - half, z}},
-                                      radiance);
-}
-
-std::vector<Vec3d> floorRectangle(double x0, double y0, double x1, double y1) {
-  return {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}};
+  return PolygonEmitter::fromVertices(
+      testing::rectangleDown(x - half, x + half, y - half, y + half, z), radiance);
 }
 
 TEST(EmitterSplit, UpperBoundHoldsAtRandomPoints) {
@@ -38,7 +32,7 @@ TEST(EmitterSplit, UpperBoundHoldsAtRandomPoints) {
     const Emitter e = trial % 2
                           ? downlight(u(rng), u(rng), h(rng), 0.3, 500)
                           : Emitter{DiscEmitter{{u(rng), u(rng), h(rng)}, {0, 0, -1}, 0.2, 700}};
-    const std::vector<Vec3d> floor = floorRectangle(-2, -1, 1.5, 2);
+    const std::vector<Vec3d> floor = testing::rectangleUp(-2, 1.5, -1, 2, 0);
     const double bound = irradianceUpperBound(e, floor);
     std::uniform_real_distribution<double> x(-2, 1.5), y(-1, 2);
     for (int k = 0; k < 200; ++k)
@@ -49,7 +43,7 @@ TEST(EmitterSplit, UpperBoundHoldsAtRandomPoints) {
 // A row of 20 lamps over a 40 m corridor floor, and one far, weak lamp.
 struct Corridor {
   std::vector<Emitter> lamps;
-  std::vector<Vec3d> floor = floorRectangle(0, 0, 40, 2.5);
+  std::vector<Vec3d> floor = testing::rectangleUp(0, 40, 0, 2.5, 0);
   Corridor() {
     for (int k = 0; k < 20; ++k)
       lamps.push_back(downlight(1 + 2 * k, 1.25, 2.6, 0.3, 1000));
@@ -62,7 +56,7 @@ TEST(EmitterSplit, APartitionWhoseBudgetAddsUpToTheTolerance) {
   const double tau = 0.05;
   // A short stretch of the floor: two lamps above it dominate, the far
   // ones are minor.
-  const std::vector<Vec3d> patch = floorRectangle(10, 0, 12, 2.5);
+  const std::vector<Vec3d> patch = testing::rectangleUp(10, 12, 0, 2.5, 0);
   const EmitterSplit s = splitEmitters(c.lamps, patch, tau, {});
   std::vector<std::size_t> all;
   for (const auto* list : {&s.dominant, &s.merged, &s.skipped})
@@ -146,7 +140,7 @@ TEST(EmitterSplit, IndicesAreTheCallersWithCulledEmitters) {
   std::vector<Emitter> lamps = {downlight(0, 0, -1, 0.3, 100)};  // under the floor
   lamps.push_back(downlight(0, 0, 2, 0.3, 100));
   lamps.push_back(downlight(1, 0, 2, 0.3, 100));
-  const SurfaceInput floor{"floor", floorRectangle(-1, -1, 2, 1), 0};
+  const SurfaceInput floor{"floor", testing::rectangleUp(-1, 2, -1, 1, 0), 0};
   const SurfaceSolution s = solveDirect(lamps, {&floor, 1}, {})[0];
   EXPECT_EQ(s.culledEmitters, 1u);
   std::vector<std::size_t> used = s.split.dominant;

@@ -9,37 +9,12 @@
 #include <random>
 
 #include "solver/direct.h"
+#include "tests/solver/lagrange_cell.h"
 
 namespace isolux {
 namespace {
 
-// The standard Lagrange quadratic weights on 0, 1/2, 1, and the 9-node
-// quadrilateral's weights in the conventional node order (face_mesh.h),
-// written from the definition rather than from the code under test.
-double quadratic(int node, double x) {
-  switch (node) {
-    case 0:
-      return 2 * (x - 0.5) * (x - 1);
-    case 1:
-      return 4 * x * (1 - x);
-    default:
-      return 2 * x * (x - 0.5);
-  }
-}
-
-double interpolate(const FaceMesh& mesh, const FaceMeshCell& c, double x, double y) {
-  const std::vector<double>& e = mesh.irradiance;
-  if (c.nodeCount == 4) {
-    return (1 - x) * (1 - y) * e[c.nodes[0]] + x * (1 - y) * e[c.nodes[1]] + x * y * e[c.nodes[2]] +
-           (1 - x) * y * e[c.nodes[3]];
-  }
-  constexpr int kAt[9][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 0},
-                             {2, 1}, {1, 2}, {0, 1}, {1, 1}};
-  double sum = 0;
-  for (int k = 0; k < 9; ++k)
-    sum += quadratic(kAt[k][0], x) * quadratic(kAt[k][1], y) * e[c.nodes[k]];
-  return sum;
-}
+using testing::interpolateCell;
 
 const std::vector<Emitter> kLamp = {PolygonEmitter::fromVertices(
     {{-0.5, -0.5, 2.5}, {-0.5, 0.5, 2.5}, {0.5, 0.5, 2.5}, {0.5, -0.5, 2.5}}, 100)};
@@ -71,7 +46,8 @@ void expectMeshIsTheInterpolant(const FaceReconstruction& field, std::span<const
     for (int n = 0; n < 8; ++n) {
       const double x = unit(rng), y = unit(rng);
       const double expected = field(s0 + x * (s1 - s0), t0 + y * (t1 - t0));
-      EXPECT_NEAR(interpolate(mesh, c, x, y), expected, 1e-12 * std::abs(expected) + 1e-300)
+      EXPECT_NEAR(interpolateCell(mesh.irradiance, c, x, y), expected,
+                  1e-12 * std::abs(expected) + 1e-300)
           << "cell " << k << " degrees " << c.degreeU << c.degreeV;
     }
   }

@@ -12,27 +12,12 @@
 #include <random>
 
 #include "sampling/face_reconstruction.h"
+#include "tests/solver/lagrange_cell.h"
 
 namespace isolux {
 namespace {
 
-// The Lagrange weights on 0, 1/2, 1 and the quadrilaterals' interpolants in
-// the conventional node order (solver/face_mesh.h), from the definition.
-double quadratic(int node, double x) {
-  return node == 0 ? 2 * (x - 0.5) * (x - 1) : node == 1 ? 4 * x * (1 - x) : 2 * x * (x - 0.5);
-}
-
-double interpolate(const std::vector<double>& e, const FaceMeshCell& c, double x, double y) {
-  if (c.nodeCount == 4)
-    return (1 - x) * (1 - y) * e[c.nodes[0]] + x * (1 - y) * e[c.nodes[1]] + x * y * e[c.nodes[2]] +
-           (1 - x) * y * e[c.nodes[3]];
-  constexpr int kAt[9][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 0},
-                             {2, 1}, {1, 2}, {0, 1}, {1, 1}};
-  double sum = 0;
-  for (int k = 0; k < 9; ++k)
-    sum += quadratic(kAt[k][0], x) * quadratic(kAt[k][1], y) * e[c.nodes[k]];
-  return sum;
-}
+using testing::interpolateCell;
 
 const std::vector<Emitter> kLamp = {PolygonEmitter::fromVertices(
     {{-0.5, -0.5, 2.5}, {-0.5, 0.5, 2.5}, {0.5, 0.5, 2.5}, {0.5, -0.5, 2.5}}, 100)};
@@ -74,8 +59,8 @@ TEST(RefinedMesh, TensorCellsKeepTheReconstructionAndFollowTheAddedField) {
       const double expected = field(s, t);
       largest = std::max(largest, expected);
       worstDirect =
-          std::max(worstDirect, std::abs(interpolate(mesh.irradiance, c, x, y) - expected));
-      worstAdded = std::max(worstAdded, std::abs(interpolate(coneAtNodes, c, x, y) -
+          std::max(worstDirect, std::abs(interpolateCell(mesh.irradiance, c, x, y) - expected));
+      worstAdded = std::max(worstAdded, std::abs(interpolateCell(coneAtNodes, c, x, y) -
                                                  cone(field.frame().point(s, t))));
     }
   }
