@@ -8,7 +8,8 @@ add_executable(isolux main.cpp arguments.cpp batch_summary.cpp child_process.cpp
                       reproduce_images.cpp reproduce_tables.cpp render_view.cpp commands/batch.cpp
                       commands/compare.cpp commands/export.cpp commands/info.cpp commands/irradiance.cpp
                       commands/line.cpp commands/probe.cpp commands/reference.cpp
-                      commands/render.cpp commands/reproduce.cpp commands/solve.cpp interreflection.cpp shadows.cpp)
+                      commands/render.cpp commands/reproduce.cpp commands/solve.cpp interreflection.cpp shadows.cpp
+                      solve_report.cpp)
 find_package(TBB REQUIRED)
 target_link_libraries(isolux PRIVATE isolux_io isolux_solver nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(isolux PRIVATE ISOLUX_VERSION="${PROJECT_VERSION}")

@@ -3,7 +3,6 @@
 // 4.2, solver/direct.h), written as DIR/field.vtu (io/field_vtk.h, for
 // ParaView and `isolux probe`) and DIR/report.json. See docs/cli.md and
 // docs/outputs.md.
-#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -27,6 +26,7 @@
 #include "app/progress.h"
 #include "app/render_view.h"
 #include "app/shadows.h"
+#include "app/solve_report.h"
 #include "core/cancellation.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -137,18 +137,6 @@ constexpr long long kMaxBudget = 1000000;  // samples per face
   throw UsageError("solve: " + problem);
 }
 
-const char* methodName(DirectOptions::Method method) {
-  switch (method) {
-    case DirectOptions::kUniformLinear:
-      return "uniform-linear";
-    case DirectOptions::kUniformQuadratic:
-      return "uniform-quadratic";
-    case DirectOptions::kStructured:
-      break;
-  }
-  return "structured";
-}
-
 // The method and its parameters: the options, else the scene's settings.
 // Each option is refused where it has no meaning rather than silently
 // ignored; a setting that does not apply to the method chosen on the
@@ -205,157 +193,8 @@ DirectOptions parseOptions(const Arguments& arguments, const SceneSettings& sett
   return options;
 }
 
-// The largest resident set size of this process so far, in bytes (Linux
-// reports ru_maxrss in KiB).
-long long peakMemoryBytes() {
-  rusage usage{};
-  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0;
-  return static_cast<long long>(usage.ru_maxrss) * 1024;
-}
-
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-using Json = nlohmann::ordered_json;  // keys in the documented order
-
-Json evaluationsJson(const EvaluationCounts& e) {
-  return {{"value", e.values}, {"derivative", e.derivatives}};
-}
-
-Json rgbJson(const Rgb& c) {
-  return Json::array({c.r, c.g, c.b});
-}
-
-// The figures of an interreflection pass that ran (docs/outputs.md).
-Json interreflectionFigures(const IndirectSolution& s, double elementSize) {
-  return {{"ran", true},
-          {"reason", "some reflectance is above zero"},
-          {"element_size", elementSize},
-          {"elements", s.mesh.elements.size()},
-          {"shots", s.shots},
-          {"converged", s.converged},
-          {"unshot_ratio", s.unshotRatio},
-          {"visibility", s.visibility},
-          {"seconds", s.seconds},
-          {"balance",
-           {{"injected", rgbJson(s.balance.injected)},
-            {"absorbed", rgbJson(s.balance.absorbed)},
-            {"escaped", rgbJson(s.balance.escaped)},
-            {"unshot", rgbJson(s.balance.unshot)},
-            {"relative_residual", s.balance.relativeResidual()}}}};
-}
-
-// The interreflection pass's figures (docs/outputs.md); null `s`: turned
-// off.
-Json interreflectionJson(const IndirectSolution* s, double elementSize) {
-  if (!s) return {{"ran", false}, {"reason", "--no-interreflection"}};
-  if (s->skipped) return {{"ran", false}, {"reason", "every reflectance is zero"}};
-  return interreflectionFigures(*s, elementSize);
-}
-
-struct Phases {
-  double read = 0, solve = 0, write = 0;  // s
-};
-
-// The documented report (docs/outputs.md).
-Json reportJson(const Scene& scene, const DirectOptions& options,
-                const std::vector<Receiver>& receivers, const std::vector<SurfaceSolution>& solved,
-                std::size_t emitters, const Phases& phases, const SolveShadows* shadows) {
-  const bool bounded = options.method == DirectOptions::kStructured;
-  Json surfaces = Json::array();
-  EvaluationCounts total;
-  std::size_t cells = 0;
-  double maxBound = 0, seconds = 0;
-  std::size_t culledPairs = 0, mergedPairs = 0, budgetSkipped = 0;
-  for (std::size_t k = 0; k < solved.size(); ++k) {
-    const FaceReconstruction& field = solved[k].field;
-    double bound = 0;
-    for (const FaceCell& c : field.cells())
-      bound = std::max(bound, c.bound);
-    EvaluationCounts evaluations = field.evaluations();
-    evaluations += solved[k].channelEvaluations;
-    const EmitterSplit& split = solved[k].split;
-    evaluations += split.evaluations;
-    std::size_t surfaceCells = field.cells().size();
-    Json shadow = nullptr;
-    if (shadows && shadows->counts[k].shadowed) {
-      const SolveShadows::Counts& c = shadows->counts[k];
-      // The shadowed field's values beyond the structured reconstruction's.
-      evaluations.values += c.evaluations - field.evaluations().total();
-      surfaceCells = c.triangles;
-      shadow = {{"discontinuity_segments", c.segments},
-                {"mesh_faces", c.faces},
-                {"triangles", c.triangles},
-                {"unresolved_triangles", c.unresolved}};
-    }
-    surfaces.push_back(
-        {{"id", receivers[k].id},
-         {"name", receivers[k].name},
-         {"faces", receivers[k].faces.size()},
-         {"evaluations", evaluationsJson(evaluations)},
-         {"cells", surfaceCells},
-         {"max_error_bound", bounded ? Json(bound) : Json(nullptr)},
-         {"shadows", shadow},
-         {"skipped_emitters", solved[k].culledEmitters},
-         {"emitter_groups", bounded ? Json{{"dominant", split.dominant},
-                                           {"merged", split.merged.size()},
-                                           {"skipped", split.skipped.size()},
-                                           {"skipped_bound", split.skippedBound},
-                                           {"dominant_tolerance", split.dominantTolerance}}
-                                    : Json(nullptr)},
-         {"seconds", solved[k].seconds}});
-    culledPairs += solved[k].culledEmitters;
-    mergedPairs += split.merged.size();
-    budgetSkipped += split.skipped.size();
-    total += evaluations;
-    cells += surfaceCells;
-    maxBound = std::max(maxBound, bound);
-    seconds += solved[k].seconds;
-  }
-  Json out;
-  out["method"] = methodName(options.method);
-  out["tolerance"] = bounded ? Json(options.tolerance) : Json(nullptr);
-  out["budget"] = bounded ? Json(nullptr) : Json(options.budget);
-  out["unit"] = irradianceUnit(scene.units);
-  out["scene"] = scene.path;
-  out["field"] = "field.vtu";
-  out["emitters"] = emitters;
-  out["surfaces"] = std::move(surfaces);
-  out["totals"] = {{"surfaces", solved.size()},
-                   {"evaluations", evaluationsJson(total)},
-                   {"cells", cells},
-                   {"max_error_bound", bounded ? Json(maxBound) : Json(nullptr)},
-                   {"seconds", seconds}};
-  out["phases"] = {{"read", phases.read}, {"solve", phases.solve}, {"write", phases.write}};
-  // What the solve did not compute, and why (docs/outputs.md).
-  std::size_t unshadowed = 0;
-  if (shadows)
-    for (const SolveShadows::Counts& c : shadows->counts)
-      unshadowed += !c.shadowed;
-  out["skipped"] = {
-      {"emitter_receiver_pairs", culledPairs},
-      {"emitter_receiver_pairs_reason",
-       "the emitter cannot light the receiver: it lies behind the receiver's plane or the "
-       "receiver behind its own (back-face and horizon culling)"},
-      {"emitters_below_budget", budgetSkipped},
-      {"emitters_below_budget_reason",
-       "the emitters' summed upper bound on the receiver is within a tenth of the error budget "
-       "at its lowest level: left out of the reconstruction, the bound added to every cell's"},
-      {"merged_emitter_receiver_pairs", mergedPairs},
-      {"merged_emitter_receiver_pairs_reason",
-       "minor emitters: summed into one interpolant per receiver instead of one "
-       "reconstruction each (solver/emitter_split.h)"},
-      {"receivers_without_shadows", shadows ? Json(unshadowed) : Json(nullptr)},
-      {"receivers_without_shadows_reason",
-       "no occluder in the shaft of any emitter that can light the receiver: no discontinuity "
-       "mesh is built"}};
-  out["visibility"] = shadows ? "exact" : "none needed";
-  out["discontinuities"] =
-      shadows && !shadows->lines.empty() ? Json("discontinuities.vtp") : Json(nullptr);
-  out["warnings"] = scene.warnings;
-  out["dropped_faces"] = scene.droppedFaces;
-  return out;
 }
 
 // Takes "--render [VIEW.exr]" (or "--render=VIEW.exr") out of `args`, which
@@ -391,68 +230,6 @@ struct SolveFiles {
   const std::optional<std::string>& render;
   const ViewFiles& view;
 };
-
-// The element baseline's figures (docs/outputs.md): the structured
-// report's keys where they have a meaning, null where not (no tolerance,
-// no bounds).
-Json elementReportJson(const Scene& scene, const ElementSolveOptions& options,
-                       std::span<const Receiver> receivers, const ElementSolve& solved,
-                       const Phases& phases, const char* visibility) {
-  Json surfaces = Json::array();
-  std::uint64_t evaluations = 0, culled = 0;
-  std::size_t cells = 0;
-  for (std::size_t k = 0; k < receivers.size(); ++k) {
-    const std::uint64_t e = solved.direct.evaluations[k];
-    surfaces.push_back({{"id", receivers[k].id},
-                        {"name", receivers[k].name},
-                        {"faces", receivers[k].faces.size()},
-                        {"evaluations", {{"value", e}, {"derivative", 0}}},
-                        {"cells", solved.triangles[k].cells.size()},
-                        {"max_error_bound", nullptr},
-                        {"shadows", nullptr},
-                        {"skipped_emitters", solved.direct.culledEmitters[k]},
-                        {"seconds", nullptr}});
-    evaluations += e;
-    culled += solved.direct.culledEmitters[k];
-    cells += solved.triangles[k].cells.size();
-  }
-  Json out;
-  out["method"] = "elements";
-  out["tolerance"] = nullptr;
-  out["budget"] = nullptr;
-  out["unit"] = irradianceUnit(scene.units);
-  out["scene"] = scene.path;
-  out["field"] = "field.vtu";
-  out["emitters"] = scene.emitters().size();
-  out["surfaces"] = std::move(surfaces);
-  out["totals"] = {{"surfaces", receivers.size()},
-                   {"evaluations", {{"value", evaluations}, {"derivative", 0}}},
-                   {"cells", cells},
-                   {"max_error_bound", nullptr},
-                   {"seconds", solved.directSeconds}};
-  out["phases"] = {{"read", phases.read}, {"solve", phases.solve}, {"write", phases.write}};
-  // Over every mesh surface, the emitters' own (which reflect) included.
-  std::uint64_t allEvaluations = 0;
-  for (std::uint64_t e : solved.direct.evaluations)
-    allEvaluations += e;
-  out["elements"] = {
-      {"element_size", options.elementSize},     {"elements", solved.mesh.elements.size()},
-      {"vertices", solved.mesh.vertices.size()}, {"evaluations", allEvaluations},
-      {"shadow_rays", solved.direct.shadowRays}, {"backprojections", solved.direct.backprojections},
-      {"direct_seconds", solved.directSeconds}};
-  out["skipped"] = {
-      {"emitter_receiver_pairs", culled},
-      {"emitter_receiver_pairs_reason",
-       "the emitter cannot light the receiver: it lies behind the receiver's plane or the "
-       "receiver behind its own (back-face and horizon culling)"},
-      {"receivers_without_shadows", nullptr},
-      {"receivers_without_shadows_reason", "no discontinuity meshes in the element baseline"}};
-  out["visibility"] = visibility;
-  out["discontinuities"] = nullptr;
-  out["warnings"] = scene.warnings;
-  out["dropped_faces"] = scene.droppedFaces;
-  return out;
-}
 
 // `--method elements`: the uniform element-meshing baseline
 // (app/element_solve.h), everything read and checked but the output

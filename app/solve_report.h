@@ -1,0 +1,46 @@
+// The report.json of `isolux solve` (docs/outputs.md): the structured and
+// uniform methods' report, the element baseline's, the interreflection
+// figures, and the process's peak memory. Split out of app/commands/solve.cpp.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <span>
+#include <vector>
+
+#include "app/element_solve.h"
+#include "app/shadows.h"
+#include "io/receivers.h"
+#include "io/scene.h"
+#include "solver/direct.h"
+#include "solver/radiosity.h"
+
+namespace isolux {
+
+using Json = nlohmann::ordered_json;  // keys in the documented order
+
+// Wall time of the command's phases (report.json `phases`).
+struct Phases {
+  double read = 0, solve = 0, write = 0;  // s
+};
+
+// The method's name as the command line spells it.
+const char* methodName(DirectOptions::Method method);
+
+// The largest resident set size of this process so far, in bytes.
+long long peakMemoryBytes();
+
+// The interreflection pass's figures; null `s`: turned off.
+Json interreflectionJson(const IndirectSolution* s, double elementSize);
+
+// The documented report of the structured and uniform methods.
+Json reportJson(const Scene& scene, const DirectOptions& options,
+                const std::vector<Receiver>& receivers, const std::vector<SurfaceSolution>& solved,
+                std::size_t emitters, const Phases& phases, const SolveShadows* shadows);
+
+// The element baseline's report: the structured report's keys where they
+// have a meaning, null where not.
+Json elementReportJson(const Scene& scene, const ElementSolveOptions& options,
+                       std::span<const Receiver> receivers, const ElementSolve& solved,
+                       const Phases& phases, const char* visibility);
+
+}  // namespace isolux
