@@ -23,6 +23,17 @@
 
 namespace isolux::cli_testing {
 
+// A 2 m cube seen from inside: every face towards the centre, the ceiling
+// emitting (reflectance 0), the other faces reflecting 0.5. A convex
+// enclosure, so no visibility is needed (the interreflection tests' scene).
+inline constexpr const char* kClosedCube = R"({"isolux": 1, "surfaces": [
+  {"name": "ceiling", "emission": 10, "vertices": [[0,0,2],[0,2,2],[2,2,2],[2,0,2]]},
+  {"name": "floor", "reflectance": 0.5, "vertices": [[0,0,0],[2,0,0],[2,2,0],[0,2,0]]},
+  {"name": "south", "reflectance": 0.5, "vertices": [[0,0,0],[0,0,2],[2,0,2],[2,0,0]]},
+  {"name": "north", "reflectance": 0.5, "vertices": [[0,2,0],[2,2,0],[2,2,2],[0,2,2]]},
+  {"name": "west", "reflectance": 0.5, "vertices": [[0,0,0],[0,2,0],[0,2,2],[0,0,2]]},
+  {"name": "east", "reflectance": 0.5, "vertices": [[2,0,0],[2,0,2],[2,2,2],[2,2,0]]}]})";
+
 struct Result {
   int status = -1;
   std::string out, err;

@@ -33,16 +33,6 @@ double exactOnFloor(const Vec3d& x) {
   return 3 * polygonFactor(kLamp, {0, 0, -1}, x, {0, 0, 1});
 }
 
-// The 2 m cube of interreflection_cli_test.cpp: the ceiling emits, the
-// other faces reflect 0.5; a convex enclosure.
-constexpr const char* kCube = R"({"isolux": 1, "surfaces": [
-  {"name": "ceiling", "emission": 10, "vertices": [[0,0,2],[0,2,2],[2,2,2],[2,0,2]]},
-  {"name": "floor", "reflectance": 0.5, "vertices": [[0,0,0],[2,0,0],[2,2,0],[0,2,0]]},
-  {"name": "south", "reflectance": 0.5, "vertices": [[0,0,0],[0,0,2],[2,0,2],[2,0,0]]},
-  {"name": "north", "reflectance": 0.5, "vertices": [[0,2,0],[2,2,0],[2,2,2],[0,2,2]]},
-  {"name": "west", "reflectance": 0.5, "vertices": [[0,0,0],[0,2,0],[0,2,2],[0,0,2]]},
-  {"name": "east", "reflectance": 0.5, "vertices": [[2,0,0],[2,0,2],[2,2,2],[2,2,0]]}]})";
-
 // The lamp over the floor with a 0.8 m two-sided panel at 0.8 m between
 // them: an umbra on the floor within 0.28 m (in x and y) of its centre.
 constexpr const char* kShadowed = R"({"isolux": 1, "surfaces": [
@@ -98,7 +88,7 @@ TEST_F(ElementSolveCli, NodesCarryTheExactKernelAndCompareSeesConvergence) {
 }
 
 TEST_F(ElementSolveCli, InterreflectionOnTheSameElementsBalances) {
-  write("cube.json", kCube);
+  write("cube.json", cli_testing::kClosedCube);
   cli_testing::Result r =
       run("solve cube.json --method elements --element-size 0.4 --out el --quiet");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -20,21 +20,10 @@ namespace {
 
 using nlohmann::json;
 
-// A 2 m cube seen from inside: every face towards the centre, the ceiling
-// emitting (reflectance 0), the other faces reflecting 0.5. A convex
-// enclosure, so no visibility is needed.
-constexpr const char* kCube = R"({"isolux": 1, "surfaces": [
-  {"name": "ceiling", "emission": 10, "vertices": [[0,0,2],[0,2,2],[2,2,2],[2,0,2]]},
-  {"name": "floor", "reflectance": 0.5, "vertices": [[0,0,0],[2,0,0],[2,2,0],[0,2,0]]},
-  {"name": "south", "reflectance": 0.5, "vertices": [[0,0,0],[0,0,2],[2,0,2],[2,0,0]]},
-  {"name": "north", "reflectance": 0.5, "vertices": [[0,2,0],[2,2,0],[2,2,2],[0,2,2]]},
-  {"name": "west", "reflectance": 0.5, "vertices": [[0,0,0],[0,2,0],[0,2,2],[0,0,2]]},
-  {"name": "east", "reflectance": 0.5, "vertices": [[2,0,0],[2,0,2],[2,2,2],[2,2,0]]}]})";
-
 class InterreflectionCli : public cli_testing::CliFixture {};
 
 TEST_F(InterreflectionCli, ReflectedLightIsAddedAndTheBalanceCloses) {
-  write("cube.json", kCube);
+  write("cube.json", cli_testing::kClosedCube);
   cli_testing::Result r = run("solve cube.json --out direct --quiet --no-interreflection");
   ASSERT_EQ(r.status, 0) << r.err;
   r = run("solve cube.json --out total --quiet --element-size 0.5");
@@ -96,7 +85,7 @@ TEST_F(InterreflectionCli, ReflectedLightIsAddedAndTheBalanceCloses) {
 // --interreflection, the old way to ask for the pass, is still accepted:
 // the same numbers as the default.
 TEST_F(InterreflectionCli, TheOldFlagGivesTheDefault) {
-  write("cube.json", kCube);
+  write("cube.json", cli_testing::kClosedCube);
   ASSERT_EQ(run("solve cube.json --out a --quiet --element-size 0.7").status, 0);
   ASSERT_EQ(run("solve cube.json --out b --quiet --element-size 0.7 --interreflection").status, 0);
   const FieldFile a = readFieldVtu((dir / "a/field.vtu").string());
@@ -107,7 +96,7 @@ TEST_F(InterreflectionCli, TheOldFlagGivesTheDefault) {
 // Without --element-size: about 400 elements over the scene's area A, edge
 // sqrt(4 A / 400) (docs/cli.md); the cube's six 2 x 2 m faces: A = 24 m^2.
 TEST_F(InterreflectionCli, DefaultElementSizeFollowsTheArea) {
-  write("cube.json", kCube);
+  write("cube.json", cli_testing::kClosedCube);
   ASSERT_EQ(run("solve cube.json --out out --quiet").status, 0);
   const json pass = json::parse(read("out/report.json"))["interreflection"];
   EXPECT_NEAR(pass["element_size"].get<double>(), std::sqrt(4 * 24.0 / 400), 1e-12);
@@ -146,7 +135,7 @@ TEST_F(InterreflectionCli, OccludedScenesUseShadowRays) {
 }
 
 TEST_F(InterreflectionCli, OptionsAreValidated) {
-  write("cube.json", kCube);
+  write("cube.json", cli_testing::kClosedCube);
   for (const char* args :
        {"--no-interreflection --element-size 0.5", "--no-interreflection --unshot 0.01",
         "--interreflection --no-interreflection", "--element-size 0", "--unshot 1"}) {

@@ -18,15 +18,10 @@
 namespace isolux {
 namespace {
 
-Emitter squareLamp(double x, double y, double z, double half, double radiance) {
-  return PolygonEmitter::fromVertices(
-      testing::rectangleDown(x - half, x + half, y - half, y + half, z), radiance);
-}
-
 TEST(SumOf, IsTheSumOfThePartsInterpolantsEverywhere) {
   const std::vector<Vec3d> floor = testing::rectangleUp(0, 6, 0, 4, 0);
-  const std::vector<Emitter> a = {squareLamp(1.2, 1.0, 2.5, 0.3, 100)};
-  const std::vector<Emitter> b = {squareLamp(4.5, 3.1, 1.5, 0.2, 300)};
+  const std::vector<Emitter> a = {testing::squareLampDown(1.2, 1.0, 2.5, 0.3, 100)};
+  const std::vector<Emitter> b = {testing::squareLampDown(4.5, 3.1, 1.5, 0.2, 300)};
   const std::vector<Emitter> c = {DiscEmitter{{3, 2, 2}, {0, 0, -1}, 0.25, 50}};
   LineOptions line;
   line.tolerance = 0.01;  // many quadratic and linear segments
@@ -71,7 +66,7 @@ TEST(SumOf, IsTheSumOfThePartsInterpolantsEverywhere) {
 
 TEST(SumOf, OnePartWithoutExtraIsThatPart) {
   const std::vector<Vec3d> floor = testing::rectangleUp(0, 3, 0, 2, 0);
-  const std::vector<Emitter> a = {squareLamp(1, 1, 2, 0.3, 100)};
+  const std::vector<Emitter> a = {testing::squareLampDown(1, 1, 2, 0.3, 100)};
   const FaceReconstruction p = reconstructFace(a, floor, {});
   const FaceReconstruction parts[] = {p};
   const FaceReconstruction s = sumOf(parts);
@@ -85,7 +80,7 @@ TEST(SumOf, OnePartWithoutExtraIsThatPart) {
 // on a raster.
 TEST(FaceLines, ThroughTheMaximumResolvesAnOffCentrePeak) {
   const std::vector<Vec3d> floor = testing::rectangleUp(0, 12, 0, 12, 0);
-  const std::vector<Emitter> lamp = {squareLamp(1.5, 1.5, 3, 0.15, 1000)};
+  const std::vector<Emitter> lamp = {testing::squareLampDown(1.5, 1.5, 3, 0.15, 1000)};
   LineOptions line;
   line.tolerance = 0.05;
   const FaceRaster raster = exactRaster(lamp, floor, 96);
@@ -110,7 +105,7 @@ TEST(FaceLines, ThroughTheMaximumResolvesAnOffCentrePeak) {
 // finds those cells and refines them until the raster is within it.
 TEST(VerifyCells, RefinesWhereTheTensorProductMissesTheTolerance) {
   const std::vector<Vec3d> wall = {{0, 0, 0}, {0, 0, 3}, {12, 0, 3}, {12, 0, 0}};  // faces +y
-  const std::vector<Emitter> lamp = {squareLamp(3.75, 0.75, 3, 0.15, 1000)};
+  const std::vector<Emitter> lamp = {testing::squareLampDown(3.75, 0.75, 3, 0.15, 1000)};
   LineOptions line;
   line.tolerance = 0.05;
   const FaceRaster raster = exactRaster(lamp, wall, 96);
@@ -135,7 +130,7 @@ TEST(VerifyCells, RefinesWhereTheTensorProductMissesTheTolerance) {
     }
   // A face already within the tolerance is left as it is.
   const std::vector<Vec3d> floor = testing::rectangleUp(0, 4, 0, 3, 0);
-  const std::vector<Emitter> above = {squareLamp(2, 1.5, 2.5, 0.5, 100)};
+  const std::vector<Emitter> above = {testing::squareLampDown(2, 1.5, 2.5, 0.5, 100)};
   FaceReconstruction easy = reconstructFace(above, floor, line, FaceLines::kThroughMaximum);
   const std::size_t cellsBefore = easy.cells().size();
   EXPECT_EQ(easy.verifyCells(above, line, 4), 0u);
@@ -146,7 +141,8 @@ TEST(VerifyCells, RefinesWhereTheTensorProductMissesTheTolerance) {
 // within it are accepted whatever the relative rule, and the line still
 // reports convergence.
 TEST(LineOptions, AnAbsoluteAllowanceAcceptsSegmentsWithinIt) {
-  const std::vector<Emitter> lamps = {squareLamp(1, 0, 2, 0.3, 100), squareLamp(3, 0, 2, 0.3, 100)};
+  const std::vector<Emitter> lamps = {testing::squareLampDown(1, 0, 2, 0.3, 100),
+                                      testing::squareLampDown(3, 0, 2, 0.3, 100)};
   LineFunction line(lamps, {0, 0, 0}, {4, 0, 0}, {0, 0, 1});
   LineOptions strict;
   strict.tolerance = 1e-4;

@@ -63,6 +63,13 @@ inline std::vector<Vec3d> rectangleDown(double x0, double x1, double y0, double 
   return {{x0, y0, z}, {x0, y1, z}, {x1, y1, z}, {x1, y0, z}};
 }
 
+// A square emitter of half-side `half` centred at (x, y) at height z,
+// facing down, of radiance L.
+inline PolygonEmitter squareLampDown(double x, double y, double z, double half, double radiance) {
+  return PolygonEmitter::fromVertices(rectangleDown(x - half, x + half, y - half, y + half, z),
+                                      radiance);
+}
+
 // The same rectangle facing up (+z), as a floor or a panel's top.
 inline std::vector<Vec3d> rectangleUp(double x0, double x1, double y0, double y1, double z) {
   return {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};

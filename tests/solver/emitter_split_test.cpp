@@ -20,17 +20,12 @@
 namespace isolux {
 namespace {
 
-Emitter downlight(double x, double y, double z, double half, double radiance) {
-  return PolygonEmitter::fromVertices(
-      testing::rectangleDown(x - half, x + half, y - half, y + half, z), radiance);
-}
-
 TEST(EmitterSplit, UpperBoundHoldsAtRandomPoints) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-3, 3), h(0.05, 3);
   for (int trial = 0; trial < 50; ++trial) {
     const Emitter e = trial % 2
-                          ? downlight(u(rng), u(rng), h(rng), 0.3, 500)
+                          ? testing::squareLampDown(u(rng), u(rng), h(rng), 0.3, 500)
                           : Emitter{DiscEmitter{{u(rng), u(rng), h(rng)}, {0, 0, -1}, 0.2, 700}};
     const std::vector<Vec3d> floor = testing::rectangleUp(-2, 1.5, -1, 2, 0);
     const double bound = irradianceUpperBound(e, floor);
@@ -46,8 +41,8 @@ struct Corridor {
   std::vector<Vec3d> floor = testing::rectangleUp(0, 40, 0, 2.5, 0);
   Corridor() {
     for (int k = 0; k < 20; ++k)
-      lamps.push_back(downlight(1 + 2 * k, 1.25, 2.6, 0.3, 1000));
-    lamps.push_back(downlight(120, 1.25, 2.6, 0.05, 10));  // 80 m beyond the end
+      lamps.push_back(testing::squareLampDown(1 + 2 * k, 1.25, 2.6, 0.3, 1000));
+    lamps.push_back(testing::squareLampDown(120, 1.25, 2.6, 0.05, 10));  // 80 m beyond the end
   }
 };
 
@@ -137,9 +132,9 @@ TEST(EmitterSplit, DominantPlusMergedMeetsTheToleranceOnACorridorFloor) {
 
 // The split's indices are the caller's, with culled emitters counted.
 TEST(EmitterSplit, IndicesAreTheCallersWithCulledEmitters) {
-  std::vector<Emitter> lamps = {downlight(0, 0, -1, 0.3, 100)};  // under the floor
-  lamps.push_back(downlight(0, 0, 2, 0.3, 100));
-  lamps.push_back(downlight(1, 0, 2, 0.3, 100));
+  std::vector<Emitter> lamps = {testing::squareLampDown(0, 0, -1, 0.3, 100)};  // under the floor
+  lamps.push_back(testing::squareLampDown(0, 0, 2, 0.3, 100));
+  lamps.push_back(testing::squareLampDown(1, 0, 2, 0.3, 100));
   const SurfaceInput floor{"floor", testing::rectangleUp(-1, 2, -1, 1, 0), 0};
   const SurfaceSolution s = solveDirect(lamps, {&floor, 1}, {})[0];
   EXPECT_EQ(s.culledEmitters, 1u);
