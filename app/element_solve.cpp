@@ -118,6 +118,9 @@ ElementSolve solveElements(const Scene& scene, std::span<const Receiver> receive
   };
   RadiosityOptions radiosity = options.radiosity;
   radiosity.elementSize = options.elementSize;
+  // The baseline is element meshing as it is done: Gouraud averages of the
+  // elements' values, no final gather.
+  radiosity.finalGather = false;
   out.indirect = solveIndirect(surfaces, radiosity, &direct);
   return out;
 }

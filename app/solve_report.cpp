@@ -47,6 +47,12 @@ Json interreflectionFigures(const IndirectSolution& s, double elementSize) {
           {"unshot_ratio", s.unshotRatio},
           {"visibility", s.visibility},
           {"seconds", s.seconds},
+          {"final_gather", s.gather.points == 0 ? Json(nullptr)
+                                                : Json{{"points", s.gather.points},
+                                                       {"triangles", s.gather.triangles},
+                                                       {"rounds", s.gather.rounds},
+                                                       {"converged", s.gather.converged},
+                                                       {"seconds", s.gather.seconds}}},
           {"balance",
            {{"injected", rgbJson(s.balance.injected)},
             {"absorbed", rgbJson(s.balance.absorbed)},

@@ -68,8 +68,10 @@ class CountingVisibility final : public ElementVisibility {
   explicit CountingVisibility(std::shared_ptr<const ElementVisibility> inner)
       : inner_(std::move(inner)) {}
   std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
-                                       const ElementMesh& mesh) const override {
-    return std::make_unique<Shot>(inner_->shot(shooter, shooterSurface, mesh), *this);
+                                       const ElementMesh& mesh,
+                                       std::span<const char> receivers = {}) const override {
+    return std::make_unique<Shot>(inner_->shot(shooter, shooterSurface, mesh, receivers), *this,
+                                  mesh);
   }
   std::string_view name() const override { return inner_->name(); }
   double workerShare() const {
@@ -82,13 +84,14 @@ class CountingVisibility final : public ElementVisibility {
 
  private:
   struct Shot final : ShotVisibility {
-    Shot(std::unique_ptr<ShotVisibility> shot, const CountingVisibility& counting)
-        : inner(std::move(shot)), owner(counting) {}
-    double factor(std::size_t element) const override {
+    Shot(std::unique_ptr<ShotVisibility> shot, const CountingVisibility& counting,
+         const ElementMesh& mesh)
+        : ShotVisibility(mesh), inner(std::move(shot)), owner(counting) {}
+    double factorAt(const ReceivingPoint& receiver) const override {
       const int thread = tbb::this_task_arena::current_thread_index();
       owner.calls_[static_cast<std::size_t>(std::clamp(thread, 0, 7))].fetch_add(
           1, std::memory_order_relaxed);
-      return inner->factor(element);
+      return inner->factorAt(receiver);
     }
     std::unique_ptr<ShotVisibility> inner;
     const CountingVisibility& owner;

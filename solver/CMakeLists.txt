@@ -14,7 +14,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(isolux_solver STATIC direct.cpp direct_light.cpp element_direct.cpp
                                  element_footprints.cpp emitter_split.cpp enclosure.cpp face_mesh.cpp
-                                 indirect_field.cpp monte_carlo.cpp path_tracer.cpp radiosity.cpp
+                                 indirect_field.cpp indirect_gather.cpp indirect_refinement.cpp monte_carlo.cpp path_tracer.cpp radiosity.cpp
                                  radiosity_dense.cpp radiosity_elements.cpp
                                  radiosity_visibility.cpp ray_scene.cpp refined_mesh.cpp ray_visibility.cpp
                                  shadow_segment.cpp shadowed_direct.cpp shot_occluders.cpp)

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
+
+#include "core/error.h"
 
 namespace isolux {
 
@@ -84,16 +87,7 @@ IndirectField::IndirectField(const ElementMesh& mesh, std::size_t surface,
     }
     triangles_.push_back(t);
   }
-  const auto noFeet = std::vector<std::vector<Vec3d>>{};
-  for (const std::vector<Vec3d>& foot :
-       surface < mesh.darkFeet.size() ? mesh.darkFeet[surface] : noFeet) {
-    std::vector<Vec2d>& loop = dark_.emplace_back();
-    for (const Vec3d& p : foot) {
-      const Vec3d q = frame_.toLocal(p);
-      loop.push_back({q.x, q.y});
-    }
-    lower_ = channelMin(lower_, Rgb{});
-  }
+  if (surface < mesh.darkFeet.size()) addDarkFeet(mesh.darkFeet[surface]);
   values_.resize(points_.size());
   for (std::size_t v = 0; v < points_.size(); ++v)
     values_[v] = weighted[v] * (1 / weights[v]);
@@ -109,6 +103,40 @@ IndirectField::IndirectField(const ElementMesh& mesh, std::size_t surface,
         std::max(errorEstimate_, std::abs(luminance(mean) - luminance(elementValues[first + k])));
   }
 
+  buildBuckets();
+}
+
+IndirectField::IndirectField(const Frame& frame, std::vector<Vec2d> points, std::vector<Rgb> values,
+                             std::vector<std::array<int, 3>> triangles,
+                             std::span<const std::vector<Vec3d>> darkFeet, double errorEstimate)
+    : frame_(frame),
+      points_(std::move(points)),
+      values_(std::move(values)),
+      triangles_(std::move(triangles)),
+      errorEstimate_(errorEstimate) {
+  ISOLUX_CHECK_EQ(points_.size(), values_.size());
+  if (triangles_.empty()) return;
+  lower_ = upper_ = values_[0];
+  for (const Rgb& v : values_) {
+    lower_ = channelMin(lower_, v);
+    upper_ = channelMax(upper_, v);
+  }
+  addDarkFeet(darkFeet);
+  buildBuckets();
+}
+
+void IndirectField::addDarkFeet(std::span<const std::vector<Vec3d>> feet) {
+  for (const std::vector<Vec3d>& foot : feet) {
+    std::vector<Vec2d>& loop = dark_.emplace_back();
+    for (const Vec3d& p : foot) {
+      const Vec3d q = frame_.toLocal(p);
+      loop.push_back({q.x, q.y});
+    }
+    lower_ = channelMin(lower_, Rgb{});
+  }
+}
+
+void IndirectField::buildBuckets() {
   // Buckets: about one triangle per cell on a uniform mesh.
   Vec2d lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Vec2d& p : points_) {

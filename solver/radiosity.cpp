@@ -13,6 +13,8 @@
 #include "core/error.h"
 #include "core/polygon.h"
 #include "core/triangulate.h"
+#include "solver/indirect_gather.h"
+#include "solver/indirect_refinement.h"
 
 namespace isolux {
 
@@ -30,6 +32,13 @@ double EnergyBalance::relativeResidual() const {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// Shadow rays per shooter triangle in the final gather: 2 x 2 sub-patches
+// (the solve's 4 x 4 would double its time; a gathered value sums every
+// element, whose visibility errors average out. Office, same run: RMS
+// against the reference 2.43% with 2 x 2, 2.23% with 4 x 4, which took
+// 1.9x as long per point).
+constexpr int kGatherSubdivisions = 2;
 
 Rgb& operator+=(Rgb& a, const Rgb& b) {
   return a = a + b;
@@ -272,8 +281,30 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
     const RadiositySurface& s = surfaces[static_cast<std::size_t>(mesh.elements[i].surface)];
     out.radiosity[i] = s.radiance * kPi + s.reflectance * (out.direct[i] + out.indirect[i]);
   }
-  for (std::size_t s = 0; s < surfaces.size(); ++s)
-    out.fields[s] = IndirectField(mesh, s, out.indirect);
+  if (options.finalGather) {
+    // The fields from the final gather, refined where it finds them not
+    // linear (solver/indirect_refinement.h).
+    const auto gatherStart = std::chrono::steady_clock::now();
+    std::vector<Rgb> reflected(n);
+    for (std::size_t i = 0; i < n; ++i)
+      reflected[i] = reflectanceOf(i) * (out.direct[i] + out.indirect[i]);
+    const std::shared_ptr<const ElementVisibility> gatherVisibility =
+        options.gatherVisibility ? options.gatherVisibility
+        : options.visibility     ? visibility
+                                 : chooseVisibility(surfaces, kGatherSubdivisions);
+    const IndirectGather gather(mesh, reflected, *gatherVisibility);
+    IndirectRefinementOptions refinement = options.refinement;
+    if (!(refinement.minEdge > 0)) refinement.minEdge = options.elementSize / 32;
+    RefinedIndirect refined =
+        refinedIndirectFields(mesh, out.indirect, out.direct, gather, refinement);
+    out.fields = std::move(refined.fields);
+    out.gather = {
+        refined.points, refined.triangles, refined.rounds, refined.converged,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - gatherStart).count()};
+  } else {
+    for (std::size_t s = 0; s < surfaces.size(); ++s)
+      out.fields[s] = IndirectField(mesh, s, out.indirect);
+  }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

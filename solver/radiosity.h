@@ -34,6 +34,7 @@
 
 #include "core/colour.h"
 #include "solver/indirect_field.h"
+#include "solver/indirect_refinement.h"
 #include "solver/radiosity_elements.h"
 #include "solver/radiosity_visibility.h"
 
@@ -57,9 +58,19 @@ struct RadiosityOptions {
   // `tolerance`) and the shots so far; empty for none. For progress
   // reports: the ratio falls roughly geometrically.
   std::function<void(double unshotRatio, long long shots)> progress;
+  // The fields: from the final gather of the converged radiosities,
+  // refined where they are not linear (solver/indirect_refinement.h), or
+  // (false) the classic area-weighted averages of the elements' centroid
+  // values at their vertices, as element-meshing radiosity does.
+  bool finalGather = true;
+  // The gather's refinement; minEdge 0: elementSize / 32.
+  IndirectRefinementOptions refinement{.minEdge = 0};
   // Visibility; null: chooseVisibility(surfaces) (the enclosure test, else
   // shadow rays).
   std::shared_ptr<const ElementVisibility> visibility;
+  // The final gather's; null: `visibility` when given, else
+  // chooseVisibility(surfaces, 2) (shadow rays on 2 x 2 sub-patches).
+  std::shared_ptr<const ElementVisibility> gatherVisibility;
 };
 
 // The direct irradiance on surface `surface` at `point` (W/m^2 per
@@ -98,7 +109,14 @@ struct IndirectSolution {
   bool converged = false;  // the tolerance was met (false only at maxShots)
   double unshotRatio = 0;  // max over channels of unshot / injected at the stop
   std::string visibility;  // the strategy's name
-  double seconds = 0;      // wall-clock time
+  double seconds = 0;      // wall-clock time, the gather included
+  // The final gather (all 0 without it).
+  struct Gather {
+    std::size_t points = 0, triangles = 0;
+    int rounds = 0;
+    bool converged = false;
+    double seconds = 0;
+  } gather;
 };
 
 // Interreflection among `surfaces`.

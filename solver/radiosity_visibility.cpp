@@ -1,5 +1,6 @@
 #include "solver/radiosity_visibility.h"
 
+#include <array>
 #include <vector>
 
 #include "meshing/backprojection.h"
@@ -15,52 +16,55 @@ namespace {
 class UnoccludedShot final : public ShotVisibility {
  public:
   UnoccludedShot(const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh)
-      : shooter_(shooter), surface_(shooterSurface), mesh_(mesh) {}
-  double factor(std::size_t i) const override {
-    const RadiosityElement& e = mesh_.elements[i];
-    if (e.surface == surface_) return 0;
-    return polygonFactor(shooter_.vertices, shooter_.normal, e.centroid, e.normal);
+      : ShotVisibility(mesh), shooter_(shooter), surface_(shooterSurface) {}
+  double factorAt(const ReceivingPoint& r) const override {
+    if (r.surface == surface_) return 0;
+    return polygonFactor(shooter_.vertices, shooter_.normal, r.point, r.normal);
   }
 
  private:
   const PolygonEmitter shooter_;  // a copy: the caller's may be a temporary
   int surface_;
-  const ElementMesh& mesh_;
 };
 
 class BackprojectedShot final : public ShotVisibility {
  public:
   BackprojectedShot(const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh,
-                    const OccluderSet& occluders, std::span<const std::vector<Vec3d>> outlines)
-      : shooter_(shooter),
+                    const OccluderSet& occluders, std::span<const std::vector<Vec3d>> outlines,
+                    std::span<const char> receivers)
+      : ShotVisibility(mesh),
+        shooter_(shooter),
         surface_(shooterSurface),
-        mesh_(mesh),
-        near_(shooter, shooterSurface, mesh, occluders, outlines) {}
+        near_(shooter, shooterSurface, mesh, occluders, outlines, receivers) {}
 
-  double factor(std::size_t i) const override {
-    const RadiosityElement& e = mesh_.elements[i];
-    if (e.surface == surface_) return 0;
-    const double unblocked =
-        polygonFactor(shooter_.vertices, shooter_.normal, e.centroid, e.normal);
-    if (unblocked == 0 || near_.ofSurface(static_cast<std::size_t>(e.surface)).empty())
+  double factorAt(const ReceivingPoint& r) const override {
+    if (r.surface == surface_) return 0;
+    const double unblocked = polygonFactor(shooter_.vertices, shooter_.normal, r.point, r.normal);
+    if (unblocked == 0 || near_.ofSurface(static_cast<std::size_t>(r.surface)).empty())
       return unblocked;
-    const std::vector<int> closer = near_.ofElement(e);
+    const std::vector<int> closer = near_.ofReceiver(r);
     if (closer.empty()) return unblocked;
-    return occludedFactor(shooter_, e.centroid, e.normal, near_.occluders(), closer).factor;
+    return occludedFactor(shooter_, r.point, r.normal, near_.occluders(), closer).factor;
   }
 
  private:
   const PolygonEmitter shooter_;  // a copy: the caller's may be a temporary
   int surface_;
-  const ElementMesh& mesh_;
   ShotOccluders near_;
 };
 
 }  // namespace
 
+double ShotVisibility::factor(std::size_t element) const {
+  const RadiosityElement& e = mesh_.elements[element];
+  const std::array<Vec3d, 3> corners = mesh_.corners(e);
+  return factorAt({e.centroid, e.normal, e.surface, corners});
+}
+
 std::unique_ptr<ShotVisibility> UnoccludedVisibility::shot(const PolygonEmitter& shooter,
                                                            int shooterSurface,
-                                                           const ElementMesh& mesh) const {
+                                                           const ElementMesh& mesh,
+                                                           std::span<const char>) const {
   return std::make_unique<UnoccludedShot>(shooter, shooterSurface, mesh);
 }
 
@@ -70,19 +74,20 @@ BackprojectionVisibility::BackprojectionVisibility(std::span<const RadiositySurf
     outlines_.push_back(s.outer);
 }
 
-std::unique_ptr<ShotVisibility> BackprojectionVisibility::shot(const PolygonEmitter& shooter,
-                                                               int shooterSurface,
-                                                               const ElementMesh& mesh) const {
-  return std::make_unique<BackprojectedShot>(shooter, shooterSurface, mesh, occluders_, outlines_);
+std::unique_ptr<ShotVisibility> BackprojectionVisibility::shot(
+    const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh,
+    std::span<const char> receivers) const {
+  return std::make_unique<BackprojectedShot>(shooter, shooterSurface, mesh, occluders_, outlines_,
+                                             receivers);
 }
 
 std::shared_ptr<const ElementVisibility> chooseVisibility(
-    std::span<const RadiositySurface> surfaces) {
+    std::span<const RadiositySurface> surfaces, int subdivisions) {
   std::vector<PlanarSurface> planar;
   for (const RadiositySurface& s : surfaces)
     planar.push_back(PlanarSurface::polygon(s.outer));
   if (mutuallyUnoccluded(planar)) return std::make_shared<UnoccludedVisibility>();
-  return std::make_shared<RayVisibility>(surfaces);
+  return std::make_shared<RayVisibility>(surfaces, subdivisions);
 }
 
 }  // namespace isolux

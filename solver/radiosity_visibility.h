@@ -20,14 +20,32 @@
 
 namespace isolux {
 
-// One shot's visibility: factor(i) for every receiving element i, safe to
-// call concurrently (the solver calls it from TBB tasks).
+// Where a shot's light is received: an element's centroid (the solve), or
+// a point of the final gather (solver/indirect_gather.h), on surface
+// `surface` with its unit front normal. `extent` is the receiver's outline
+// for culling occluders (the element's corners; a gather point alone).
+struct ReceivingPoint {
+  Vec3d point, normal;
+  int surface = 0;
+  std::span<const Vec3d> extent;
+};
+
+// One shot's visibility: factor(i) for every receiving element i, and
+// factorAt any receiving point, safe to call concurrently (the solver calls
+// them from TBB tasks).
 class ShotVisibility {
  public:
+  explicit ShotVisibility(const ElementMesh& mesh) : mesh_(mesh) {}
   virtual ~ShotVisibility() = default;
   // G (dimensionless) of the shooter's visible part at element i's centroid
   // and normal; 0 for elements behind the shooter or on its plane.
-  virtual double factor(std::size_t element) const = 0;
+  double factor(std::size_t element) const;
+  // The same at any point of a receiving surface; 0 on the shooter's own
+  // surface.
+  virtual double factorAt(const ReceivingPoint& receiver) const = 0;
+
+ protected:
+  const ElementMesh& mesh_;
 };
 
 class ElementVisibility {
@@ -35,9 +53,13 @@ class ElementVisibility {
   virtual ~ElementVisibility() = default;
   // Prepares the shot of `shooter` (a uniform polygon, radiance ignored) lying
   // on surface `shooterSurface` of the mesh: nothing on that surface receives
-  // from it. The result keeps a copy of the shooter; the mesh must outlive it.
+  // from it. `receivers`, when not empty, says (one flag per surface) which
+  // surfaces will be asked for factors: the others are not prepared (the
+  // final gather's later rounds touch a few). The result keeps a copy of
+  // the shooter; the mesh must outlive it.
   virtual std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
-                                               const ElementMesh& mesh) const = 0;
+                                               const ElementMesh& mesh,
+                                               std::span<const char> receivers = {}) const = 0;
   // How reports name the strategy: "enclosure", "backprojection" or "rays".
   virtual std::string_view name() const = 0;
 };
@@ -48,7 +70,8 @@ class ElementVisibility {
 class UnoccludedVisibility final : public ElementVisibility {
  public:
   std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
-                                       const ElementMesh& mesh) const override;
+                                       const ElementMesh& mesh,
+                                       std::span<const char> receivers = {}) const override;
   std::string_view name() const override { return "enclosure"; }
 };
 
@@ -62,7 +85,8 @@ class BackprojectionVisibility final : public ElementVisibility {
  public:
   explicit BackprojectionVisibility(std::span<const RadiositySurface> surfaces);
   std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
-                                       const ElementMesh& mesh) const override;
+                                       const ElementMesh& mesh,
+                                       std::span<const char> receivers = {}) const override;
   std::string_view name() const override { return "backprojection"; }
 
  private:
@@ -72,8 +96,9 @@ class BackprojectionVisibility final : public ElementVisibility {
 
 // UnoccludedVisibility when the surfaces pass the convex-enclosure test
 // (solver/enclosure.h mutuallyUnoccluded), RayVisibility
-// (solver/ray_visibility.h, its defaults) otherwise.
+// (solver/ray_visibility.h, `subdivisions` x `subdivisions` sub-patches per
+// shooter triangle) otherwise.
 std::shared_ptr<const ElementVisibility> chooseVisibility(
-    std::span<const RadiositySurface> surfaces);
+    std::span<const RadiositySurface> surfaces, int subdivisions = 4);
 
 }  // namespace isolux

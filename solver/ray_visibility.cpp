@@ -28,11 +28,12 @@ class RayShot final : public ShotVisibility {
  public:
   RayShot(const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh,
           const OccluderSet& occluders, std::span<const std::vector<Vec3d>> outlines,
-          const RayScene& rays, double tolerance, int subdivisions, RayVisibility::Partial partial)
-      : shooter_(shooter),
+          const RayScene& rays, double tolerance, int subdivisions, RayVisibility::Partial partial,
+          std::span<const char> receivers)
+      : ShotVisibility(mesh),
+        shooter_(shooter),
         surface_(shooterSurface),
-        mesh_(mesh),
-        near_(shooter, shooterSurface, mesh, occluders, outlines),
+        near_(shooter, shooterSurface, mesh, occluders, outlines, receivers),
         rays_(rays),
         tolerance_(tolerance),
         partial_(partial),
@@ -41,14 +42,12 @@ class RayShot final : public ShotVisibility {
       centroids_.push_back((p[0] + p[1] + p[2]) / 3.0);
   }
 
-  double factor(std::size_t i) const override {
-    const RadiosityElement& e = mesh_.elements[i];
+  double factorAt(const ReceivingPoint& e) const override {
     if (e.surface == surface_) return 0;
-    const double unblocked =
-        polygonFactor(shooter_.vertices, shooter_.normal, e.centroid, e.normal);
+    const double unblocked = polygonFactor(shooter_.vertices, shooter_.normal, e.point, e.normal);
     if (unblocked == 0 || near_.ofSurface(static_cast<std::size_t>(e.surface)).empty())
       return unblocked;
-    // The box cull, not the element's shaft: 28% less time in the Cornell
+    // The box cull, not the receiver's shaft: 28% less time in the Cornell
     // box, and the rays settle what the box lets through.
     if (!near_.mayBlock(e)) return unblocked;
 
@@ -67,11 +66,11 @@ class RayShot final : public ShotVisibility {
     segments.clear();
     patchOf.clear();
     for (std::size_t k = 0; k < centroids_.size(); ++k) {
-      const Vec3d d = centroids_[k] - e.centroid;
+      const Vec3d d = centroids_[k] - e.point;
       const double r = length(d);
       const double cosX = dot(e.normal, d) / r, cosY = -dot(shooter_.normal, d) / r;
       if (!(cosX > 0 && cosY > 0)) continue;
-      segments.push_back(cutShadowSegment(e.centroid, centroids_[k], cosX, cosY, tolerance_));
+      segments.push_back(cutShadowSegment(e.point, centroids_[k], cosX, cosY, tolerance_));
       patchOf.push_back(k);
     }
     blocked.assign(segments.size(), 0);
@@ -84,7 +83,7 @@ class RayShot final : public ShotVisibility {
         return unblocked * static_cast<double>(centroids_.size() - hidden) /
                static_cast<double>(centroids_.size());
       case RayVisibility::Partial::kBackprojection:
-        return occludedFactor(shooter_, e.centroid, e.normal, near_.occluders(), near_.ofElement(e))
+        return occludedFactor(shooter_, e.point, e.normal, near_.occluders(), near_.ofReceiver(e))
             .factor;
       case RayVisibility::Partial::kSubPatches:
         break;
@@ -97,7 +96,7 @@ class RayShot final : public ShotVisibility {
     for (std::size_t k = 0; k < patches_.size(); ++k) {
       const bool isHidden = ray < patchOf.size() && patchOf[ray] == k && blocked[ray++] != 0;
       if (isHidden == fewHidden)
-        sum += polygonFactor(patches_[k], shooter_.normal, e.centroid, e.normal);
+        sum += polygonFactor(patches_[k], shooter_.normal, e.point, e.normal);
     }
     return fewHidden ? std::max(0.0, unblocked - sum) : sum;
   }
@@ -105,7 +104,6 @@ class RayShot final : public ShotVisibility {
  private:
   const PolygonEmitter shooter_;  // a copy: the caller's may be a temporary
   int surface_;
-  const ElementMesh& mesh_;
   ShotOccluders near_;
   const RayScene& rays_;
   double tolerance_;
@@ -158,10 +156,10 @@ RayVisibility::RayVisibility(std::span<const RadiositySurface> surfaces, int sub
 }
 
 std::unique_ptr<ShotVisibility> RayVisibility::shot(const PolygonEmitter& shooter,
-                                                    int shooterSurface,
-                                                    const ElementMesh& mesh) const {
+                                                    int shooterSurface, const ElementMesh& mesh,
+                                                    std::span<const char> receivers) const {
   return std::make_unique<RayShot>(shooter, shooterSurface, mesh, occluders_, outlines_, rays_,
-                                   tolerance_, subdivisions_, partial_);
+                                   tolerance_, subdivisions_, partial_, receivers);
 }
 
 }  // namespace isolux

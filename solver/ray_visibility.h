@@ -57,7 +57,8 @@ class RayVisibility final : public ElementVisibility {
                          Partial partial = Partial::kSubPatches);
 
   std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
-                                       const ElementMesh& mesh) const override;
+                                       const ElementMesh& mesh,
+                                       std::span<const char> receivers = {}) const override;
   std::string_view name() const override { return "rays"; }
 
  private:

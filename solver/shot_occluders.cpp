@@ -48,14 +48,15 @@ OccluderSet radiosityOccluders(std::span<const RadiositySurface> surfaces) {
 
 ShotOccluders::ShotOccluders(const PolygonEmitter& shooter, int shooterSurface,
                              const ElementMesh& mesh, const OccluderSet& occluders,
-                             std::span<const std::vector<Vec3d>> outlines)
+                             std::span<const std::vector<Vec3d>> outlines,
+                             std::span<const char> receivers)
     : shooter_(shooter),
       shooterBounds_(Bounds::of(shooter.vertices)),
-      mesh_(mesh),
       occluders_(occluders),
       near_(mesh.surfaceCount()) {
   tbb::parallel_for(std::size_t(0), mesh.surfaceCount(), [&](std::size_t s) {
     if (static_cast<int>(s) == shooterSurface || mesh.elementsOf(s).empty()) return;
+    if (!receivers.empty() && !receivers[s]) return;
     const Shaft shaft(shooter.vertices, outlines[s]);
     const int excluded[] = {shooterSurface, static_cast<int>(s)};
     for (int k : occluders.candidates(shaft, excluded))
@@ -63,12 +64,12 @@ ShotOccluders::ShotOccluders(const PolygonEmitter& shooter, int shooterSurface,
   });
 }
 
-std::vector<int> ShotOccluders::ofElement(const RadiosityElement& element) const {
+std::vector<int> ShotOccluders::ofReceiver(const ReceivingPoint& receiver) const {
   std::vector<int> closer;
-  const std::vector<int>& near = near_[static_cast<std::size_t>(element.surface)];
+  const std::vector<int>& near = near_[static_cast<std::size_t>(receiver.surface)];
   if (near.empty()) return closer;
   // Most elements of a partly shadowed surface are still in full light.
-  const auto corners = mesh_.corners(element);
+  const std::span<const Vec3d> corners = receiver.extent;
   const Shaft shaft(shooter_.vertices, corners);
   for (int k : near)
     if (!onOneSide(occluders_.plane(k), shooter_.vertices, corners) &&
@@ -78,10 +79,10 @@ std::vector<int> ShotOccluders::ofElement(const RadiosityElement& element) const
   return closer;
 }
 
-bool ShotOccluders::mayBlock(const RadiosityElement& element) const {
-  const std::vector<int>& near = near_[static_cast<std::size_t>(element.surface)];
+bool ShotOccluders::mayBlock(const ReceivingPoint& receiver) const {
+  const std::vector<int>& near = near_[static_cast<std::size_t>(receiver.surface)];
   if (near.empty()) return false;
-  const auto corners = mesh_.corners(element);
+  const std::span<const Vec3d> corners = receiver.extent;
   Bounds box = shooterBounds_;
   for (const Vec3d& c : corners)
     box.extend(c);

@@ -13,6 +13,7 @@
 #include "meshing/occluders.h"
 #include "sampling/emitter.h"
 #include "solver/radiosity_elements.h"
+#include "solver/radiosity_visibility.h"
 
 namespace isolux {
 
@@ -28,28 +29,31 @@ class ShotOccluders {
   // side (a planar occluder there cannot cross a segment between them,
   // which a shaft alone does not see: a lamp just under a ceiling is in the
   // shaft of nearly every pair and blocks almost none). Surfaces in
-  // parallel (TBB), the result independent of the thread count. Keeps
-  // references to the occluders and the mesh, and a copy of the shooter.
+  // parallel (TBB), the result independent of the thread count; only the
+  // surfaces flagged in `receivers` when it is not empty (the others get
+  // no candidates: ask only for those). Keeps a reference to the
+  // occluders and a copy of the shooter.
   ShotOccluders(const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh,
-                const OccluderSet& occluders, std::span<const std::vector<Vec3d>> outlines);
+                const OccluderSet& occluders, std::span<const std::vector<Vec3d>> outlines,
+                std::span<const char> receivers = {});
 
   // The candidates of surface s (empty: nothing blocks it).
   const std::vector<int>& ofSurface(std::size_t surface) const { return near_[surface]; }
-  // Those of the element's surface that may also block light between the
-  // shooter and the element (its triangle's shaft, the same plane test).
-  std::vector<int> ofElement(const RadiosityElement& element) const;
-  // A cheaper, coarser test for the same element: false when no candidate
-  // of its surface overlaps the box around the shooter and the element, or
+  // Those of the receiver's surface that may also block light between the
+  // shooter and the receiver (the shaft of its extent, the same plane
+  // test).
+  std::vector<int> ofReceiver(const ReceivingPoint& receiver) const;
+  // A cheaper, coarser test for the same receiver: false when no candidate
+  // of its surface overlaps the box around the shooter and the receiver, or
   // every one that does has both on one side of its plane (then nothing
   // can block; true does not mean something does).
-  bool mayBlock(const RadiosityElement& element) const;
+  bool mayBlock(const ReceivingPoint& receiver) const;
 
   const OccluderSet& occluders() const { return occluders_; }
 
  private:
   const PolygonEmitter shooter_;
   const Bounds shooterBounds_;
-  const ElementMesh& mesh_;
   const OccluderSet& occluders_;
   std::vector<std::vector<int>> near_;
 };

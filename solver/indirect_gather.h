@@ -1,0 +1,56 @@
+// The final gather: the reflected-light irradiance at any points of the
+// receiving surfaces, gathered from the converged radiosities of all
+// elements (Lischinski, Tampieri and Greenberg's "rendering pass", 1993;
+// Cohen and Wallace, Radiosity and Realistic Image Synthesis, Sec. 9.2):
+//   E_ind(x) = sum_j B_j G_j(x) / pi,
+// B_j = rho_j (E_dir,j + E_ind,j) the reflected radiosity of element j
+// (W/m^2; emission is the direct field's), G_j the kernel of element j's
+// visible part at x (the solve's visibility strategy,
+// solver/radiosity_visibility.h: the exact kernel, and shadow rays or
+// backprojection past occluders).
+//
+// Why: the progressive solve (solver/radiosity.h) knows E_ind only at the
+// elements' centroids, and averaging those at the vertices (the classic
+// Gouraud reconstruction) flattens the field: a surface of one or two
+// elements (a desk's leg, a partition's end) becomes uniform, a vertex on
+// a surface's boundary takes a one-sided average, and a shadow narrower
+// than an element is lost. The gather evaluates the field itself, where
+// solver/indirect_refinement.h asks for it.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "core/colour.h"
+#include "solver/radiosity_elements.h"
+#include "solver/radiosity_visibility.h"
+
+namespace isolux {
+
+class IndirectGather {
+ public:
+  // `reflected`: per element of `mesh`, its reflected radiosity B_j (W/m^2
+  // per channel). Keeps references to all three.
+  IndirectGather(const ElementMesh& mesh, std::span<const Rgb> reflected,
+                 const ElementVisibility& visibility);
+
+  // E_ind (W/m^2 per channel) at each point, which lies on surface
+  // `surfaces[k]` of the mesh and faces along its normal. One shot per
+  // element with light (set up in parallel, in batches), received by the
+  // points in parallel (TBB); each point adds the elements in index order,
+  // so the result does not depend on the thread count. Counts the points
+  // (gathered()).
+  std::vector<Rgb> at(std::span<const Vec3d> points, std::span<const int> surfaces) const;
+
+  std::size_t gathered() const { return gathered_; }
+
+ private:
+  const ElementMesh& mesh_;
+  std::span<const Rgb> reflected_;
+  const ElementVisibility& visibility_;
+  std::vector<std::size_t> shooters_;  // the elements with light
+  mutable std::size_t gathered_ = 0;
+};
+
+}  // namespace isolux

@@ -1,0 +1,400 @@
+#include "solver/indirect_refinement.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "core/error.h"
+#include "core/geometry.h"
+
+namespace isolux {
+
+namespace {
+
+// How far towards its triangles' centroids a boundary node is gathered.
+constexpr double kInset = 0.05;
+
+using Edge = std::pair<int, int>;  // node indices, smaller first
+Edge edgeOf(int a, int b) {
+  return std::minmax(a, b);
+}
+
+// One surface's triangulation while it is refined.
+struct Surface {
+  std::size_t index = 0;
+  Frame frame;
+  std::vector<Vec2d> points;
+  std::vector<Rgb> values;
+  std::vector<char> valueKnown;
+  std::vector<Edge> parents;  // per node, the edge it halves ({-1, -1}: a vertex)
+  // Per node, the direct light's luminance there, roughly: at a vertex the
+  // mean of its elements' (at their centroids), at a midpoint the mean of
+  // its edge's ends' (W/m^2).
+  std::vector<double> direct;
+  std::vector<std::array<int, 3>> triangles;
+  // Per triangle: to be cut in the next round, when the budget allows, and
+  // how badly (the largest miss over its allowance that flagged it).
+  std::vector<char> flagged;
+  std::vector<double> severity;
+  std::vector<char> dark;  // known to receive nothing (see startSurface)
+  double floor = 0;        // W/m^2, luminance
+  // Per triangle, the largest miss found at its centroid (an element) or at
+  // its nodes made in the last round (W/m^2, luminance).
+  std::vector<double> misses;
+
+  const Vec2d& point(int v) const { return points[static_cast<std::size_t>(v)]; }
+  Vec2d centroid(const std::array<int, 3>& t) const {
+    const Vec2d &a = point(t[0]), &b = point(t[1]), &c = point(t[2]);
+    return {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
+  }
+  Rgb mean(const std::array<int, 3>& t) const {
+    return (values[static_cast<std::size_t>(t[0])] + values[static_cast<std::size_t>(t[1])] +
+            values[static_cast<std::size_t>(t[2])]) *
+           (1.0 / 3.0);
+  }
+  double longestEdge(const std::array<int, 3>& t) const {
+    double longest = 0;
+    for (int e = 0; e < 3; ++e) {
+      const Vec2d &a = point(t[e]), &b = point(t[(e + 1) % 3]);
+      longest = std::max(longest, std::hypot(b.x - a.x, b.y - a.y));
+    }
+    return longest;
+  }
+  // How far `value` (E_ind found at a point) is from `linear` (the
+  // interpolant there), and whether that is beyond the tolerance.
+  static double miss(const Rgb& value, const Rgb& linear) {
+    return std::abs(luminance(value) - luminance(linear));
+  }
+  // Against the total there (`direct`: the direct light's luminance).
+  // miss / allowance, > 1 for a miss beyond the tolerance.
+  double severityOf(const Rgb& value, const Rgb& linear, double directThere,
+                    double tolerance) const {
+    const double allowed = tolerance * std::max(luminance(value) + directThere, floor);
+    const double m = miss(value, linear);
+    return allowed > 0 ? m / allowed : (m > 0 ? 1e300 : 0);
+  }
+  Vec3d world(const Vec2d& p) const { return frame.toWorld({p.x, p.y, 0}); }
+};
+
+// A node's value still to gather.
+struct Request {
+  std::size_t surface;
+  std::size_t node;
+  Vec3d point;
+};
+
+// The initial triangulation of surface s: its elements, local nodes in
+// order of first use. An element that received nothing at its centroid
+// counts as dark: a node all of whose triangles are dark is 0 and not
+// gathered.
+Surface startSurface(const ElementMesh& mesh, std::size_t s, std::span<const Rgb> elementValues,
+                     std::span<const Rgb> elementDirect) {
+  Surface out;
+  out.index = s;
+  const auto elements = mesh.elementsOf(s);
+  if (elements.empty()) return out;
+  const std::size_t first = mesh.firstElement[s];
+  out.frame = Frame::fromNormal(elements[0].centroid, mesh.normals[s]);
+  std::map<int, int> local;
+  std::vector<int> around;
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    std::array<int, 3> t{};
+    for (int c = 0; c < 3; ++c) {
+      const int v = elements[k].vertices[c];
+      const auto [it, added] = local.emplace(v, static_cast<int>(out.points.size()));
+      if (added) {
+        const Vec3d q = out.frame.toLocal(mesh.vertices[static_cast<std::size_t>(v)]);
+        out.points.push_back({q.x, q.y});
+        out.direct.push_back(0);
+        around.push_back(0);
+      }
+      t[c] = it->second;
+      out.direct[static_cast<std::size_t>(t[c])] += luminance(elementDirect[first + k]);
+      ++around[static_cast<std::size_t>(t[c])];
+    }
+    const Rgb& value = elementValues[first + k];
+    out.triangles.push_back(t);
+    out.dark.push_back(value.r == 0 && value.g == 0 && value.b == 0 ? 1 : 0);
+  }
+  for (std::size_t v = 0; v < out.direct.size(); ++v)
+    out.direct[v] /= around[v];
+  out.values.assign(out.points.size(), Rgb{});
+  out.valueKnown.assign(out.points.size(), 0);
+  out.parents.assign(out.points.size(), {-1, -1});
+  out.flagged.assign(out.triangles.size(), 0);
+  out.severity.assign(out.triangles.size(), 0.0);
+  out.misses.assign(out.triangles.size(), 0.0);
+  return out;
+}
+
+// After the vertices are gathered: an element is flagged when its own
+// value from the solve (the field at its centroid) misses the interpolant
+// of its vertices.
+void flagElements(Surface& s, std::span<const Rgb> values, std::span<const Rgb> direct,
+                  double tolerance) {
+  for (std::size_t k = 0; k < s.triangles.size(); ++k) {
+    const Rgb linear = s.mean(s.triangles[k]);
+    s.severity[k] = s.severityOf(values[k], linear, luminance(direct[k]), tolerance);
+    s.flagged[k] = s.severity[k] > 1 ? 1 : 0;
+    s.misses[k] = Surface::miss(values[k], linear);
+  }
+}
+
+// The requests of s: every node without a value (0 when all its triangles
+// are dark; on a boundary edge, an edge of one triangle only, gathered
+// kInset of the way to the mean centroid of its triangles).
+void addRequests(Surface& s, std::vector<Request>& requests) {
+  std::vector<std::vector<std::size_t>> trianglesAt(s.points.size());
+  std::vector<char> onBoundary(s.points.size(), 0);
+  std::map<Edge, int> uses;
+  for (std::size_t k = 0; k < s.triangles.size(); ++k)
+    for (int e = 0; e < 3; ++e) {
+      trianglesAt[static_cast<std::size_t>(s.triangles[k][e])].push_back(k);
+      ++uses[edgeOf(s.triangles[k][e], s.triangles[k][(e + 1) % 3])];
+    }
+  for (const auto& [edge, count] : uses)
+    if (count == 1) {
+      onBoundary[static_cast<std::size_t>(edge.first)] = 1;
+      onBoundary[static_cast<std::size_t>(edge.second)] = 1;
+    }
+  for (std::size_t v = 0; v < s.points.size(); ++v) {
+    if (s.valueKnown[v] || trianglesAt[v].empty()) continue;
+    const bool dark = std::all_of(trianglesAt[v].begin(), trianglesAt[v].end(),
+                                  [&](std::size_t k) { return s.dark[k] != 0; });
+    if (dark) {
+      s.values[v] = {};
+      s.valueKnown[v] = 1;
+      continue;
+    }
+    Vec2d p = s.points[v];
+    if (onBoundary[v]) {
+      Vec2d towards{0, 0};
+      for (std::size_t k : trianglesAt[v]) {
+        const Vec2d c = s.centroid(s.triangles[k]);
+        towards = {towards.x + c.x, towards.y + c.y};
+      }
+      const double n = static_cast<double>(trianglesAt[v].size());
+      p = {p.x + kInset * (towards.x / n - p.x), p.y + kInset * (towards.y / n - p.y)};
+    }
+    requests.push_back({s.index, v, s.world(p)});
+  }
+}
+
+// Whether triangle k of s is flagged and may still be cut.
+bool toCut(const Surface& s, std::size_t k, const IndirectRefinementOptions& options) {
+  return s.flagged[k] && s.longestEdge(s.triangles[k]) >= 2 * options.minEdge;
+}
+
+// One round on s: cuts the failing triangles longer than 2 minEdge and
+// closes the triangulation around them (see the header). Returns whether
+// it cut any.
+bool refineOnce(Surface& s, const IndirectRefinementOptions& options) {
+  const std::size_t count = s.triangles.size();
+  std::vector<char> red(count, 0);
+  for (std::size_t k = 0; k < count; ++k)
+    red[k] = toCut(s, k, options) ? 1 : 0;
+  if (std::none_of(red.begin(), red.end(), [](char r) { return r != 0; })) return false;
+
+  // Closure: a triangle with two or three cut edges is cut in four too.
+  std::map<Edge, int> midpoints;  // the node, once made
+  auto cutEdges = [&](std::size_t k) {
+    const auto& t = s.triangles[k];
+    for (int e = 0; e < 3; ++e)
+      midpoints.emplace(edgeOf(t[e], t[(e + 1) % 3]), -1);
+  };
+  for (std::size_t k = 0; k < count; ++k)
+    if (red[k]) cutEdges(k);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (red[k]) continue;
+      const auto& t = s.triangles[k];
+      int cuts = 0;
+      for (int e = 0; e < 3; ++e)
+        cuts += midpoints.count(edgeOf(t[e], t[(e + 1) % 3])) > 0 ? 1 : 0;
+      if (cuts >= 2) red[k] = 1, cutEdges(k), changed = true;
+    }
+  }
+  // The midpoints as nodes, in the order of their edges (deterministic).
+  for (auto& [edge, node] : midpoints) {
+    const Vec2d &a = s.point(edge.first), &b = s.point(edge.second);
+    node = static_cast<int>(s.points.size());
+    s.points.push_back({(a.x + b.x) / 2, (a.y + b.y) / 2});
+    s.values.push_back({});
+    s.valueKnown.push_back(0);
+    s.parents.push_back(edge);
+    s.direct.push_back(0.5 * (s.direct[static_cast<std::size_t>(edge.first)] +
+                              s.direct[static_cast<std::size_t>(edge.second)]));
+  }
+  auto mid = [&](int a, int b) {
+    const auto it = midpoints.find(edgeOf(a, b));
+    return it == midpoints.end() ? -1 : it->second;
+  };
+
+  // The cuts, counter-clockwise like their parents; a dark parent's
+  // children are dark. A triangle not cut that failed (at minEdge) counts
+  // in the estimate.
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<char> dark;
+  std::vector<double> misses;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto t = s.triangles[k];
+    const int m01 = mid(t[0], t[1]), m12 = mid(t[1], t[2]), m20 = mid(t[2], t[0]);
+    std::vector<std::array<int, 3>> children;
+    if (red[k])
+      children = {{t[0], m01, m20}, {m01, t[1], m12}, {m20, m12, t[2]}, {m01, m12, m20}};
+    else if (m01 >= 0)
+      children = {{t[0], m01, t[2]}, {m01, t[1], t[2]}};
+    else if (m12 >= 0)
+      children = {{t[1], m12, t[0]}, {m12, t[2], t[0]}};
+    else if (m20 >= 0)
+      children = {{t[2], m20, t[1]}, {m20, t[0], t[1]}};
+    if (children.empty()) {
+      triangles.push_back(t);
+      dark.push_back(s.dark[k]);
+      misses.push_back(s.misses[k]);
+      continue;
+    }
+    for (const auto& child : children) {
+      triangles.push_back(child);
+      dark.push_back(s.dark[k]);
+      misses.push_back(0.0);
+    }
+  }
+  s.triangles = std::move(triangles);
+  s.dark = std::move(dark);
+  s.misses = std::move(misses);
+  s.flagged.assign(s.triangles.size(), 0);
+  s.severity.assign(s.triangles.size(), 0.0);
+  return true;
+}
+
+// After a round's midpoints are gathered (nodes from `firstNew` on): a
+// midpoint that misses its edge's chord flags the triangles around it for
+// the next round; every miss is kept for the estimate.
+void flagAroundMisses(Surface& s, std::size_t firstNew, double tolerance) {
+  std::vector<double> miss(s.points.size(), 0.0), severity(s.points.size(), 0.0);
+  for (std::size_t v = firstNew; v < s.points.size(); ++v) {
+    const Edge& e = s.parents[v];
+    const Rgb chord = (s.values[static_cast<std::size_t>(e.first)] +
+                       s.values[static_cast<std::size_t>(e.second)]) *
+                      0.5;
+    miss[v] = Surface::miss(s.values[v], chord);
+    severity[v] = s.severityOf(s.values[v], chord, s.direct[v], tolerance);
+  }
+  for (std::size_t k = 0; k < s.triangles.size(); ++k)
+    for (int v : s.triangles[k]) {
+      const auto n = static_cast<std::size_t>(v);
+      s.misses[k] = std::max(s.misses[k], miss[n]);
+      s.severity[k] = std::max(s.severity[k], severity[n]);
+      if (severity[n] > 1) s.flagged[k] = 1;
+    }
+}
+
+// Gathers every request, all surfaces at once, and stores the values.
+void gatherAll(std::vector<Surface>& surfaces, const IndirectGather& gather) {
+  std::vector<Request> requests;
+  for (Surface& s : surfaces)
+    addRequests(s, requests);
+  std::vector<Vec3d> points;
+  std::vector<int> on;
+  for (const Request& r : requests) {
+    points.push_back(r.point);
+    on.push_back(static_cast<int>(r.surface));
+  }
+  const std::vector<Rgb> values = gather.at(points, on);
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    Surface& s = surfaces[requests[i].surface];
+    s.values[requests[i].node] = values[i];
+    s.valueKnown[requests[i].node] = 1;
+  }
+}
+
+}  // namespace
+
+RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const Rgb> elementValues,
+                                      std::span<const Rgb> elementDirect,
+                                      const IndirectGather& gather,
+                                      const IndirectRefinementOptions& options) {
+  ISOLUX_CHECK_EQ(elementValues.size(), mesh.elements.size());
+  ISOLUX_CHECK_EQ(elementDirect.size(), mesh.elements.size());
+  ISOLUX_CHECK(options.minEdge > 0 && options.tolerance > 0);
+  RefinedIndirect out;
+  const std::size_t maxPoints = options.maxPoints > 0
+                                    ? options.maxPoints
+                                    : 12 * std::max<std::size_t>(mesh.elements.size(), 1);
+  const std::size_t before = gather.gathered();
+  std::vector<Surface> surfaces;
+  for (std::size_t s = 0; s < mesh.surfaceCount(); ++s)
+    surfaces.push_back(startSurface(mesh, s, elementValues, elementDirect));
+  gatherAll(surfaces, gather);
+  for (Surface& s : surfaces) {
+    // The floor, from the vertices' mean; the elements' checks.
+    double sum = 0;
+    for (const Rgb& v : s.values)
+      sum += luminance(v);
+    s.floor =
+        s.values.empty() ? 0 : options.floorFraction * sum / static_cast<double>(s.values.size());
+    const std::size_t first = mesh.firstElement[s.index];
+    flagElements(s, elementValues.subspan(first, s.triangles.size()),
+                 elementDirect.subspan(first, s.triangles.size()), options.tolerance);
+  }
+
+  for (int round = 0; round < options.maxRounds && gather.gathered() - before < maxPoints;
+       ++round) {
+    // Within the budget, the largest first (then the worst): a jump that
+    // no triangle can follow (a panel's edge) must not take the points
+    // that coarser misses elsewhere need. A cut costs about two new nodes
+    // (three midpoints, shared with the neighbours, and the closure's).
+    struct Flag {
+      double size, severity;
+      std::size_t surface, triangle;
+    };
+    std::vector<Flag> flags;
+    for (std::size_t i = 0; i < surfaces.size(); ++i)
+      for (std::size_t k = 0; k < surfaces[i].triangles.size(); ++k)
+        if (toCut(surfaces[i], k, options))
+          flags.push_back(
+              {surfaces[i].longestEdge(surfaces[i].triangles[k]), surfaces[i].severity[k], i, k});
+    const std::size_t affordable = (maxPoints - (gather.gathered() - before)) / 2;
+    if (flags.size() > affordable) {
+      std::sort(flags.begin(), flags.end(), [](const Flag& a, const Flag& b) {
+        if (a.size != b.size) return a.size > b.size;
+        if (a.severity != b.severity) return a.severity > b.severity;
+        return a.surface < b.surface || (a.surface == b.surface && a.triangle < b.triangle);
+      });
+      for (std::size_t f = affordable; f < flags.size(); ++f)
+        surfaces[flags[f].surface].flagged[flags[f].triangle] = 0;
+    }
+    bool cut = false;
+    std::vector<std::size_t> firstNew;
+    for (Surface& s : surfaces) {
+      firstNew.push_back(s.points.size());
+      cut = refineOnce(s, options) || cut;
+    }
+    if (!cut) break;
+    gatherAll(surfaces, gather);
+    for (std::size_t i = 0; i < surfaces.size(); ++i)
+      flagAroundMisses(surfaces[i], firstNew[i], options.tolerance);
+    out.rounds = round + 1;
+  }
+  for (const Surface& s : surfaces)
+    for (std::size_t k = 0; k < s.triangles.size() && out.converged; ++k)
+      out.converged = !(s.severity[k] > 1 && s.longestEdge(s.triangles[k]) >= 2 * options.minEdge);
+
+  for (Surface& s : surfaces) {
+    const double estimate =
+        s.misses.empty() ? 0 : *std::max_element(s.misses.begin(), s.misses.end());
+    out.triangles += s.triangles.size();
+    const auto noFeet = std::vector<std::vector<Vec3d>>{};
+    out.fields.emplace_back(
+        s.frame, std::move(s.points), std::move(s.values), std::move(s.triangles),
+        s.index < mesh.darkFeet.size() ? mesh.darkFeet[s.index] : noFeet, estimate);
+  }
+  out.points = gather.gathered() - before;
+  return out;
+}
+
+}  // namespace isolux

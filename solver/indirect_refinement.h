@@ -1,0 +1,79 @@
+// The reflected light's field on each surface, refined where the final
+// gather (solver/indirect_gather.h) says it is not linear: the default way
+// solveIndirect (solver/radiosity.h) builds its IndirectFields.
+//
+// Start: each surface's elements, their vertices gathered (a vertex whose
+// elements all received nothing is 0, not gathered: inside a closed box's
+// foot a shadow ray's end cut, solver/shadow_segment.h, would let a
+// grazing hair of light in), each element checked at its centroid against
+// its own value from the solve (the field there, for free).
+// A value v found at a point misses when it differs from the linear
+// interpolant there by more than tolerance x max(v + E_dir, floor)
+// (luminance; E_dir the direct light there, roughly: the tolerance is on
+// the total the user sees, and reflected light under a lit floor's 2%
+// matters less than on a ceiling that only reflected light reaches; floor
+// = floorFraction x the surface's mean vertex value of E_ind).
+// Round: the flagged triangles whose longest edge is at least twice
+// minEdge are cut in four at their edge midpoints (red); their neighbours
+// are closed (green: cut in two through a midpoint on one edge; red when
+// two or three of their edges are cut), so the triangulation stays
+// conforming and the field continuous. The new nodes are gathered, all
+// surfaces in one gather, and a new node that misses its edge's chord
+// flags the triangles around it. Flagged at first: the elements whose own
+// value misses at their centroids. Up to maxRounds rounds, or until
+// nothing is cut; at most maxPoints points gathered in all: when a round's
+// cuts would pass it, the largest triangles are cut first (then those that
+// miss worst relative to their allowance), so that a jump no triangle can
+// follow (a panel's edge on a ceiling) does not take the points that
+// coarser misses elsewhere need.
+//
+// Where a node is gathered: a node on a region's boundary (a surface's
+// edge, a footprint's outline, solver/element_footprints.h) is gathered a
+// little inside its triangles (kInset of the way to their centroids'
+// mean): on the boundary the adjacent surface's kernel is degenerate (its
+// polygon seen edge-on) and the field has a thin boundary layer (a desk's
+// leg where it meets the floor), which a node exactly there would spread
+// over its triangles.
+//
+// The estimate each field carries (IndirectField::errorEstimate) is the
+// largest miss found in its final triangles (at an element's centroid, or
+// at the nodes of the last cut), W/m^2 (luminance): an indicator, not a
+// bound.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "core/colour.h"
+#include "solver/indirect_field.h"
+#include "solver/indirect_gather.h"
+#include "solver/radiosity_elements.h"
+
+namespace isolux {
+
+struct IndirectRefinementOptions {
+  double tolerance = 0.02;      // relative, of max(check value, floor)
+  double floorFraction = 0.05;  // of the surface's mean vertex value
+  double minEdge = 1.0 / 32;    // m (solveIndirect: elementSize / 32)
+  int maxRounds = 5;
+  std::size_t maxPoints = 0;  // 0: 12 per element
+};
+
+struct RefinedIndirect {
+  std::vector<IndirectField> fields;  // one per surface of the mesh
+  std::size_t points = 0;             // gathered
+  std::size_t triangles = 0;          // in all the fields
+  int rounds = 0;                     // refinement rounds run (0: the elements' vertices only)
+  bool converged = true;              // no triangle left to cut but at minEdge
+};
+
+// The fields of every surface of `mesh`. `elementValues` and
+// `elementDirect`: E_ind and E_dir at each element's centroid from the
+// solve (W/m^2 per channel).
+RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const Rgb> elementValues,
+                                      std::span<const Rgb> elementDirect,
+                                      const IndirectGather& gather,
+                                      const IndirectRefinementOptions& options);
+
+}  // namespace isolux
