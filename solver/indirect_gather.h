@@ -44,6 +44,8 @@ class IndirectGather {
   std::vector<Rgb> at(std::span<const Vec3d> points, std::span<const int> surfaces) const;
 
   std::size_t gathered() const { return gathered_; }
+  // The elements with light: the factors each point costs.
+  std::size_t shooters() const { return shooters_.size(); }
 
  private:
   const ElementMesh& mesh_;

@@ -322,9 +322,12 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
   ISOLUX_CHECK_EQ(elementDirect.size(), mesh.elements.size());
   ISOLUX_CHECK(options.minEdge > 0 && options.tolerance > 0);
   RefinedIndirect out;
-  const std::size_t maxPoints = options.maxPoints > 0
-                                    ? options.maxPoints
-                                    : 12 * std::max<std::size_t>(mesh.elements.size(), 1);
+  const std::size_t byFactors = static_cast<std::size_t>(
+      options.maxFactors / static_cast<double>(std::max<std::size_t>(gather.shooters(), 1)));
+  const std::size_t maxPoints =
+      std::min(options.maxPoints > 0 ? options.maxPoints
+                                     : 12 * std::max<std::size_t>(mesh.elements.size(), 1),
+               byFactors);
   const std::size_t before = gather.gathered();
   std::vector<Surface> surfaces;
   for (std::size_t s = 0; s < mesh.surfaceCount(); ++s)

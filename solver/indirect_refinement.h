@@ -21,8 +21,10 @@
 // surfaces in one gather, and a new node that misses its edge's chord
 // flags the triangles around it. Flagged at first: the elements whose own
 // value misses at their centroids. Up to maxRounds rounds, or until
-// nothing is cut; at most maxPoints points gathered in all: when a round's
-// cuts would pass it, the largest triangles are cut first (then those that
+// nothing is cut; about maxPoints points gathered in all, and about
+// maxFactors factors (a round is planned at two new nodes per cut; the
+// closure may add some): when a round's cuts would pass it, the largest
+// triangles are cut first (then those that
 // miss worst relative to their allowance), so that a jump no triangle can
 // follow (a panel's edge on a ceiling) does not take the points that
 // coarser misses elsewhere need.
@@ -58,6 +60,10 @@ struct IndirectRefinementOptions {
   double minEdge = 1.0 / 32;    // m (solveIndirect: elementSize / 32)
   int maxRounds = 5;
   std::size_t maxPoints = 0;  // 0: 12 per element
+  // At most about this many factors (points x elements with light) in
+  // all: a point costs one factor per element, so a scene of many
+  // elements affords fewer points. The vertices are always gathered.
+  double maxFactors = 4e7;
 };
 
 struct RefinedIndirect {

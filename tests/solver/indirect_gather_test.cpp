@@ -1,0 +1,241 @@
+// The final gather of reflected light and its refined fields
+// (solver/indirect_gather.h, solver/indirect_refinement.h): the gather is
+// the sum over the elements of the exact kernel; the furnace's reflected
+// light is uniform everywhere, corners included; the refined field follows
+// the gathered function where the classic Gouraud averages do not (a thin
+// upright strip on a lit floor, the floor under a table).
+#include "solver/indirect_gather.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "core/geometry.h"
+#include "meshing/backprojection.h"
+#include "sampling/irradiance.h"
+#include "solver/indirect_field.h"
+#include "solver/indirect_refinement.h"
+#include "solver/radiosity.h"
+#include "solver/shot_occluders.h"
+#include "tests/solver/radiosity_scenes.h"
+
+namespace isolux {
+namespace {
+
+using test::closedBox;
+using test::quad;
+
+constexpr double kPi = std::numbers::pi;
+
+// A point of surface s of the box, at (u, v) in [0, 1]^2 of its quad.
+Vec3d onQuad(const std::vector<Vec3d>& q, double u, double v) {
+  return q[0] + u * (q[1] - q[0]) + v * (q[3] - q[0]);
+}
+
+TEST(IndirectGather, IsTheSumOfTheElementsKernels) {
+  const auto box = closedBox(2, 3, 1.5, grey(0.5), {});
+  const ElementMesh mesh = buildElementMesh(box, 0.8);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Rgb> reflected;
+  for (std::size_t j = 0; j < mesh.elements.size(); ++j)
+    reflected.push_back({unit(random), 2 * unit(random), 0.5});
+  const UnoccludedVisibility visibility;
+  const IndirectGather gather(mesh, reflected, visibility);
+  std::vector<Vec3d> points;
+  std::vector<int> surfaces;
+  for (int k = 0; k < 60; ++k) {
+    const int s = k % 6;
+    points.push_back(onQuad(box[static_cast<std::size_t>(s)].outer, unit(random), unit(random)));
+    surfaces.push_back(s);
+  }
+  const std::vector<Rgb> got = gather.at(points, surfaces);
+  EXPECT_EQ(gather.gathered(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Rgb want;
+    for (std::size_t j = 0; j < mesh.elements.size(); ++j) {
+      const RadiosityElement& e = mesh.elements[j];
+      if (e.surface == surfaces[i]) continue;
+      const auto c = mesh.corners(e);
+      const std::vector<Vec3d> triangle = {c[0], c[1], c[2]};
+      want = want + reflected[j] * (polygonFactor(triangle, e.normal, points[i],
+                                                  mesh.normals[static_cast<std::size_t>(
+                                                      surfaces[i])]) /
+                                    kPi);
+    }
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(channel(got[i], c), channel(want, c), 1e-12 * channel(want, c)) << i;
+  }
+}
+
+// Every surface emits M and reflects rho: B = M / (1 - rho) everywhere, so
+// the reflected light E - M = M rho / (1 - rho) is uniform, and at any
+// point of a closed box the kernels of all elements sum to pi. The fields
+// must give it at every point: inside elements, at their vertices, and
+// within a millimetre of the box's edges and corners (where the nodes are
+// gathered a little inside).
+TEST(IndirectGather, FurnaceReflectedLightIsUniformUpToTheCorners) {
+  const Rgb rho{0.2, 0.5, 0.7};
+  const double radiance = 1.5;
+  auto box = closedBox(2, 3, 1.5, rho, {});
+  for (RadiositySurface& s : box)
+    s.radiance = grey(radiance);
+  RadiosityOptions options;
+  options.elementSize = 0.7;
+  options.tolerance = 1e-5;
+  const IndirectSolution s = solveIndirect(box, options);
+  ASSERT_TRUE(s.converged);
+  EXPECT_GT(s.gather.points, 0u);
+  for (std::size_t k = 0; k < box.size(); ++k)
+    for (double u : {1e-4, 5e-4, 0.1, 0.5, 0.9999})
+      for (double v : {1e-4, 0.3, 0.5, 0.9995}) {
+        const Rgb e = s.fields[k].channelsAt(onQuad(box[k].outer, u, v));
+        for (int c = 0; c < 3; ++c) {
+          const double expected = kPi * radiance * rho[c] / (1 - rho[c]);
+          EXPECT_NEAR(channel(e, c), expected, 1e-4 * expected)
+              << "surface " << k << " at " << u << ", " << v << " channel " << c;
+        }
+      }
+}
+
+TEST(IndirectField, LinearOnTheTrianglesGiven) {
+  const Frame frame = Frame::fromNormal({0, 0, 0}, {0, 0, 1});
+  // Two triangles of the unit square, values of 1 + 2x + 3y (linear: exact).
+  const std::vector<Vec2d> points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  std::vector<Rgb> values;
+  for (const Vec2d& p : points)
+    values.push_back(grey(1 + 2 * frame.toWorld({p.x, p.y, 0}).x + 3 * frame.toWorld({p.x, p.y, 0}).y));
+  const std::vector<std::vector<Vec3d>> dark = {{{0.7, 0.7, 0}, {0.9, 0.7, 0}, {0.9, 0.9, 0}}};
+  const IndirectField field(frame, points, values, {{0, 1, 2}, {0, 2, 3}}, dark, 0.25);
+  EXPECT_EQ(field.errorEstimate(), 0.25);
+  for (double x : {0.05, 0.3, 0.6})
+    for (double y : {0.1, 0.5, 0.95}) {
+      const Vec3d w = frame.toWorld({x, y, 0});
+      EXPECT_NEAR(field.at(w), 1 + 2 * w.x + 3 * w.y, 1e-12);
+    }
+  EXPECT_EQ(field.at({0.85, 0.75, 0}), 0);  // inside the dark foot
+  EXPECT_EQ(field.lower().r, 0);            // the dark foot is in the bounds
+  EXPECT_NEAR(field.upper().r, std::max({values[0].r, values[1].r, values[2].r, values[3].r}),
+              1e-15);
+}
+
+// An open corner under a lamp, a table above the floor and a thin upright
+// strip (5 x 70 cm, like a desk's leg) standing on it. The refined field
+// against the gather itself at points over the floor and along the strip
+// (the same kernel and visibility: what is left is the interpolation):
+// the classic Gouraud field (one value per element, averaged at the
+// vertices: the strip is two elements) misses by far more.
+TEST(IndirectRefinement, FollowsTheGatheredLightWhereGouraudDoesNot) {
+  auto scene = test::furnishedCorner();
+  scene.push_back({quad({1.2, 1.5, 0}, {0.05, 0, 0}, {0, 0, 0.7}), {}, grey(0.5), {}});
+  const std::size_t strip = scene.size() - 1;
+  RadiosityOptions options;
+  options.elementSize = 0.5;
+  const IndirectSolution refined = solveIndirect(scene, options);
+  options.finalGather = false;
+  const IndirectSolution classic = solveIndirect(scene, options);
+  ASSERT_GT(refined.gather.rounds, 0);
+
+  // The oracle: the gather at the points, from the refined solve's own
+  // radiosities (the same element solution as the classic one's).
+  std::vector<Rgb> reflected;
+  for (std::size_t j = 0; j < refined.mesh.elements.size(); ++j)
+    reflected.push_back(scene[static_cast<std::size_t>(refined.mesh.elements[j].surface)]
+                            .reflectance *
+                        (refined.direct[j] + refined.indirect[j]));
+  const auto visibility = chooseVisibility(scene, 2);
+  const IndirectGather gather(refined.mesh, reflected, *visibility);
+  std::vector<Vec3d> points;
+  std::vector<int> surfaces;
+  for (double x = 0.05; x < 2; x += 0.1)
+    for (double y = 0.05; y < 2; y += 0.1)
+      points.push_back({x, y, 0}), surfaces.push_back(0);
+  for (double z = 0.01; z < 0.7; z += 0.05)
+    points.push_back({1.225, 1.5, z}), surfaces.push_back(static_cast<int>(strip));
+  const std::vector<Rgb> want = gather.at(points, surfaces);
+  // Errors relative to the total there (the refinement's tolerance is on
+  // the total): the lamp's direct light by exact backprojection.
+  const OccluderSet occluders = radiosityOccluders(scene);
+  const std::size_t lamp = 3;
+  const PolygonEmitter lampPolygon =
+      PolygonEmitter::fromVertices(scene[lamp].outer, luminance(scene[lamp].radiance));
+  auto directAt = [&](std::size_t i) {
+    std::vector<int> candidates;
+    for (std::size_t k = 0; k < occluders.occluders().size(); ++k)
+      if (occluders.occluders()[k].id != static_cast<int>(lamp) &&
+          occluders.occluders()[k].id != surfaces[i])
+        candidates.push_back(static_cast<int>(k));
+    const Vec3d n = refined.mesh.normals[static_cast<std::size_t>(surfaces[i])];
+    return lampPolygon.radiance *
+           occludedFactor(lampPolygon, points[i], n, occluders, candidates).factor;
+  };
+  std::vector<double> total;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    total.push_back(luminance(want[i]) + directAt(i));
+  auto rms = [&](const IndirectSolution& s, std::size_t from, std::size_t to) {
+    double sum = 0;
+    for (std::size_t i = from; i < to; ++i) {
+      const double got = s.fields[static_cast<std::size_t>(surfaces[i])].at(points[i]);
+      const double relative = (got - luminance(want[i])) / total[i];
+      sum += relative * relative;
+    }
+    return std::sqrt(sum / static_cast<double>(to - from));
+  };
+  const std::size_t floorPoints = points.size() - 14;
+  const double refinedFloor = rms(refined, 0, floorPoints),
+               classicFloor = rms(classic, 0, floorPoints);
+  const double refinedStrip = rms(refined, floorPoints, points.size()),
+               classicStrip = rms(classic, floorPoints, points.size());
+  // Relative to the total, at the default tolerance (2% of the total).
+  // Measured: floor 0.74% RMS against Gouraud's 43%, strip 1.6% against
+  // 2.8%.
+  EXPECT_LT(refinedFloor, 0.02);
+  EXPECT_LT(refinedStrip, 0.03);
+  EXPECT_GT(classicFloor, 5 * refinedFloor);
+  EXPECT_GT(classicStrip, 1.5 * refinedStrip);
+}
+
+// The gather's rounds and sums are in a fixed order: one thread or all give
+// the same fields, bit for bit.
+TEST(IndirectRefinement, SameFieldsOnOneThreadOrAll) {
+  const auto scene = test::furnishedCorner();
+  RadiosityOptions options;
+  options.elementSize = 0.5;
+  const IndirectSolution all = solveIndirect(scene, options);
+  IndirectSolution one;
+  {
+    tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+    one = solveIndirect(scene, options);
+  }
+  ASSERT_EQ(one.gather.points, all.gather.points);
+  ASSERT_EQ(one.gather.triangles, all.gather.triangles);
+  for (std::size_t k = 0; k < 3; ++k)
+    for (double u = 0.013; u < 1; u += 0.07)
+      for (double v = 0.021; v < 1; v += 0.09) {
+        const Vec3d p = onQuad(scene[k].outer, u, v);
+        EXPECT_EQ(one.fields[k].at(p), all.fields[k].at(p));
+      }
+}
+
+// The budget: with few points allowed the refinement stops early (the
+// largest triangles cut first) and says it did not converge.
+TEST(IndirectRefinement, StopsAtItsBudget) {
+  const auto scene = test::furnishedCorner();
+  RadiosityOptions options;
+  options.elementSize = 0.5;
+  const IndirectSolution free = solveIndirect(scene, options);
+  ASSERT_TRUE(free.gather.converged || free.gather.rounds == options.refinement.maxRounds);
+  options.refinement.maxPoints = free.gather.points / 3;
+  const IndirectSolution capped = solveIndirect(scene, options);
+  EXPECT_FALSE(capped.gather.converged);
+  EXPECT_LT(capped.gather.points, free.gather.points);
+  // Each cut is planned as two new nodes; the closure may add a few more.
+  EXPECT_LT(capped.gather.points, 2 * options.refinement.maxPoints);
+}
+
+}  // namespace
+}  // namespace isolux
