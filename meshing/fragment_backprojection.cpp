@@ -28,7 +28,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/clip.h"
 #include "core/polygon.h"
 #include "meshing/backprojection.h"
 #include "meshing/projection.h"
@@ -40,7 +39,7 @@ namespace {
 
 struct Box2 {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  static Box2 of(const std::vector<Vec2d>& p) {
+  static Box2 of(std::span<const Vec2d> p) {
     Box2 b;
     for (const Vec2d& q : p) {
       b.x0 = std::min(b.x0, q.x);
@@ -50,12 +49,15 @@ struct Box2 {
     }
     return b;
   }
+  static Box2 of(const Vec2d& a, const Vec2d& b) {
+    return {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y)};
+  }
   bool overlaps(const Box2& o, double margin) const {
     return x0 <= o.x1 + margin && o.x0 <= x1 + margin && y0 <= o.y1 + margin && o.y0 <= y1 + margin;
   }
 };
 
-double signedArea(const std::vector<Vec2d>& p) {
+double signedArea(std::span<const Vec2d> p) {
   double a = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec2d& u = p[i];
@@ -65,23 +67,30 @@ double signedArea(const std::vector<Vec2d>& p) {
   return 0.5 * a;
 }
 
+// One edge of a polygon, from p0 along e (length len), prepared once per
+// polygon rather than once per clipped segment (the hypot dominated).
+struct EdgeLine {
+  Vec2d p0, e;
+  double len = 0;
+};
+
 // How a fragment lying along one of a polygon's edges is ruled.
 enum class Along { kInside, kOutside };
 
 // The parameter interval [t0, t1] of a + t (b - a), t in [0, 1], inside the
-// convex counter-clockwise polygon q. `along(sameDirection)` rules a
-// segment lying along one of q's edges. False if the interval is empty.
+// convex counter-clockwise polygon whose edges are `q`. `along(sameDirection)`
+// rules a segment lying along one of q's edges. False if the interval is
+// empty.
 template <class Rule>
-bool insideInterval(const Vec2d& a, const Vec2d& b, const std::vector<Vec2d>& q, double tol,
+bool insideInterval(const Vec2d& a, const Vec2d& b, std::span<const EdgeLine> q, double tol,
                     Rule along, double& t0, double& t1) {
   t0 = 0;
   t1 = 1;
   const Vec2d d{b.x - a.x, b.y - a.y};
-  for (std::size_t m = 0; m < q.size(); ++m) {
-    const Vec2d& p0 = q[m];
-    const Vec2d& p1 = q[(m + 1) % q.size()];
-    const Vec2d e{p1.x - p0.x, p1.y - p0.y};
-    const double len = std::hypot(e.x, e.y);
+  for (const EdgeLine& edge : q) {
+    const Vec2d& p0 = edge.p0;
+    const Vec2d& e = edge.e;
+    const double len = edge.len;
     if (!(len > 0)) continue;
     // Signed distances of a and b to the edge's line (left: inside).
     const double da = (e.x * (a.y - p0.y) - e.y * (a.x - p0.x)) / len;
@@ -106,10 +115,11 @@ bool insideInterval(const Vec2d& a, const Vec2d& b, const std::vector<Vec2d>& q,
 
 using Intervals = std::vector<std::pair<double, double>>;
 
-// The union of intervals in [0, 1], as sorted disjoint intervals.
-Intervals merged(Intervals cut) {
+// The union of the intervals in `cut` (sorted in place), as sorted disjoint
+// intervals in `out`.
+void mergeInto(Intervals& cut, Intervals& out) {
   std::sort(cut.begin(), cut.end());
-  Intervals out;
+  out.clear();
   for (const auto& c : cut) {
     if (!out.empty() && c.first <= out.back().second) {
       out.back().second = std::max(out.back().second, c.second);
@@ -117,48 +127,87 @@ Intervals merged(Intervals cut) {
       out.push_back(c);
     }
   }
-  return out;
 }
 
-// [0, 1] minus sorted disjoint intervals.
-Intervals complement(const Intervals& cut) {
-  Intervals out;
+// Calls f(from, to) for each interval of [0, 1] minus sorted disjoint
+// intervals.
+template <class F>
+void forComplement(const Intervals& cut, F f) {
   double from = 0;
   for (const auto& [c0, c1] : cut) {
-    if (c0 > from) out.push_back({from, c0});
+    if (c0 > from) f(from, c0);
     from = std::max(from, c1);
   }
-  if (from < 1) out.push_back({from, 1});
-  return out;
+  if (from < 1) f(from, 1.0);
 }
+
+// Per-thread buffers of occludedFactor (it runs for every exact value of a
+// shadow field: a few hundred thousand calls per receiver).
+struct FragmentScratch {
+  std::vector<Vec3d> above;
+  std::vector<double> distances;
+  FlatPolygons blockers;
+  FlatPolygons polygons;  // 0: the base B, then the blockers, counter-clockwise
+  std::vector<Box2> boxes;
+  std::vector<EdgeLine> lines;  // per point of `polygons`: the edge to the next point
+  Intervals cut, merged;
+};
 
 }  // namespace
 
 OccludedFactor occludedFactor(const PolygonEmitter& emitter, const Vec3d& x, const Vec3d& n,
                               const OccluderSet& occluders, std::span<const int> candidates) {
   if (!isConvex(emitter.vertices)) return occludedFactorExact(emitter, x, n, occluders, candidates);
+  thread_local FragmentScratch scratch;
   const Frame frame = emitterFrame(emitter);
-  const OccludedFactor full{polygonFactor(emitter.vertices, emitter.normal, x, n),
-                            Visibility::kFull};
-  if (!(frame.toLocal(x).z > 0)) return full;  // behind the emitter: the kernel gives 0
-  const std::vector<Vec3d> above = clipConvexPolygon(emitter.vertices, Plane::throughPoint(n, x));
-  if (above.size() < 3) return full;         // below the horizon
-  std::vector<std::vector<Vec2d>> polygons;  // 0: the base B, then the blockers
-  polygons.emplace_back();
+  auto full = [&]() -> OccludedFactor {
+    return {polygonFactor(emitter.vertices, emitter.normal, x, n), Visibility::kFull};
+  };
+  if (!(frame.toLocal(x).z > 0)) return full();  // behind the emitter: the kernel gives 0
+  std::vector<Vec3d>& above = scratch.above;
+  clipConvexPolygonInto(emitter.vertices, Plane::throughPoint(n, x), scratch.distances, above);
+  if (above.size() < 3) return full();  // below the horizon
+  FlatPolygons& polygons = scratch.polygons;
+  polygons.clear();
   for (const Vec3d& v : above)
-    polygons[0].push_back(local2(frame, v));
+    polygons.points.push_back(local2(frame, v));
+  polygons.offsets.push_back(polygons.points.size());
   const double baseArea = signedArea(polygons[0]);
-  if (!(baseArea > 0)) return full;
-  for (std::vector<Vec2d>& p : projectBlockers(frame, above, x, occluders, candidates)) {
+  if (!(baseArea > 0)) return full();
+  FlatPolygons& blockers = scratch.blockers;
+  blockers.clear();
+  projectBlockers(frame, above, x, occluders, candidates, blockers);
+  for (std::size_t k = 0; k < blockers.size(); ++k) {
+    const std::span<const Vec2d> p = blockers[k];
     const double a = signedArea(p);
-    if (a < 0) std::reverse(p.begin(), p.end());
-    if (std::abs(a) > 1e-24 * baseArea) polygons.push_back(std::move(p));
+    if (!(std::abs(a) > 1e-24 * baseArea)) continue;
+    if (a < 0) {
+      polygons.points.insert(polygons.points.end(), p.rbegin(), p.rend());
+    } else {
+      polygons.points.insert(polygons.points.end(), p.begin(), p.end());
+    }
+    polygons.offsets.push_back(polygons.points.size());
   }
-  if (polygons.size() == 1) return full;
+  if (polygons.size() == 1) return full();
 
-  std::vector<Box2> boxes;
-  for (const std::vector<Vec2d>& p : polygons)
+  std::vector<Box2>& boxes = scratch.boxes;
+  boxes.clear();
+  std::vector<EdgeLine>& lines = scratch.lines;
+  lines.resize(polygons.points.size());
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const std::span<const Vec2d> p = polygons[i];
     boxes.push_back(Box2::of(p));
+    for (std::size_t m = 0; m < p.size(); ++m) {
+      const Vec2d& p0 = p[m];
+      const Vec2d& p1 = p[(m + 1) % p.size()];
+      const Vec2d e{p1.x - p0.x, p1.y - p0.y};
+      lines[polygons.offsets[i] + m] = {p0, e, std::hypot(e.x, e.y)};
+    }
+  }
+  auto edgesOf = [&](std::size_t i) {
+    return std::span<const EdgeLine>(lines.data() + polygons.offsets[i],
+                                     polygons.offsets[i + 1] - polygons.offsets[i]);
+  };
   const Box2& base = boxes[0];
   const double tol = 1e-12 * (std::hypot(base.x1 - base.x0, base.y1 - base.y0) +
                               std::hypot(base.x0, base.y0) + std::hypot(base.x1, base.y1));
@@ -174,65 +223,66 @@ OccludedFactor occludedFactor(const PolygonEmitter& emitter, const Vec3d& x, con
     return Vec2d{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
   };
 
+  Intervals& cut = scratch.cut;
+  Intervals& merged = scratch.merged;
   for (std::size_t i = 0; i < polygons.size(); ++i) {
-    const std::vector<Vec2d>& p = polygons[i];
+    const std::span<const Vec2d> p = polygons[i];
     for (std::size_t k = 0; k < p.size(); ++k) {
       const Vec2d& a = p[k];
       const Vec2d& b = p[(k + 1) % p.size()];
       if (a.x == b.x && a.y == b.y) continue;
-      Box2 edgeBox = Box2::of({a, b});
       double keep0 = 0, keep1 = 1;  // a blocker's edge: its part inside B
       if (i > 0) {
-        if (!edgeBox.overlaps(base, tol)) continue;
+        if (!Box2::of(a, b).overlaps(base, tol)) continue;
         if (!insideInterval(
-                a, b, polygons[0], tol, [](bool) { return Along::kOutside; }, keep0, keep1))
+                a, b, edgesOf(0), tol, [](bool) { return Along::kOutside; }, keep0, keep1))
           continue;
       }
       const Vec2d from = lerp(a, b, keep0), to = lerp(a, b, keep1);
-      edgeBox = Box2::of({from, to});
-      Intervals cut;  // parts inside another blocker
+      const Box2 edgeBox = Box2::of(from, to);
+      cut.clear();  // parts inside another blocker
       for (std::size_t j = 1; j < polygons.size(); ++j) {
         if (j == i || !edgeBox.overlaps(boxes[j], tol)) continue;
         double t0, t1;
         const bool inside = insideInterval(
-            from, to, polygons[j], tol,
+            from, to, edgesOf(j), tol,
             [&](bool same) { return same && (i == 0 || j < i) ? Along::kInside : Along::kOutside; },
             t0, t1);
         if (inside) cut.push_back({t0, t1});
       }
-      cut = merged(std::move(cut));
+      mergeInto(cut, merged);
       if (i == 0) {
         // B's edge: outside every blocker visible, inside some blocked.
-        for (const auto& [t0, t1] : cut) {
+        for (const auto& [t0, t1] : merged) {
           const Vec2d u = lerp(from, to, t0), v = lerp(from, to, t1);
           gBlocked += term(u, v);
           aBlocked += cross2(u, v);
         }
-        for (const auto& [t0, t1] : complement(cut)) {
+        forComplement(merged, [&](double t0, double t1) {
           const Vec2d u = lerp(from, to, t0), v = lerp(from, to, t1);
           gVisible += term(u, v);
           aVisible += cross2(u, v);
-        }
+        });
       } else {
         // A blocker's edge inside B and outside the others: the blocked
         // region's boundary forward, the visible region's reversed.
-        for (const auto& [t0, t1] : complement(cut)) {
+        forComplement(merged, [&](double t0, double t1) {
           const Vec2d u = lerp(from, to, t0), v = lerp(from, to, t1);
           const double g = term(u, v);
           gBlocked += g;
           gVisible -= g;
           aBlocked += cross2(u, v);
           aVisible -= cross2(u, v);
-        }
+        });
       }
     }
   }
   // Rounding-sized areas decide nothing: below 1e-12 of B's area the region
   // counts as empty.
   const double tiny = 1e-12 * baseArea;
-  if (aBlocked <= tiny) return full;
+  if (aBlocked <= tiny) return full();
   if (aVisible <= tiny) return {0, Visibility::kNone};
-  const double g = aVisible > 0.5 * baseArea ? full.factor - gBlocked : gVisible;
+  const double g = aVisible > 0.5 * baseArea ? full().factor - gBlocked : gVisible;
   return {std::max(g, 0.0), Visibility::kPartial};
 }
 

@@ -118,12 +118,18 @@ std::vector<int> OccluderSet::candidates(const Shaft& shaft,
 std::vector<int> OccluderSet::candidatesAmong(const Shaft& shaft,
                                               std::span<const int> among) const {
   std::vector<int> out;
+  candidatesAmong(shaft, among, out);
+  return out;
+}
+
+void OccluderSet::candidatesAmong(const Shaft& shaft, std::span<const int> among,
+                                  std::vector<int>& out) const {
+  out.clear();
   const double margin = 1e-9 * shaft.bounds().diagonal();
   for (int k : among) {
     const std::size_t i = static_cast<std::size_t>(k);
     if (shaft.mayIntersect(occluders_[i].vertices, bounds_[i], -margin)) out.push_back(k);
   }
-  return out;
 }
 
 }  // namespace isolux

@@ -78,6 +78,8 @@ class OccluderSet {
   // Those of `among` (indices, e.g. an earlier, larger shaft's candidates)
   // that may meet the shaft.
   std::vector<int> candidatesAmong(const Shaft& shaft, std::span<const int> among) const;
+  // The same into `out` (cleared first), for loops that reuse one buffer.
+  void candidatesAmong(const Shaft& shaft, std::span<const int> among, std::vector<int>& out) const;
 
  private:
   void buildEdges();

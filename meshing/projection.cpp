@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "core/clip.h"
 #include "core/polygon.h"
 
 namespace isolux {
@@ -11,20 +10,67 @@ Frame emitterFrame(const PolygonEmitter& emitter) {
   return Frame::fromNormal(polygonCentroid(emitter.vertices), emitter.normal);
 }
 
-std::vector<std::vector<Vec2d>> projectBlockers(const Frame& frame, std::span<const Vec3d> hull,
-                                                const Vec3d& x, const OccluderSet& occluders,
-                                                std::span<const int> candidates) {
+void clipConvexPolygonInto(std::span<const Vec3d> vertices, const Plane& plane,
+                           std::vector<double>& distances, std::vector<Vec3d>& out) {
+  out.clear();
+  const std::size_t n = vertices.size();
+  if (n < 3) return;
+  distances.resize(n);
+  bool allInside = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    distances[i] = plane.signedDistance(vertices[i]);
+    allInside = allInside && distances[i] >= 0;
+  }
+  if (allInside) {
+    out.assign(vertices.begin(), vertices.end());
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = i + 1 == n ? 0 : i + 1;
+    const double di = distances[i], dj = distances[j];
+    const bool inI = di >= 0, inJ = dj >= 0;
+    if (inI) out.push_back(vertices[i]);
+    // A crossing strictly between the two, from the inside endpoint (as
+    // core/clip.cpp, so that both give the same doubles).
+    if (inI != inJ && di != 0 && dj != 0) {
+      const Vec3d& a = inI ? vertices[i] : vertices[j];
+      const Vec3d& b = inI ? vertices[j] : vertices[i];
+      const double da = inI ? di : dj, db = inI ? dj : di;
+      out.push_back(a + (da / (da - db)) * (b - a));
+    }
+  }
+  if (out.size() < 3) out.clear();
+}
+
+namespace {
+
+// Per-thread buffers of projectBlockers: the pyramid and the clipping's
+// ping-pong polygons keep their capacity from call to call.
+struct ProjectionScratch {
+  std::vector<Plane> pyramid;
+  std::vector<Vec3d> grown, part, clipped;
+  std::vector<double> distances;
+};
+
+}  // namespace
+
+void projectBlockers(const Frame& frame, std::span<const Vec3d> hull, const Vec3d& x,
+                     const OccluderSet& occluders, std::span<const int> candidates,
+                     FlatPolygons& out) {
+  thread_local ProjectionScratch scratch;
   const Vec3d xl = frame.toLocal(x);
   const double h = xl.z;  // x's height in front of the emitter's plane
   // The pyramid: the emitter's plane and one plane through x and each hull
   // edge, oriented towards the hull's inside.
-  std::vector<Plane> pyramid;
+  std::vector<Plane>& pyramid = scratch.pyramid;
+  pyramid.clear();
   pyramid.push_back(Plane::throughPoint(frame.w, frame.origin));
   Vec3d centre{0, 0, 0};
   for (const Vec3d& v : hull)
     centre += v;
   centre = centre / static_cast<double>(hull.size());
-  std::vector<Vec3d> grown;
+  std::vector<Vec3d>& grown = scratch.grown;
+  grown.clear();
   for (const Vec3d& v : hull)
     grown.push_back(centre + 1.01 * (v - centre));
   for (std::size_t i = 0; i < grown.size(); ++i) {
@@ -40,22 +86,28 @@ std::vector<std::vector<Vec2d>> projectBlockers(const Frame& frame, std::span<co
   Bounds box = Bounds::of(grown);
   box.extend(x);
 
-  std::vector<std::vector<Vec2d>> out;
-  auto add = [&](std::vector<Vec3d> part) {
+  auto add = [&](std::span<const Vec3d> polygon) {
+    std::vector<Vec3d>& part = scratch.part;
+    std::vector<Vec3d>& clipped = scratch.clipped;
+    part.assign(polygon.begin(), polygon.end());
     for (const Plane& side : pyramid) {
-      part = clipConvexPolygon(part, side);
+      clipConvexPolygonInto(part, side, scratch.distances, clipped);
+      std::swap(part, clipped);
       if (part.size() < 3) return;
     }
-    std::vector<Vec2d> flat;
-    flat.reserve(part.size());
+    const std::size_t first = out.points.size();
     for (const Vec3d& q : part) {
       const Vec3d ql = frame.toLocal(q);
       const double depth = h - ql.z;  // > 0 inside the pyramid, but at x itself
       if (!(depth > 0)) continue;
       const double t = h / depth;
-      flat.push_back({xl.x + t * (ql.x - xl.x), xl.y + t * (ql.y - xl.y)});
+      out.points.push_back({xl.x + t * (ql.x - xl.x), xl.y + t * (ql.y - xl.y)});
     }
-    if (flat.size() >= 3) out.push_back(std::move(flat));
+    if (out.points.size() - first >= 3) {
+      out.offsets.push_back(out.points.size());
+    } else {
+      out.points.resize(first);
+    }
   };
   for (int k : candidates) {
     const Bounds& ob = occluders.bounds(k);
@@ -76,9 +128,19 @@ std::vector<std::vector<Vec2d>> projectBlockers(const Frame& frame, std::span<co
     const auto [first, last] = occluders.piecesOf(k);
     for (int p = first; p < last; ++p) {
       const OccluderPiece& piece = occluders.pieces()[static_cast<std::size_t>(p)];
-      if (piece.bounds.overlaps(box)) add({piece.vertices.begin(), piece.vertices.end()});
+      if (piece.bounds.overlaps(box)) add(piece.vertices);
     }
   }
+}
+
+std::vector<std::vector<Vec2d>> projectBlockers(const Frame& frame, std::span<const Vec3d> hull,
+                                                const Vec3d& x, const OccluderSet& occluders,
+                                                std::span<const int> candidates) {
+  FlatPolygons flat;
+  projectBlockers(frame, hull, x, occluders, candidates, flat);
+  std::vector<std::vector<Vec2d>> out;
+  for (std::size_t k = 0; k < flat.size(); ++k)
+    out.emplace_back(flat[k].begin(), flat[k].end());
   return out;
 }
 

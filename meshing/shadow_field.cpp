@@ -4,13 +4,16 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <ranges>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "meshing/discontinuity_mesh_impl.h"
+#include "meshing/segment_grid.h"
 
 namespace isolux {
 
@@ -44,6 +47,27 @@ double quadratic(const std::array<double, 6>& v, double l0, double l1, double l2
          4 * (l0 * l1 * v[3] + l1 * l2 * v[4] + l2 * l0 * v[5]);
 }
 
+// A hash of small integer tuples (node and face ids), for the value and
+// decision tables that every round looks up once per triangle: hashed, not
+// ordered, as nothing iterates over them.
+struct IdsHash {
+  template <class... Ids>
+  std::size_t operator()(const std::tuple<Ids...>& ids) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    std::apply(
+        [&](auto... id) {
+          ((h = (h ^ static_cast<std::uint64_t>(static_cast<std::uint32_t>(id))) *
+                0xff51afd7ed558ccdull),
+           ...);
+        },
+        ids);
+    return static_cast<std::size_t>(h ^ (h >> 32));
+  }
+  std::size_t operator()(const std::pair<int, int>& ids) const {
+    return (*this)(std::make_tuple(ids.first, ids.second));
+  }
+};
+
 // What was decided about one triangle (kept while it survives refinement).
 struct Decision {
   ShadowTriangle triangle;
@@ -69,9 +93,9 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
 
   // Values by (vertex, face) and by (edge, face): a vertex on a D0 line has
   // one value per side.
-  std::map<std::pair<int, int>, double> vertexValues;
-  std::map<std::tuple<int, int, int>, double> midpointValues;
-  std::map<std::tuple<int, int, int, int>, Decision> decisions;
+  std::unordered_map<std::pair<int, int>, double, IdsHash> vertexValues;
+  std::unordered_map<std::tuple<int, int, int>, double, IdsHash> midpointValues;
+  std::unordered_map<std::tuple<int, int, int, int>, Decision, IdsHash> decisions;
   auto evaluate = [&](int face, const Vec2d& p) {
     ++field.evaluations;
     const double v = value(face, p);
@@ -92,15 +116,25 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
   // another).
   const double nudge = 1e-8 * diameter;
   const double onLine = 1e-9 * diameter;
-  std::vector<std::pair<Vec2d, Vec2d>> contacts;
+  std::vector<SegmentGrid::Segment> contactList;
   for (const DiscontinuitySegment& segment : m.segments)
     if (segment.type == EventType::kD0 &&
         (segment.a.x != segment.b.x || segment.a.y != segment.b.y))
-      contacts.push_back({segment.a, segment.b});
-  // The distance from p to the nearest D0 segment.
+      contactList.push_back({segment.a, segment.b});
+  // Only the D0 segments near a point matter (within `nudge`; a point moved
+  // off several stays within a few nudges of where it was), so they are
+  // looked up in a grid, with room to spare: the same segments in the same
+  // order decide as when all were scanned.
+  const SegmentGrid contacts(std::move(contactList), 64 * nudge);
+  auto contactsNear = [&](const Vec2d& p) {
+    return std::views::transform(contacts.near(p), [&](int k) -> const SegmentGrid::Segment& {
+      return contacts.segments()[static_cast<std::size_t>(k)];
+    });
+  };
+  // The distance from p to the nearest D0 segment (or more than `nudge`).
   auto contactDistance = [&](const Vec2d& p) {
     double best = 1e300;
-    for (const auto& [a, b] : contacts) {
+    for (const auto& [a, b] : contactsNear(p)) {
       const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
       const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0);
       best = std::min(best, std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy));
@@ -109,7 +143,7 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
   };
   // p moved off the D0 lines near it, towards `centroid`'s side.
   auto offContacts = [&](Vec2d p, const Vec2d& centroid, int face) {
-    for (const auto& [a, b] : contacts) {
+    for (const auto& [a, b] : contactsNear(p)) {
       const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
       const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0);
       if (!(std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy) < nudge)) continue;
@@ -175,7 +209,7 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
     return contacts.empty() ? q : offContacts(q, centroid, face);
   };
   using TriangleKey = std::tuple<int, int, int, int>;
-  std::map<TriangleKey, std::array<double, 3>> checkValues;
+  std::unordered_map<TriangleKey, std::array<double, 3>, IdsHash> checkValues;
 
   // Each round's new values are evaluated in parallel before the
   // triangles are decided (the decisions only read them): the points are

@@ -65,12 +65,12 @@ double ShadowedReceiver::exact(const DirectLight& light, std::span<const double>
     if (r == Region::kLit) {
       g = irradiance(em, p, n) / light.radiance(static_cast<int>(e));
     } else if (const auto* polygon = std::get_if<PolygonEmitter>(&em)) {
-      // Only what can block this point: the receiver's candidates culled by
-      // the point's own shaft (a few of them, in a room full of desks).
+      // Only what can block this point: its tile's candidates culled by the
+      // point's own shaft (a few of them, in a room full of desks).
+      thread_local std::vector<int> near;
       const Shaft shaft(polygon->vertices, std::span<const Vec3d>(&p, 1));
-      g = occludedFactor(*polygon, p, n, light.occluders(),
-                         light.occluders().candidatesAmong(shaft, candidates[e]))
-              .factor;
+      light.occluders().candidatesAmong(shaft, tiles[e].near(q), near);
+      g = occludedFactor(*polygon, p, n, light.occluders(), near).factor;
     } else {
       g = light.factor(static_cast<int>(e), p, n).factor;
     }
@@ -144,7 +144,7 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, std::span<const
 ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedInput& receiver,
                                        FaceReconstruction unoccluded,
                                        const ShadowedOptions& options) {
-  ShadowedReceiver out{std::move(unoccluded), false, {}, {}, {}, {}, 0, {}, {}, {}};
+  ShadowedReceiver out{std::move(unoccluded), false, {}, {}, {}, {}, 0, {}, {}, {}, {}};
   auto clock = std::chrono::steady_clock::now();
 
   const std::size_t emitterCount = light.emitters().size();
@@ -178,6 +178,12 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   out.seconds.segments = lap(clock);
   out.mesh.emplace(plane, out.segments, static_cast<int>(emitterCount));
   out.seconds.mesh = lap(clock);
+  out.tiles.resize(emitterCount);
+  for (int e : out.shadowingEmitters)
+    if (const auto* polygon =
+            std::get_if<PolygonEmitter>(&light.emitters()[static_cast<std::size_t>(e)]))
+      out.tiles[static_cast<std::size_t>(e)] = CandidateTiles(
+          plane, polygon->vertices, light.occluders(), out.candidates[static_cast<std::size_t>(e)]);
   DiscontinuityMesh& mesh = *out.mesh;
   const Vec3d n = plane.frame.w;
   mesh.classify([&](int e, const Vec3d& p) {

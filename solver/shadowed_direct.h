@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/colour.h"
+#include "meshing/candidate_tiles.h"
 #include "meshing/discontinuity_mesh.h"
 #include "meshing/shadow_field.h"
 #include "sampling/face_reconstruction.h"
@@ -47,6 +48,10 @@ struct ShadowedReceiver {
   std::uint64_t exactEvaluations = 0;        // kernel or backprojection calls in shadowed faces
   std::vector<std::vector<int>> candidates;  // per emitter, the occluders in its shaft
   std::vector<bool> singleGroup;             // per emitter: one connected occluder at most
+  // Per polygon emitter with candidates: those culled per tile of the
+  // receiver, so that each exact value culls a short list (they refer to
+  // the DirectLight's occluders: `exact` must be given the same light).
+  std::vector<CandidateTiles> tiles;
   // Wall-clock seconds of each phase (for report.json and profiling).
   struct Timings {
     double candidates = 0, segments = 0, mesh = 0, classify = 0, field = 0;
