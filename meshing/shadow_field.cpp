@@ -388,6 +388,10 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
       break;
 
     // Insert the midpoints and label the new triangles with their faces.
+    // Every triangle an insertion creates or flips is incident to the new
+    // vertex, so only those are unlabelled (-2); labelTriangles spreads the
+    // surviving triangles' labels into them (constraints bound the faces),
+    // instead of locating every face of the mesh again each round.
     std::vector<Point> midpoints;
     for (const auto& [k, ends] : splits)
       midpoints.push_back(CGAL::midpoint(ends.first->point(), ends.second->point()));
@@ -395,9 +399,14 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
       const Cdt::Vertex_handle v = cdt.insert(q);
       v->info() = static_cast<int>(field.points.size());
       field.points.push_back(toVec(q));
+      Cdt::Face_circulator f = cdt.incident_faces(v);
+      const Cdt::Face_circulator first = f;
+      if (f != nullptr) {
+        do {
+          if (!cdt.is_infinite(f)) f->info() = -2;
+        } while (++f != first);
+      }
     }
-    for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-      f->info() = -2;
     m.labelTriangles();
   }
 
