@@ -87,12 +87,24 @@ void projectBlockers(const Frame& frame, std::span<const Vec3d> hull, const Vec3
   box.extend(x);
 
   auto add = [&](std::span<const Vec3d> polygon) {
-    std::vector<Vec3d>& part = scratch.part;
-    std::vector<Vec3d>& clipped = scratch.clipped;
-    part.assign(polygon.begin(), polygon.end());
+    // The polygon itself until a plane cuts it (most sides of the pyramid
+    // leave a candidate whole: no copy then), clipped copies after.
+    std::span<const Vec3d> part = polygon;
+    bool copied = false;
     for (const Plane& side : pyramid) {
-      clipConvexPolygonInto(part, side, scratch.distances, clipped);
-      std::swap(part, clipped);
+      bool inside = true, outside = true;
+      for (const Vec3d& q : part) {
+        const double d = side.signedDistance(q);
+        inside = inside && d >= 0;
+        outside = outside && d < 0;
+      }
+      if (inside) continue;  // clipping would give the same polygon
+      if (outside) return;   // nothing left
+      std::vector<Vec3d>& into =
+          copied && part.data() == scratch.part.data() ? scratch.clipped : scratch.part;
+      clipConvexPolygonInto(part, side, scratch.distances, into);
+      part = into;
+      copied = true;
       if (part.size() < 3) return;
     }
     const std::size_t first = out.points.size();
