@@ -83,5 +83,44 @@ TEST(ShadowField, EvaluationPointsKeepOffTheFeetOfStandingOccluders) {
   EXPECT_GE(closest, 0.99e-8 * diameter) << closest / diameter << " of the diameter";
 }
 
+// Each refinement round unlabels only the triangles around its new
+// vertices and spreads the others' faces into them: every triangle of the
+// refined field must still lie in the face it is labelled with, as the
+// arrangement's own point location finds it at the triangle's centroid.
+TEST(ShadowField, RefinedTrianglesLieInTheFacesTheyAreLabelledWith) {
+  std::vector<Occluder> list;
+  addBox(list, 0.1, 0.5, -0.2, 0.2, 0.6);
+  addBox(list, -0.9, -0.4, 0.3, 0.8, 0.9);
+  const OccluderSet occluders(std::move(list));
+  const std::vector<Vec3d> floor = rectangleUp(-2, 2, -2, 2, 0);
+  const ReceiverPlane plane = ReceiverPlane::of(floor);
+  const PolygonEmitter emitter =
+      PolygonEmitter::fromVertices(rectangleDown(-0.5, 0.5, -0.5, 0.5, 2), 1);
+  const std::vector<DiscontinuitySegment> segments =
+      discontinuitySegments(plane, emitter, 0, occluders, testing::allOccluders(occluders));
+  DiscontinuityMesh mesh(plane, segments, 1);
+  ASSERT_TRUE(mesh.valid());
+  mesh.classify([](int, const Vec3d&) { return Visibility::kPartial; });
+  // A value that differs from face to face (so that a wrong label shows in
+  // the values too) and needs refinement everywhere.
+  auto value = [&](int face, const Vec2d& p) {
+    return 1 + 0.01 * face + std::sin(5 * p.x) * std::cos(4 * p.y);
+  };
+  ShadowFieldOptions options;
+  options.tolerance = 0.01;
+  options.maxVertices = 20000;
+  const ShadowField field = reconstructShadowField(
+      mesh, value, [](int) { return false; }, options);
+  ASSERT_GT(field.rounds, 3);
+  ASSERT_GT(field.triangles.size(), 2000u);
+  for (const ShadowTriangle& t : field.triangles) {
+    const Vec2d& a = field.points[static_cast<std::size_t>(t.nodes[0])];
+    const Vec2d& b = field.points[static_cast<std::size_t>(t.nodes[1])];
+    const Vec2d& c = field.points[static_cast<std::size_t>(t.nodes[2])];
+    const Vec2d centroid{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
+    ASSERT_EQ(mesh.locate(centroid), t.face) << "triangle at " << centroid.x << " " << centroid.y;
+  }
+}
+
 }  // namespace
 }  // namespace isolux
