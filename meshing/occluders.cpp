@@ -27,6 +27,7 @@ OccluderSet::OccluderSet(std::vector<Occluder> occluders) : occluders_(std::move
     }
     firstPiece_.push_back(static_cast<int>(pieces_.size()));
   }
+  tree_ = BoundsTree(bounds_);
   buildEdges();
 }
 
@@ -103,7 +104,14 @@ std::vector<int> OccluderSet::candidates(const Shaft& shaft,
                                          std::span<const int> excludedIds) const {
   std::vector<int> out;
   const double margin = 1e-9 * shaft.bounds().diagonal();
-  for (std::size_t k = 0; k < occluders_.size(); ++k) {
+  // Only occluders whose boxes meet the shaft's box can pass its test (the
+  // shrunk box lies inside), so those are found in the tree and tested in
+  // index order: the same list as testing every occluder.
+  std::vector<int> near;
+  tree_.overlapping(shaft.bounds(), near);
+  std::sort(near.begin(), near.end());
+  for (int index : near) {
+    const std::size_t k = static_cast<std::size_t>(index);
     if (std::find(excludedIds.begin(), excludedIds.end(), occluders_[k].id) != excludedIds.end())
       continue;
     // The shaft shrunk by 1e-9 of its size: an occluder that only touches

@@ -11,6 +11,7 @@
 
 #include "core/geometry.h"
 #include "core/vecmath.h"
+#include "meshing/bounds_tree.h"
 #include "meshing/shaft.h"
 
 namespace isolux {
@@ -88,6 +89,7 @@ class OccluderSet {
   std::vector<OccluderPiece> pieces_;
   std::vector<Plane> planes_;
   std::vector<Bounds> bounds_;
+  BoundsTree tree_;  // over bounds_: candidates() tests only the occluders near a shaft
   std::vector<bool> convex_;
   std::vector<int> firstPiece_{0};
   std::vector<OccluderEdge> edges_;
