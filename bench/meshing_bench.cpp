@@ -58,11 +58,19 @@ Visibility visibilityAt(const Room& room, int emitter, const Vec3d& p) {
   return visibleRegion(e, p, room.receiver.frame.w, room.occluders, c).visibility;
 }
 
-// This thread's CPU time, s: every phase runs on one thread, and the
-// machine's 2 cores are shared, so wall time would measure the other jobs.
+// This thread's CPU time, s: every phase but the classification runs on
+// one thread, and the machine's 2 cores are shared, so wall time would
+// measure the other jobs.
 double now() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+// The process's CPU time, s, over every thread: the classification runs
+// its emitters in parallel (DiscontinuityMesh::classify).
+double processNow() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
@@ -168,9 +176,9 @@ void meshAndClassify(const Room& room, std::span<const DiscontinuitySegment> seg
 
   // Classification: DiscontinuityMesh::classify, which classifies each
   // emitter's extremal mesh and locates every face in it.
-  start = now();
+  start = processNow();
   mesh.classify([&](int e, const Vec3d& p) { return visibilityAt(room, e, p); });
-  row.tClassify = now() - start;
+  row.tClassify = processNow() - start;
   (void)classifyLimit;
 }
 

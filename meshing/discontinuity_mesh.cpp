@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <exception>
+
+#include <tbb/parallel_for.h>
 
 #include "core/error.h"
 #include "meshing/discontinuity_mesh_impl.h"
@@ -254,37 +257,53 @@ Region regionOf(Visibility v) {
 void DiscontinuityMesh::classify(
     const std::function<Visibility(int emitter, const Vec3d& point)>& visibility) {
   Impl& m = *impl_;
-  for (int e = 0; e < m.emitters; ++e) {
-    // The emitter's extremal events and the D0 lines, in a mesh of their own.
-    std::vector<DiscontinuitySegment> extremal;
-    bool any = false;
-    for (const DiscontinuitySegment& s : m.segments) {
-      if (s.emitter != e && s.type != EventType::kD0) continue;
-      any = any || s.emitter == e;
-      if (s.extremal || s.type == EventType::kD0) extremal.push_back(s);
+  // Emitters are classified in parallel (each writes its own entry of every
+  // face's regions); an exception is rethrown for the lowest emitter that
+  // raised one, as a serial loop would.
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(std::max(m.emitters, 0)));
+  tbb::parallel_for(0, m.emitters, [&](int e) {
+    try {
+      classifyEmitter(e, visibility);
+    } catch (...) {
+      failures[static_cast<std::size_t>(e)] = std::current_exception();
     }
-    if (!any && extremal.empty()) {
-      // No event of this emitter: one region, classified at one point.
-      const Region r = m.faces.empty()
-                           ? Region::kLit
-                           : regionOf(visibility(e, m.receiver.toWorld(m.faces[0].interior)));
-      for (MeshFace& face : m.faces)
-        face.regions[static_cast<std::size_t>(e)] = r;
-      continue;
-    }
-    DiscontinuityMesh coarse(m.receiver, extremal, 1);
-    coarse.classifyEachFace([&](int, const Vec3d& p) { return visibility(e, p); });
-    for (MeshFace& face : m.faces) {
-      const int j = coarse.locate(face.interior);
-      face.regions[static_cast<std::size_t>(e)] =
-          j >= 0 ? coarse.faces()[static_cast<std::size_t>(j)].regions[0]
-                 : regionOf(visibility(e, m.receiver.toWorld(face.interior)));
-    }
-  }
+  });
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
   for (std::size_t i = 0; i < m.faces.size(); ++i) {
     FaceData& data = m.faceHandles[i]->data();
     data.regions = m.faces[i].regions;
     data.classified = true;
+  }
+}
+
+void DiscontinuityMesh::classifyEmitter(
+    int e, const std::function<Visibility(int emitter, const Vec3d& point)>& visibility) {
+  Impl& m = *impl_;
+  // The emitter's extremal events and the D0 lines, in a mesh of their own.
+  std::vector<DiscontinuitySegment> extremal;
+  bool any = false;
+  for (const DiscontinuitySegment& s : m.segments) {
+    if (s.emitter != e && s.type != EventType::kD0) continue;
+    any = any || s.emitter == e;
+    if (s.extremal || s.type == EventType::kD0) extremal.push_back(s);
+  }
+  if (!any && extremal.empty()) {
+    // No event of this emitter: one region, classified at one point.
+    const Region r = m.faces.empty()
+                         ? Region::kLit
+                         : regionOf(visibility(e, m.receiver.toWorld(m.faces[0].interior)));
+    for (MeshFace& face : m.faces)
+      face.regions[static_cast<std::size_t>(e)] = r;
+    return;
+  }
+  DiscontinuityMesh coarse(m.receiver, extremal, 1);
+  coarse.classifyEachFace([&](int, const Vec3d& p) { return visibility(e, p); });
+  for (MeshFace& face : m.faces) {
+    const int j = coarse.locate(face.interior);
+    face.regions[static_cast<std::size_t>(e)] =
+        j >= 0 ? coarse.faces()[static_cast<std::size_t>(j)].regions[0]
+               : regionOf(visibility(e, m.receiver.toWorld(face.interior)));
   }
 }
 

@@ -70,6 +70,8 @@ class DiscontinuityMesh {
   // those segments alone is built and classified, a few faces, and every
   // face of this mesh takes the region of the face that holds its interior
   // point: the visibility is computed once per region, not once per face.
+  // Emitters are classified in parallel (TBB): `visibility` is called from
+  // several threads at once; the result does not depend on them.
   void classify(const std::function<Visibility(int emitter, const Vec3d& point)>& visibility);
   // The same at every face's own interior point (the oracle of the tests).
   void classifyEachFace(
@@ -99,6 +101,10 @@ class DiscontinuityMesh {
   Impl& implementation() { return *impl_; }
 
  private:
+  // classify's work for one emitter: its entry of every face's regions.
+  void classifyEmitter(
+      int emitter, const std::function<Visibility(int emitter, const Vec3d& point)>& visibility);
+
   std::unique_ptr<Impl> impl_;
 };
 
