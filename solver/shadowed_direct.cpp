@@ -68,8 +68,12 @@ double ShadowedReceiver::exact(const DirectLight& light, std::span<const double>
       // Only what can block this point: its tile's candidates culled by the
       // point's own shaft (a few of them, in a room full of desks).
       thread_local std::vector<int> near;
-      const Shaft shaft(polygon->vertices, std::span<const Vec3d>(&p, 1));
-      light.occluders().candidatesAmong(shaft, tiles[e].near(q), near);
+      const std::span<const int> tile = tiles[e].near(q);
+      near.clear();
+      if (!tile.empty()) {
+        const Shaft shaft(polygon->vertices, std::span<const Vec3d>(&p, 1));
+        light.occluders().candidatesAmong(shaft, tile, near);
+      }
       g = occludedFactor(*polygon, p, n, light.occluders(), near).factor;
     } else {
       g = light.factor(static_cast<int>(e), p, n).factor;
