@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "meshing/backprojection.h"
 #include "meshing/discontinuities.h"
@@ -272,6 +274,53 @@ TEST(DiscontinuityMesh, HiddenPartsOfEventsAreDropped) {
   for (std::size_t r = 0; r < 3; ++r)
     EXPECT_NEAR(areaVisible[r], areaWhole[r], 1e-9) << regionName(static_cast<Region>(r));
   EXPECT_GT(areaVisible[static_cast<std::size_t>(Region::kUmbra)], 0.1);
+}
+
+// classify runs its emitters in parallel: the regions are those of a
+// serial classification (each emitter's own mesh, as classifyEachFace
+// would give at the faces' interior points), and an exception from the
+// visibility reaches the caller as the lowest emitter's, as serially.
+TEST(DiscontinuityMesh, ParallelClassificationIsTheSerialOne) {
+  std::vector<Occluder> list;
+  list.push_back({rectangleUp(-0.3, 0.2, -0.25, 0.3, 0.8), 0});
+  list.push_back({rectangleUp(0.4, 0.9, 0.1, 0.6, 0.5), 1});
+  const OccluderSet occluders(std::move(list));
+  const ReceiverPlane plane = ReceiverPlane::of(rectangleUp(-2, 2, -2, 2, 0));
+  std::vector<PolygonEmitter> lamps;
+  for (double x : {-1.0, 0.0, 1.0})
+    lamps.push_back(PolygonEmitter::fromVertices(rectangleDown(x - 0.3, x + 0.3, -0.3, 0.3, 2), 1));
+  std::vector<DiscontinuitySegment> segments;
+  for (std::size_t e = 0; e < lamps.size(); ++e) {
+    const std::vector<DiscontinuitySegment> s = discontinuitySegments(
+        plane, lamps[e], static_cast<int>(e), occluders, testing::allOccluders(occluders));
+    segments.insert(segments.end(), s.begin(), s.end());
+  }
+  auto visibility = [&](int e, const Vec3d& p) {
+    return visibleRegion(lamps[static_cast<std::size_t>(e)], p, plane.frame.w, occluders,
+                         testing::allOccluders(occluders))
+        .visibility;
+  };
+  DiscontinuityMesh parallel(plane, segments, 3), each(plane, segments, 3);
+  parallel.classify(visibility);
+  each.classifyEachFace(visibility);
+  ASSERT_EQ(parallel.faces().size(), each.faces().size());
+  int penumbra = 0;
+  for (std::size_t i = 0; i < each.faces().size(); ++i) {
+    EXPECT_EQ(parallel.faces()[i].regions, each.faces()[i].regions) << "face " << i;
+    penumbra += each.faces()[i].combined() == Region::kPenumbra;
+  }
+  EXPECT_GT(penumbra, 10);
+
+  DiscontinuityMesh failing(plane, segments, 3);
+  try {
+    failing.classify([&](int e, const Vec3d& p) {
+      if (e > 0) throw std::runtime_error("emitter " + std::to_string(e));
+      return visibility(e, p);
+    });
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(), "emitter 1");
+  }
 }
 
 }  // namespace
