@@ -63,7 +63,7 @@ struct IndirectRefinementOptions {
   // At most about this many factors (points x elements with light) in
   // all: a point costs one factor per element, so a scene of many
   // elements affords fewer points. The vertices are always gathered.
-  double maxFactors = 4e7;
+  double maxFactors = 8e7;
 };
 
 struct RefinedIndirect {

@@ -62,10 +62,10 @@ TEST(IndirectGather, IsTheSumOfTheElementsKernels) {
       if (e.surface == surfaces[i]) continue;
       const auto c = mesh.corners(e);
       const std::vector<Vec3d> triangle = {c[0], c[1], c[2]};
-      want = want + reflected[j] * (polygonFactor(triangle, e.normal, points[i],
-                                                  mesh.normals[static_cast<std::size_t>(
-                                                      surfaces[i])]) /
-                                    kPi);
+      want = want +
+             reflected[j] * (polygonFactor(triangle, e.normal, points[i],
+                                           mesh.normals[static_cast<std::size_t>(surfaces[i])]) /
+                             kPi);
     }
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(channel(got[i], c), channel(want, c), 1e-12 * channel(want, c)) << i;
@@ -108,7 +108,8 @@ TEST(IndirectField, LinearOnTheTrianglesGiven) {
   const std::vector<Vec2d> points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   std::vector<Rgb> values;
   for (const Vec2d& p : points)
-    values.push_back(grey(1 + 2 * frame.toWorld({p.x, p.y, 0}).x + 3 * frame.toWorld({p.x, p.y, 0}).y));
+    values.push_back(
+        grey(1 + 2 * frame.toWorld({p.x, p.y, 0}).x + 3 * frame.toWorld({p.x, p.y, 0}).y));
   const std::vector<std::vector<Vec3d>> dark = {{{0.7, 0.7, 0}, {0.9, 0.7, 0}, {0.9, 0.9, 0}}};
   const IndirectField field(frame, points, values, {{0, 1, 2}, {0, 2, 3}}, dark, 0.25);
   EXPECT_EQ(field.errorEstimate(), 0.25);
@@ -144,9 +145,9 @@ TEST(IndirectRefinement, FollowsTheGatheredLightWhereGouraudDoesNot) {
   // radiosities (the same element solution as the classic one's).
   std::vector<Rgb> reflected;
   for (std::size_t j = 0; j < refined.mesh.elements.size(); ++j)
-    reflected.push_back(scene[static_cast<std::size_t>(refined.mesh.elements[j].surface)]
-                            .reflectance *
-                        (refined.direct[j] + refined.indirect[j]));
+    reflected.push_back(
+        scene[static_cast<std::size_t>(refined.mesh.elements[j].surface)].reflectance *
+        (refined.direct[j] + refined.indirect[j]));
   const auto visibility = chooseVisibility(scene, 2);
   const IndirectGather gather(refined.mesh, reflected, *visibility);
   std::vector<Vec3d> points;
