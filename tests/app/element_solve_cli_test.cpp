@@ -98,6 +98,7 @@ TEST_F(ElementSolveCli, InterreflectionOnTheSameElementsBalances) {
   EXPECT_EQ(pass["element_size"], 0.4);
   EXPECT_EQ(pass["elements"], report["elements"]["elements"]);
   EXPECT_LT(pass["balance"]["relative_residual"].get<double>(), 1e-6);
+  EXPECT_TRUE(pass["final_gather"].is_null());  // the baseline averages, as element meshing does
   // Reflected light on every node of the receivers.
   const FieldFile field = readFieldVtu((dir / "el/field.vtu").string());
   r =

@@ -38,6 +38,12 @@ TEST_F(InterreflectionCli, ReflectedLightIsAddedAndTheBalanceCloses) {
   EXPECT_LE(pass["unshot_ratio"].get<double>(), 1e-3);
   EXPECT_LT(pass["balance"]["relative_residual"].get<double>(), 1e-6);
   EXPECT_GT(pass["elements"].get<int>(), 5 * 16);
+  // The final gather: at least every element vertex gathered.
+  ASSERT_TRUE(pass["final_gather"].is_object());
+  EXPECT_GT(pass["final_gather"]["points"].get<int>(), pass["elements"].get<int>() / 2);
+  EXPECT_GE(pass["final_gather"]["triangles"].get<int>(), pass["elements"].get<int>());
+  EXPECT_GE(pass["final_gather"]["rounds"].get<int>(), 0);
+  EXPECT_GE(pass["final_gather"]["seconds"].get<double>(), 0);
   const json off = json::parse(read("direct/report.json"))["interreflection"];
   EXPECT_FALSE(off["ran"].get<bool>());
   EXPECT_EQ(off["reason"], "--no-interreflection");
