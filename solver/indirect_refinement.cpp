@@ -38,8 +38,9 @@ struct Surface {
   // how badly (the largest miss over its allowance that flagged it).
   std::vector<char> flagged;
   std::vector<double> severity;
-  std::vector<char> dark;  // known to receive nothing (see startSurface)
-  double floor = 0;        // W/m^2, luminance
+  std::vector<char> deferred;  // flagged, but not cut this round: over the budget
+  std::vector<char> dark;      // known to receive nothing (see startSurface)
+  double floor = 0;            // W/m^2, luminance
   // Per triangle, the largest miss found at its centroid (an element) or at
   // its nodes made in the last round (W/m^2, luminance).
   std::vector<double> misses;
@@ -125,6 +126,7 @@ Surface startSurface(const ElementMesh& mesh, std::size_t s, std::span<const Rgb
   out.parents.assign(out.points.size(), {-1, -1});
   out.flagged.assign(out.triangles.size(), 0);
   out.severity.assign(out.triangles.size(), 0.0);
+  out.deferred.assign(out.triangles.size(), 0);
   out.misses.assign(out.triangles.size(), 0.0);
   return out;
 }
@@ -182,9 +184,12 @@ void addRequests(Surface& s, std::vector<Request>& requests) {
   }
 }
 
-// Whether triangle k of s is flagged and may still be cut.
-bool toCut(const Surface& s, std::size_t k, const IndirectRefinementOptions& options) {
+// Whether triangle k of s is flagged and may still be cut (budget aside).
+bool cuttable(const Surface& s, std::size_t k, const IndirectRefinementOptions& options) {
   return s.flagged[k] && s.longestEdge(s.triangles[k]) >= 2 * options.minEdge;
+}
+bool toCut(const Surface& s, std::size_t k, const IndirectRefinementOptions& options) {
+  return !s.deferred[k] && cuttable(s, k, options);
 }
 
 // One round on s: cuts the failing triangles longer than 2 minEdge and
@@ -234,11 +239,11 @@ bool refineOnce(Surface& s, const IndirectRefinementOptions& options) {
   };
 
   // The cuts, counter-clockwise like their parents; a dark parent's
-  // children are dark. A triangle not cut that failed (at minEdge) counts
-  // in the estimate.
+  // children are dark. A triangle not cut keeps its flag (a deferred one
+  // may be cut in a later round) and its miss (in the estimate).
   std::vector<std::array<int, 3>> triangles;
-  std::vector<char> dark;
-  std::vector<double> misses;
+  std::vector<char> dark, flagged;
+  std::vector<double> misses, severity;
   for (std::size_t k = 0; k < count; ++k) {
     const auto t = s.triangles[k];
     const int m01 = mid(t[0], t[1]), m12 = mid(t[1], t[2]), m20 = mid(t[2], t[0]);
@@ -255,19 +260,24 @@ bool refineOnce(Surface& s, const IndirectRefinementOptions& options) {
       triangles.push_back(t);
       dark.push_back(s.dark[k]);
       misses.push_back(s.misses[k]);
+      flagged.push_back(s.flagged[k]);
+      severity.push_back(s.severity[k]);
       continue;
     }
     for (const auto& child : children) {
       triangles.push_back(child);
       dark.push_back(s.dark[k]);
       misses.push_back(0.0);
+      flagged.push_back(0);
+      severity.push_back(0.0);
     }
   }
   s.triangles = std::move(triangles);
   s.dark = std::move(dark);
   s.misses = std::move(misses);
-  s.flagged.assign(s.triangles.size(), 0);
-  s.severity.assign(s.triangles.size(), 0.0);
+  s.flagged = std::move(flagged);
+  s.severity = std::move(severity);
+  s.deferred.assign(s.triangles.size(), 0);
   return true;
 }
 
@@ -356,9 +366,11 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
       std::size_t surface, triangle;
     };
     std::vector<Flag> flags;
+    for (Surface& s : surfaces)
+      s.deferred.assign(s.triangles.size(), 0);
     for (std::size_t i = 0; i < surfaces.size(); ++i)
       for (std::size_t k = 0; k < surfaces[i].triangles.size(); ++k)
-        if (toCut(surfaces[i], k, options))
+        if (cuttable(surfaces[i], k, options))
           flags.push_back(
               {surfaces[i].longestEdge(surfaces[i].triangles[k]), surfaces[i].severity[k], i, k});
     const std::size_t affordable = (maxPoints - (gather.gathered() - before)) / 2;
@@ -369,7 +381,7 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
         return a.surface < b.surface || (a.surface == b.surface && a.triangle < b.triangle);
       });
       for (std::size_t f = affordable; f < flags.size(); ++f)
-        surfaces[flags[f].surface].flagged[flags[f].triangle] = 0;
+        surfaces[flags[f].surface].deferred[flags[f].triangle] = 1;
     }
     bool cut = false;
     std::vector<std::size_t> firstNew;
@@ -385,7 +397,7 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
   }
   for (const Surface& s : surfaces)
     for (std::size_t k = 0; k < s.triangles.size() && out.converged; ++k)
-      out.converged = !(s.severity[k] > 1 && s.longestEdge(s.triangles[k]) >= 2 * options.minEdge);
+      out.converged = !cuttable(s, k, options);
 
   for (Surface& s : surfaces) {
     const double estimate =

@@ -236,6 +236,11 @@ TEST(IndirectRefinement, StopsAtItsBudget) {
   EXPECT_LT(capped.gather.points, free.gather.points);
   // Each cut is planned as two new nodes; the closure may add a few more.
   EXPECT_LT(capped.gather.points, 2 * options.refinement.maxPoints);
+  // And the budget is used (measured: 754 points of 748 allowed, against
+  // 2246 without a budget).
+  EXPECT_GT(capped.gather.points, 0.8 * static_cast<double>(options.refinement.maxPoints))
+      << capped.gather.points << " of " << options.refinement.maxPoints << ", "
+      << capped.gather.rounds << " rounds";
 }
 
 }  // namespace
