@@ -30,6 +30,16 @@ inline std::vector<RadiositySurface> closedBox(double a, double b, double c, con
   return box;
 }
 
+// The furnace: closedBox(a, b, c, rho) whose every face also emits
+// `radiance` (grey): B = pi radiance / (1 - rho) everywhere.
+inline std::vector<RadiositySurface> furnaceBox(double a, double b, double c, const Rgb& rho,
+                                                double radiance) {
+  std::vector<RadiositySurface> box = closedBox(a, b, c, rho, {});
+  for (RadiositySurface& s : box)
+    s.radiance = grey(radiance);
+  return box;
+}
+
 // An open corner: a 2 x 2 m floor and two 2 x 1.5 m walls (x = 0 and
 // y = 0), a 1 x 1 m lamp at 1.5 m facing down. Nothing blocks (a convex
 // enclosure, though open: most light escapes).

@@ -80,9 +80,7 @@ TEST(Radiosity, ClosedRoomAverageIrradianceIsPhiOverAOneMinusRho) {
 TEST(Radiosity, FurnaceRadiosityIsMOverOneMinusRho) {
   const Rgb rho{0.2, 0.5, 0.7};
   const double radiance = 1.5;
-  auto box = closedBox(2, 3, 1.5, rho, {});
-  for (RadiositySurface& s : box)
-    s.radiance = grey(radiance);
+  const auto box = test::furnaceBox(2, 3, 1.5, rho, radiance);
   RadiosityOptions options;
   options.elementSize = 0.5;
   options.tolerance = 1e-4;
