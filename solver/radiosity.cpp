@@ -34,10 +34,10 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Shadow rays per shooter triangle in the final gather: 2 x 2 sub-patches
-// (the solve's 4 x 4 would double its time; a gathered value sums every
-// element, whose visibility errors average out. Office, same run: RMS
-// against the reference 2.43% with 2 x 2, 2.23% with 4 x 4, which took
-// 1.9x as long per point).
+// (a gathered value sums every element, whose visibility errors average
+// out; the solve's 4 x 4 took 1.9x as long per point. Office: RMS against
+// the reference 2.43% with 2 x 2, 2.23% with 4 x 4 and 16% more points).
+// The gather builds its own ray scene (a few ms for the office).
 constexpr int kGatherSubdivisions = 2;
 
 Rgb& operator+=(Rgb& a, const Rgb& b) {
