@@ -37,7 +37,7 @@ constexpr double kPi = std::numbers::pi;
 // (a gathered value sums every element, whose visibility errors average
 // out; the solve's 4 x 4 took 1.9x as long per point. Office: RMS against
 // the reference 2.43% with 2 x 2, 2.23% with 4 x 4 and 16% more points).
-// The gather builds its own ray scene (a few ms for the office).
+// The gather builds its own ray scene and occluder set, once per solve.
 constexpr int kGatherSubdivisions = 2;
 
 Rgb& operator+=(Rgb& a, const Rgb& b) {
