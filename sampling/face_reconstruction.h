@@ -107,9 +107,9 @@ class FaceReconstruction {
   // carries the lines' bounds to every cell, which "is still not
   // completely reliable" (Sec. 5): a lobe whose width changes across the
   // face (an emitter near the receiver's plane, or far off the lines) is
-  // missed away from them. Each round evaluates the exact kernel at one
-  // point per cell off its nodes (the centre, or a quarter of the way along
-  // each side for biquadratic cells) and halves the knot intervals of the
+  // missed away from them. Each round evaluates the exact kernel at two
+  // points per cell off its nodes (a quarter of the way in from two
+  // opposite corners) and halves the knot intervals of the
   // cells that miss options' rule (relative with its floor, or within the
   // absolute allowance), re-evaluating only new nodes; halves keep their
   // interval's degree and line bound. Stops when every cell passes, after

@@ -47,15 +47,20 @@ std::size_t FaceReconstruction::verifyCells(std::span<const Emitter> emitters,
   const Vec3d normals[1] = {frame_.normal};
   std::size_t missing = 0;
   for (int round = 0;; ++round) {
-    // One check point per cell, off its nodes.
+    // Two check points per cell, off its nodes, a quarter of the way in
+    // from opposite corners: where the light falls to zero at a cell's
+    // side (the line where an emitter's plane meets the receiver) the
+    // relative error is largest next to that side, and a centre check
+    // alone missed it (office walls under the panels' plane: 7% at 5%).
+    constexpr int kChecks = 2;
     std::vector<Vec3d> points;
     std::vector<double> s, t;
-    for (const FaceCell& c : cells_) {
-      const double x = c.degreeU == 2 && c.degreeV == 2 ? 0.25 : 0.5;
-      s.push_back(knotsU_[c.i] + x * (knotsU_[c.i + 1] - knotsU_[c.i]));
-      t.push_back(knotsV_[c.j] + x * (knotsV_[c.j + 1] - knotsV_[c.j]));
-      points.push_back(frame_.point(s.back(), t.back()));
-    }
+    for (const FaceCell& c : cells_)
+      for (const double x : {0.25, 0.75}) {
+        s.push_back(knotsU_[c.i] + x * (knotsU_[c.i + 1] - knotsU_[c.i]));
+        t.push_back(knotsV_[c.j] + x * (knotsV_[c.j + 1] - knotsV_[c.j]));
+        points.push_back(frame_.point(s.back(), t.back()));
+      }
     std::vector<double> exact(points.size(), 0.0), one(points.size());
     EvaluationCounter counter;
     for (const Emitter& e : emitters) {
@@ -68,9 +73,13 @@ std::size_t FaceReconstruction::verifyCells(std::span<const Emitter> emitters,
     std::vector<bool> splitU(knotsU_.size() - 1, false), splitV(knotsV_.size() - 1, false);
     missing = 0;
     for (std::size_t k = 0; k < cells_.size(); ++k) {
-      const double allowed =
-          std::max(options.tolerance * std::max(exact[k], options.floor * peak), options.absolute);
-      if (std::abs((*this)(s[k], t[k]) - exact[k]) <= allowed) continue;
+      bool passes = true;
+      for (std::size_t q = kChecks * k; q < kChecks * (k + 1) && passes; ++q) {
+        const double allowed = std::max(
+            options.tolerance * std::max(exact[q], options.floor * peak), options.absolute);
+        passes = std::abs((*this)(s[q], t[q]) - exact[q]) <= allowed;
+      }
+      if (passes) continue;
       ++missing;
       const FaceCell& c = cells_[k];
       // Intervals no shorter than the lines' own limit.

@@ -103,6 +103,47 @@ TEST(FaceLines, ThroughTheMaximumResolvesAnOffCentrePeak) {
 // wall narrows towards the top, so the tensor product of the two lines
 // through its maximum misses the tolerance near the top edge. The check
 // finds those cells and refines them until the raster is within it.
+// Lamps hung 5 cm under a ceiling light a wall down to the line where
+// their plane meets it, where the light falls to zero (the office's walls,
+// a row of panels 1 m from the wall): with the grid along that line and
+// the check, the band 1-10 cm under it is within the tolerance (measured
+// 2.0%). The office's own miss there (7.2% at (8, 2.27, 2.935), with its
+// twelve panels summed as dominant parts) is not reproduced by this scene:
+// the two checks per cell that fixed it (5.4% max, no point beyond) are
+// measured on the office only (BENCHMARKS.md).
+TEST(VerifyCells, ChecksNextToTheLineWhereTheLampsPlaneMeetsTheWall) {
+  const std::vector<Vec3d> wall = {{0, 0, 0}, {0, 0, 3}, {6, 0, 3}, {6, 0, 0}};  // faces +y
+  std::vector<Emitter> lamps;
+  for (double x : {1.0, 3.0, 5.0})
+    lamps.push_back(testing::squareLampDown(x, 1.0, 2.95, 0.3, 1000));
+  LineOptions line;
+  line.tolerance = 0.05;
+  const Vec3d along{1, 0, 0};
+  FaceReconstruction field = reconstructFace(lamps, wall, line, FaceLines::kThroughMaximum, &along);
+  field.verifyCells(lamps, line, 4);
+  // The band 1-10 cm under the lamps' plane, against the exact kernel.
+  double worst = 0, peak = 0;
+  for (double x = 0.05; x < 6; x += 0.1)
+    for (double z = 2.0; z < 2.95; z += 0.05) {
+      const Vec3d p{x, 0, z};
+      double e = 0;
+      for (const Emitter& lamp : lamps)
+        e += irradiance(lamp, p, {0, 1, 0});
+      peak = std::max(peak, e);
+    }
+  for (double x = 0.05; x < 6; x += 0.1)
+    for (double z = 2.85; z < 2.945; z += 0.01) {
+      const Vec3d p{x, 0, z};
+      double e = 0;
+      for (const Emitter& lamp : lamps)
+        e += irradiance(lamp, p, {0, 1, 0});
+      double u = 0, v = 0;
+      field.frame().local(p, u, v);
+      worst = std::max(worst, std::abs(field(u, v) - e) / std::max(e, line.floor * peak));
+    }
+  EXPECT_LT(worst, line.tolerance);
+}
+
 TEST(VerifyCells, RefinesWhereTheTensorProductMissesTheTolerance) {
   const std::vector<Vec3d> wall = {{0, 0, 0}, {0, 0, 3}, {12, 0, 3}, {12, 0, 0}};  // faces +y
   const std::vector<Emitter> lamp = {testing::squareLampDown(3.75, 0.75, 3, 0.15, 1000)};
