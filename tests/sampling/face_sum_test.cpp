@@ -122,23 +122,21 @@ TEST(VerifyCells, ChecksNextToTheLineWhereTheLampsPlaneMeetsTheWall) {
   FaceReconstruction field = reconstructFace(lamps, wall, line, FaceLines::kThroughMaximum, &along);
   field.verifyCells(lamps, line, 4);
   // The band 1-10 cm under the lamps' plane, against the exact kernel.
+  auto exactAt = [&](double x, double z) {
+    double e = 0;
+    for (const Emitter& lamp : lamps)
+      e += irradiance(lamp, {x, 0, z}, {0, 1, 0});
+    return e;
+  };
   double worst = 0, peak = 0;
   for (double x = 0.05; x < 6; x += 0.1)
-    for (double z = 2.0; z < 2.95; z += 0.05) {
-      const Vec3d p{x, 0, z};
-      double e = 0;
-      for (const Emitter& lamp : lamps)
-        e += irradiance(lamp, p, {0, 1, 0});
-      peak = std::max(peak, e);
-    }
+    for (double z = 2.0; z < 2.95; z += 0.05)
+      peak = std::max(peak, exactAt(x, z));
   for (double x = 0.05; x < 6; x += 0.1)
     for (double z = 2.85; z < 2.945; z += 0.01) {
-      const Vec3d p{x, 0, z};
-      double e = 0;
-      for (const Emitter& lamp : lamps)
-        e += irradiance(lamp, p, {0, 1, 0});
+      const double e = exactAt(x, z);
       double u = 0, v = 0;
-      field.frame().local(p, u, v);
+      field.frame().local({x, 0, z}, u, v);
       worst = std::max(worst, std::abs(field(u, v) - e) / std::max(e, line.floor * peak));
     }
   EXPECT_LT(worst, line.tolerance);
