@@ -6,6 +6,7 @@
 #include <cmath>
 #include <deque>
 #include <exception>
+#include <map>
 
 #include <tbb/parallel_for.h>
 
@@ -98,50 +99,86 @@ bool DiscontinuityMesh::Impl::onReceiver(const Point& p) const {
   return true;
 }
 
+namespace {
+
+// Spreads labels from the triangles in `queue` across unconstrained edges
+// into unlabelled (-2) neighbours, breadth first.
+void spreadLabels(const Cdt& cdt, std::deque<Cdt::Face_handle>& queue) {
+  while (!queue.empty()) {
+    const Cdt::Face_handle f = queue.front();
+    queue.pop_front();
+    for (int i = 0; i < 3; ++i) {
+      const Cdt::Face_handle g = f->neighbor(i);
+      if (cdt.is_infinite(g) || f->is_constrained(i) || g->info().face != -2) continue;
+      g->info().face = f->info().face;
+      queue.push_back(g);
+    }
+  }
+}
+
+}  // namespace
+
+int DiscontinuityMesh::Impl::locateLabel(Cdt::Face_handle f) {
+  const Point c =
+      CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+  if (!onReceiver(c)) return -1;
+  const auto result = location->locate(c);
+  const Arrangement::Face_const_handle* face = boost::get<Arrangement::Face_const_handle>(&result);
+  ISOLUX_CHECK(face != nullptr);  // a triangle's centroid is off every edge
+  const Arrangement::Face_handle handle = arrangement.non_const_handle(*face);
+  FaceData& data = handle->data();
+  data.inside = true;
+  if (data.index < 0) {
+    data.index = static_cast<int>(faces.size());
+    MeshFace mf;
+    mf.interior = toVec(c);
+    mf.regions.assign(static_cast<std::size_t>(emitters), Region::kLit);
+    faces.push_back(mf);
+    faceHandles.push_back(handle);
+  }
+  return data.index;
+}
+
 void DiscontinuityMesh::Impl::labelTriangles() {
   std::deque<Cdt::Face_handle> queue;
-  auto spread = [&]() {
-    while (!queue.empty()) {
-      const Cdt::Face_handle f = queue.front();
-      queue.pop_front();
-      for (int i = 0; i < 3; ++i) {
-        const Cdt::Face_handle g = f->neighbor(i);
-        if (cdt.is_infinite(g) || f->is_constrained(i) || g->info() != -2) continue;
-        g->info() = f->info();
-        queue.push_back(g);
-      }
-    }
-  };
   // -2: not labelled yet; labels already set (>= -1) spread first.
   for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-    if (f->info() != -2) queue.push_back(f);
-  spread();
+    if (f->info().face != -2) queue.push_back(f);
+  spreadLabels(cdt, queue);
   for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if (f->info() != -2) continue;
-    const Point c =
-        CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
-    int label = -1;
-    if (onReceiver(c)) {
-      const auto result = location->locate(c);
-      const Arrangement::Face_const_handle* face =
-          boost::get<Arrangement::Face_const_handle>(&result);
-      ISOLUX_CHECK(face != nullptr);  // a triangle's centroid is off every edge
-      const Arrangement::Face_handle handle = arrangement.non_const_handle(*face);
-      FaceData& data = handle->data();
-      data.inside = true;
-      if (data.index < 0) {
-        data.index = static_cast<int>(faces.size());
-        MeshFace mf;
-        mf.interior = toVec(c);
-        mf.regions.assign(static_cast<std::size_t>(emitters), Region::kLit);
-        faces.push_back(mf);
-        faceHandles.push_back(handle);
-      }
-      label = data.index;
-    }
-    f->info() = label;
+    if (f->info().face != -2) continue;
+    f->info().face = locateLabel(f);
     queue.push_back(f);
-    spread();
+    spreadLabels(cdt, queue);
+  }
+}
+
+void DiscontinuityMesh::Impl::labelTriangles(std::span<const Cdt::Vertex_handle> inserted) {
+  // The unlabelled triangles, and their labelled neighbours as the seeds:
+  // the labels that reach them are the ones a walk from every labelled
+  // triangle would bring (constraints bound the faces).
+  std::vector<Cdt::Face_handle> unlabelled;
+  std::deque<Cdt::Face_handle> queue;
+  for (const Cdt::Vertex_handle& v : inserted) {
+    Cdt::Face_circulator f = cdt.incident_faces(v);
+    const Cdt::Face_circulator first = f;
+    if (f == nullptr) continue;
+    do {
+      if (cdt.is_infinite(f) || f->info().face != -2) continue;
+      unlabelled.push_back(f);
+      for (int i = 0; i < 3; ++i) {
+        const Cdt::Face_handle g = f->neighbor(i);
+        if (!cdt.is_infinite(g) && !f->is_constrained(i) && g->info().face != -2)
+          queue.push_back(g);
+      }
+    } while (++f != first);
+  }
+  spreadLabels(cdt, queue);
+  for (const Cdt::Face_handle& f : unlabelled) {
+    if (f->info().face != -2) continue;
+    f->info().face = locateLabel(f);
+    queue.push_back(f);
+    spreadLabels(cdt, queue);
   }
 }
 
@@ -177,11 +214,23 @@ DiscontinuityMesh::DiscontinuityMesh(const ReceiverPlane& receiver,
   m.location = std::make_unique<PointLocation>(m.arrangement);
 
   // The triangulation constrained by every edge of the arrangement.
-  for (auto e = m.arrangement.edges_begin(); e != m.arrangement.edges_end(); ++e)
-    m.cdt.insert_constraint(e->source()->point(), e->target()->point());
+  // Inserted all at once: the vertices spatially sorted first (CGAL's
+  // range insertion), several times faster than edge by edge.
+  {
+    std::vector<Point> points;
+    std::map<const void*, std::size_t> indexOf;
+    for (auto v = m.arrangement.vertices_begin(); v != m.arrangement.vertices_end(); ++v) {
+      indexOf[&*v] = points.size();
+      points.push_back(v->point());
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    for (auto e = m.arrangement.edges_begin(); e != m.arrangement.edges_end(); ++e)
+      edges.emplace_back(indexOf.at(&*e->source()), indexOf.at(&*e->target()));
+    m.cdt.insert_constraints(points.begin(), points.end(), edges.begin(), edges.end());
+  }
   for (Cdt::Finite_faces_iterator f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end();
        ++f)
-    f->info() = -2;
+    f->info().face = -2;
   m.labelTriangles();
 
   // Areas, counts and the triangulation in doubles.
@@ -197,14 +246,14 @@ DiscontinuityMesh::DiscontinuityMesh(const ReceiverPlane& receiver,
   std::vector<double> fattest(m.faces.size(), -1);
   for (Cdt::Finite_faces_iterator f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end();
        ++f) {
-    if (f->info() < 0) continue;
+    if (f->info().face < 0) continue;
     const Vec2d a = toVec(f->vertex(0)->point()), b = toVec(f->vertex(1)->point()),
                 c = toVec(f->vertex(2)->point());
     const double twiceArea = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
     const double perimeter = std::hypot(b.x - a.x, b.y - a.y) + std::hypot(c.x - b.x, c.y - b.y) +
                              std::hypot(a.x - c.x, a.y - c.y);
     const double inradius = perimeter > 0 ? twiceArea / perimeter : 0;
-    const std::size_t i = static_cast<std::size_t>(f->info());
+    const std::size_t i = static_cast<std::size_t>(f->info().face);
     if (inradius > fattest[i]) {
       fattest[i] = inradius;
       m.faces[i].interior = toVec(
@@ -213,11 +262,11 @@ DiscontinuityMesh::DiscontinuityMesh(const ReceiverPlane& receiver,
   }
   for (Cdt::Finite_faces_iterator f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end();
        ++f) {
-    if (f->info() < 0) continue;
+    if (f->info().face < 0) continue;
     m.triangulation.triangles.push_back(
         {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
-    m.triangulation.face.push_back(f->info());
-    m.faces[static_cast<std::size_t>(f->info())].area += CGAL::to_double(
+    m.triangulation.face.push_back(f->info().face);
+    m.faces[static_cast<std::size_t>(f->info().face)].area += CGAL::to_double(
         CGAL::area(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
   }
   m.counts.vertices = m.arrangement.number_of_vertices();

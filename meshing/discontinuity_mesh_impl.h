@@ -15,6 +15,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "meshing/discontinuity_mesh.h"
@@ -53,11 +54,20 @@ class FaceDataObserver : public CGAL::Arr_observer<Arrangement> {
   }
 };
 
-// The triangulation: vertex info = index into the points list; face info =
-// index of the mesh face the triangle lies in (-1 outside the receiver).
+// What a triangle of the triangulation knows: the mesh face it lies in (-1
+// outside the receiver, -2 not labelled yet) and, while the shadow field
+// refines it, the index of its decision there (-1 none yet). An insertion
+// resets both on every triangle it creates or flips, so a decision stays
+// with a triangle exactly as long as its vertices do.
+struct TriangleInfo {
+  int face = -2;
+  int decision = -1;
+};
+
+// The triangulation: vertex info = index into the points list.
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
 using ConstrainedFace = CGAL::Constrained_triangulation_face_base_2<Kernel>;
-using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel, ConstrainedFace>;
+using FaceBase = CGAL::Triangulation_face_base_with_info_2<TriangleInfo, Kernel, ConstrainedFace>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
 
@@ -87,7 +97,14 @@ struct DiscontinuityMesh::Impl {
   // spreading the labels of labelled triangles across unconstrained edges
   // and locating one triangle of each unlabelled component.
   void labelTriangles();
+  // The same after inserting `inserted` into a labelled triangulation: the
+  // unlabelled triangles are all incident to them (an insertion creates or
+  // flips only triangles around the new vertex), so only those are visited.
+  void labelTriangles(std::span<const exact::Cdt::Vertex_handle> inserted);
   bool onReceiver(const exact::Point& p) const;
+  // The mesh face of a triangle found by locating its centroid (-1 off the
+  // receiver); a face seen for the first time gets its index here.
+  int locateLabel(exact::Cdt::Face_handle f);
 };
 
 }  // namespace isolux

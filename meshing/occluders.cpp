@@ -29,6 +29,7 @@ OccluderSet::OccluderSet(std::vector<Occluder> occluders) : occluders_(std::move
   }
   tree_ = BoundsTree(bounds_);
   buildEdges();
+  findGroupsAndSolids();
 }
 
 namespace {
@@ -87,6 +88,119 @@ void OccluderSet::buildEdges() {
     b.neighbours.push_back(e.a);
     a.free = a.free || e.across.empty();
     b.free = b.free || e.across.empty();
+  }
+}
+
+namespace {
+
+// Union-find over occluder indices.
+int root(std::vector<int>& parent, int k) {
+  while (parent[static_cast<std::size_t>(k)] != k) {
+    int& p = parent[static_cast<std::size_t>(k)];
+    p = parent[static_cast<std::size_t>(p)];
+    k = p;
+  }
+  return k;
+}
+
+}  // namespace
+
+void OccluderSet::findGroupsAndSolids() {
+  const int n = static_cast<int>(occluders_.size());
+  solidOf_.assign(occluders_.size(), -1);
+  std::vector<int> parent(occluders_.size());
+  for (int k = 0; k < n; ++k)
+    parent[static_cast<std::size_t>(k)] = k;
+  for (const OccluderEdge& e : edges_)
+    for (int o : e.across)
+      parent[static_cast<std::size_t>(root(parent, e.occluder))] = root(parent, o);
+  std::map<int, std::vector<int>> components;
+  std::map<int, int> numberOf;  // root -> group number
+  group_.assign(occluders_.size(), -1);
+  for (int k = 0; k < n; ++k) {
+    const int r = root(parent, k);
+    components[r].push_back(k);
+    group_[static_cast<std::size_t>(k)] =
+        numberOf.emplace(r, static_cast<int>(numberOf.size())).first->second;
+  }
+
+  using Key = std::array<double, 3>;
+  auto keyOf = [](const Vec3d& v) { return Key{v.x, v.y, v.z}; };
+  for (const auto& [r, members] : components) {
+    if (members.size() < 2) continue;
+    ConvexSolid solid;
+    solid.occluders = members;
+    std::vector<Vec3d> vertices;
+    bool manifold = true;
+    std::map<Key, std::pair<Vec3d, Vec3d>> freeEdges;  // by start: (start, end)
+    for (int k : members) {
+      const std::vector<Vec3d>& v = occluders_[static_cast<std::size_t>(k)].vertices;
+      vertices.insert(vertices.end(), v.begin(), v.end());
+      const auto [first, last] = edgesOf(k);
+      for (int i = first; i < last; ++i) {
+        const OccluderEdge& e = edges_[static_cast<std::size_t>(i)];
+        if (e.across.size() > 1) manifold = false;
+        if (e.across.empty() && !freeEdges.emplace(keyOf(e.a), std::pair{e.a, e.b}).second)
+          manifold = false;  // two free edges from one vertex: not a simple hole
+      }
+    }
+    if (!manifold) continue;
+    solid.bounds = Bounds::of(vertices);
+    const double tol = 1e-9 * solid.bounds.diagonal();
+    // Convex: every vertex behind or on every polygon's plane (so each
+    // plane supports the solid and faces out); solid: some strictly behind.
+    bool convex = true, flat = true;
+    for (int k : members)
+      for (const Vec3d& v : vertices) {
+        const double d = planes_[static_cast<std::size_t>(k)].signedDistance(v);
+        convex = convex && d <= tol;
+        flat = flat && d >= -tol;
+      }
+    if (!convex || flat) continue;
+    // The holes: loops of free edges, each planar and supporting.
+    while (convex && !freeEdges.empty()) {
+      std::vector<Vec3d> loop;
+      Key at = freeEdges.begin()->first;
+      while (true) {
+        const auto it = freeEdges.find(at);
+        if (it == freeEdges.end()) break;
+        loop.push_back(it->second.first);
+        at = keyOf(it->second.second);
+        freeEdges.erase(it);
+      }
+      if (loop.size() < 3 || at != keyOf(loop.front())) {
+        convex = false;  // not closed
+        break;
+      }
+      Vec3d normal = newellNormal(loop);
+      if (!(length(normal) > 0)) {
+        convex = false;
+        break;
+      }
+      Plane plane = Plane::throughPoint(normalize(normal), polygonCentroid(loop));
+      double lowest = 0, highest = 0;
+      for (const Vec3d& v : vertices) {
+        lowest = std::min(lowest, plane.signedDistance(v));
+        highest = std::max(highest, plane.signedDistance(v));
+      }
+      if (highest > tol) {  // facing in: turn it round
+        plane = {-plane.normal, -plane.offset};
+        std::swap(lowest, highest);
+        lowest = -lowest;
+        highest = -highest;
+      }
+      if (highest > tol || lowest >= -tol) {
+        convex = false;
+        break;
+      }
+      for (const Vec3d& v : loop)
+        convex = convex && std::abs(plane.signedDistance(v)) <= tol;
+      solid.openings.push_back(plane);
+    }
+    if (!convex) continue;
+    for (int k : members)
+      solidOf_[static_cast<std::size_t>(k)] = static_cast<int>(solids_.size());
+    solids_.push_back(std::move(solid));
   }
 }
 

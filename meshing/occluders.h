@@ -41,6 +41,18 @@ struct OccluderEdge {
   std::vector<Vec3d> acrossAway;
 };
 
+// Occluders that bound one convex solid: polygons joined by shared edges
+// (each edge by two at most) with every vertex behind or on every one's
+// plane, not all in one plane. It may be open: its free edges then form
+// planar loops round holes (a box standing on the floor without its
+// bottom, a table leg without its ends), each a face of the solid's hull
+// that no polygon covers.
+struct ConvexSolid {
+  std::vector<int> occluders;
+  std::vector<Plane> openings;  // the holes' planes, facing out
+  Bounds bounds;
+};
+
 class OccluderSet {
  public:
   OccluderSet() = default;
@@ -73,6 +85,13 @@ class OccluderSet {
   // occluder that has it.
   std::vector<Vec3d> neighbours(const Vec3d& vertex) const;
 
+  // The connected group an occluder belongs to (polygons joined by shared
+  // edges), numbered from 0 in the order of their first occluders.
+  int group(int occluder) const { return group_[static_cast<std::size_t>(occluder)]; }
+  // The convex solid an occluder bounds, or -1.
+  int solidOf(int occluder) const { return solidOf_[static_cast<std::size_t>(occluder)]; }
+  std::span<const ConvexSolid> solids() const { return solids_; }
+
   // The occluders that may meet the shaft, except those whose id is in
   // `excluded` (an emitter and a receiver never block themselves).
   std::vector<int> candidates(const Shaft& shaft, std::span<const int> excludedIds = {}) const;
@@ -84,6 +103,7 @@ class OccluderSet {
 
  private:
   void buildEdges();
+  void findGroupsAndSolids();
 
   std::vector<Occluder> occluders_;
   std::vector<OccluderPiece> pieces_;
@@ -99,6 +119,9 @@ class OccluderSet {
   };
   std::map<std::array<double, 3>, VertexInfo> vertices_;
   std::vector<int> firstEdge_{0};
+  std::vector<int> group_;
+  std::vector<int> solidOf_;
+  std::vector<ConvexSolid> solids_;
 };
 
 }  // namespace isolux

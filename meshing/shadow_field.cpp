@@ -95,7 +95,11 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
   // one value per side.
   std::unordered_map<std::pair<int, int>, double, IdsHash> vertexValues;
   std::unordered_map<std::tuple<int, int, int>, double, IdsHash> midpointValues;
-  std::unordered_map<std::tuple<int, int, int, int>, Decision, IdsHash> decisions;
+  // Decisions by triangle (its sorted vertices and face): each triangle of
+  // the triangulation also keeps its decision's index (TriangleInfo), so a
+  // round looks up only the triangles the last insertions made.
+  std::vector<Decision> decisions;
+  std::unordered_map<std::tuple<int, int, int, int>, int, IdsHash> decisionOf;
   auto evaluate = [&](int face, const Vec2d& p) {
     ++field.evaluations;
     const double v = value(face, p);
@@ -173,23 +177,34 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
     }
     return contacts.empty() ? q : offContacts(q, centroid, face);
   };
+  // A vertex's point and an edge's midpoint in doubles, from the points
+  // list (converting the exact points again would cost more than the
+  // arithmetic; the exact midpoint is only needed where it is inserted).
+  auto pointOf = [&](Cdt::Vertex_handle v) -> const Vec2d& {
+    return field.points[static_cast<std::size_t>(v->info())];
+  };
+  auto midpointOf = [&](Cdt::Vertex_handle a, Cdt::Vertex_handle b) {
+    const Vec2d& p = pointOf(a);
+    const Vec2d& q = pointOf(b);
+    return Vec2d{0.5 * (p.x + q.x), 0.5 * (p.y + q.y)};
+  };
   std::vector<signed char> vertexOnContact;  // per point: -1 unknown, 0, 1
   auto sideOf = [&](Cdt::Vertex_handle v, int face) {
     const std::size_t id = static_cast<std::size_t>(v->info());
     if (vertexOnContact.size() <= id) vertexOnContact.resize(id + 1, -1);
     if (vertexOnContact[id] < 0)
-      vertexOnContact[id] = contactDistance(toVec(v->point())) <= onLine ? 1 : 0;
+      vertexOnContact[id] = contactDistance(pointOf(v)) <= onLine ? 1 : 0;
     return vertexOnContact[id] ? face : -1;
   };
   auto atVertex = [&](Cdt::Vertex_handle v, int face, const Vec2d& centroid) {
     const auto key = std::make_pair(v->info(), sideOf(v, face));
     const auto it = vertexValues.find(key);
     if (it != vertexValues.end()) return it->second;
-    return vertexValues[key] = evaluate(face, inward(toVec(v->point()), centroid, face));
+    return vertexValues[key] = evaluate(face, inward(pointOf(v), centroid, face));
   };
   auto atMidpoint = [&](Cdt::Vertex_handle a, Cdt::Vertex_handle b, int face,
                         const Vec2d& centroid) {
-    const Vec2d p = toVec(CGAL::midpoint(a->point(), b->point()));
+    const Vec2d p = midpointOf(a, b);
     const auto key = std::make_tuple(std::min(a->info(), b->info()), std::max(a->info(), b->info()),
                                      contactDistance(p) <= onLine ? face : -1);
     const auto it = midpointValues.find(key);
@@ -221,19 +236,21 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
     Vec2d point;
     double* slot;  // where the value goes (a map entry, stable)
   };
-  auto evaluateRound = [&]() {
+  auto evaluateRound = [&](std::span<const Cdt::Face_handle> fresh) {
     std::vector<Request> requests;
-    for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end();
-         ++f) {
-      const int face = f->info();
-      if (face < 0) continue;
+    for (const Cdt::Face_handle& f : fresh) {
+      const int face = f->info().face;
+      if (face < 0 || f->info().decision >= 0) continue;
       const std::array<Cdt::Vertex_handle, 3> v = {f->vertex(0), f->vertex(1), f->vertex(2)};
       std::array<int, 3> sorted = {v[0]->info(), v[1]->info(), v[2]->info()};
       std::sort(sorted.begin(), sorted.end());
       const TriangleKey key = std::make_tuple(sorted[0], sorted[1], sorted[2], face);
-      if (decisions.count(key) || umbra(face)) continue;
-      const std::array<Vec2d, 3> p = {toVec(v[0]->point()), toVec(v[1]->point()),
-                                      toVec(v[2]->point())};
+      if (const auto known = decisionOf.find(key); known != decisionOf.end()) {
+        f->info().decision = known->second;  // the same triangle made again
+        continue;
+      }
+      if (umbra(face)) continue;
+      const std::array<Vec2d, 3> p = {pointOf(v[0]), pointOf(v[1]), pointOf(v[2])};
       const Vec2d centroid{(p[0].x + p[1].x + p[2].x) / 3, (p[0].y + p[1].y + p[2].y) / 3};
       for (int i = 0; i < 3; ++i) {
         const Cdt::Vertex_handle a = v[static_cast<std::size_t>(i)];
@@ -241,9 +258,9 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
         const auto vkey = std::make_pair(a->info(), sideOf(a, face));
         if (!vertexValues.count(vkey)) {
           double& slot = vertexValues[vkey];
-          requests.push_back({face, inward(toVec(a->point()), centroid, face), &slot});
+          requests.push_back({face, inward(pointOf(a), centroid, face), &slot});
         }
-        const Vec2d mid = toVec(CGAL::midpoint(a->point(), b->point()));
+        const Vec2d mid = midpointOf(a, b);
         const auto mkey =
             std::make_tuple(std::min(a->info(), b->info()), std::max(a->info(), b->info()),
                             contactDistance(mid) <= onLine ? face : -1);
@@ -269,119 +286,114 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
       emax = std::max(emax, std::abs(*r.slot));
   };
 
-  for (field.rounds = 1;; ++field.rounds) {
-    evaluateRound();
-    field.triangles.clear();
-    field.unresolved = 0;
-    std::map<std::pair<int, int>, std::pair<Cdt::Vertex_handle, Cdt::Vertex_handle>> splits;
-    for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end();
-         ++f) {
-      const int face = f->info();
-      if (face < 0) continue;
-      const std::array<Cdt::Vertex_handle, 3> v = {f->vertex(0), f->vertex(1), f->vertex(2)};
-      std::array<int, 3> ids = {v[0]->info(), v[1]->info(), v[2]->info()};
-      std::array<int, 3> sorted = ids;
-      std::sort(sorted.begin(), sorted.end());
-      const auto key = std::make_tuple(sorted[0], sorted[1], sorted[2], face);
-      auto found = decisions.find(key);
-      if (found == decisions.end()) {
-        Decision d;
-        ShadowTriangle& t = d.triangle;
-        t.face = face;
-        t.nodes = {ids[0], ids[1], ids[2], -1, -1, -1};
-        if (umbra(face)) {
-          decisions[key] = d;
-          found = decisions.find(key);
-        } else {
-          const std::array<Vec2d, 3> p = {toVec(v[0]->point()), toVec(v[1]->point()),
-                                          toVec(v[2]->point())};
-          const Vec2d centroid{(p[0].x + p[1].x + p[2].x) / 3, (p[0].y + p[1].y + p[2].y) / 3};
-          for (int i = 0; i < 3; ++i) {
-            t.values[static_cast<std::size_t>(i)] =
-                atVertex(v[static_cast<std::size_t>(i)], face, centroid);
-            t.values[static_cast<std::size_t>(i) + 3] =
-                atMidpoint(v[static_cast<std::size_t>(i)], v[static_cast<std::size_t>((i + 1) % 3)],
-                           face, centroid);
-          }
-          // Check points inside: (2/3, 1/6, 1/6) and its permutations.
-          double linearMiss = 0, quadraticMiss = 0, worstAllowed = 1e300;
-          std::array<double, 3> edgeMiss{};
-          for (int i = 0; i < 3; ++i) {
-            const double a = t.values[static_cast<std::size_t>(i)];
-            const double b = t.values[static_cast<std::size_t>((i + 1) % 3)];
-            const double mid = t.values[static_cast<std::size_t>(i) + 3];
-            edgeMiss[static_cast<std::size_t>(i)] = std::abs(mid - 0.5 * (a + b)) / allowed(mid);
-            linearMiss = std::max(linearMiss, edgeMiss[static_cast<std::size_t>(i)]);
-          }
-          const std::array<double, 3>& checks = checkValues.at(key);
-          for (int i = 0; i < 3; ++i) {
-            std::array<double, 3> l = {1.0 / 6, 1.0 / 6, 1.0 / 6};
-            l[static_cast<std::size_t>(i)] = 2.0 / 3;
-            const double exact = checks[static_cast<std::size_t>(i)];
-            const double lin = l[0] * t.values[0] + l[1] * t.values[1] + l[2] * t.values[2];
-            linearMiss = std::max(linearMiss, std::abs(exact - lin) / allowed(exact));
-            quadraticMiss =
-                std::max(quadraticMiss,
-                         std::abs(exact - quadratic(t.values, l[0], l[1], l[2])) / allowed(exact));
-            worstAllowed = std::min(worstAllowed, allowed(exact));
-          }
-          if (linearMiss <= 1) {
-            t.degree = 1;
-            t.errorEstimate = linearMiss * worstAllowed;
-          } else {
-            t.degree = 2;
-            t.errorEstimate = quadraticMiss * worstAllowed;
-            if (quadraticMiss > 1) {
-              // Split the edges whose midpoints miss, or the longest.
-              int longest = 0;
-              double longestLength = -1;
-              for (int i = 0; i < 3; ++i) {
-                const Vec2d& a = p[static_cast<std::size_t>(i)];
-                const Vec2d& b = p[static_cast<std::size_t>((i + 1) % 3)];
-                const double len = std::hypot(b.x - a.x, b.y - a.y);
-                if (len > longestLength) {
-                  longestLength = len;
-                  longest = i;
-                }
-                d.split[static_cast<std::size_t>(i)] =
-                    edgeMiss[static_cast<std::size_t>(i)] > 1 && len > minEdge;
-              }
-              if (!d.split[0] && !d.split[1] && !d.split[2] && longestLength > minEdge)
-                d.split[static_cast<std::size_t>(longest)] = true;
-              t.resolved = false;
-            }
-          }
-          decisions[key] = d;
-          found = decisions.find(key);
-        }
-      }
-      Decision& d = found->second;
-      // The node order of this face of the triangulation (the decision may
-      // have been made with the same vertices in another rotation).
-      ShadowTriangle t = d.triangle;
-      const std::array<int, 3> stored = {t.nodes[0], t.nodes[1], t.nodes[2]};
-      int shift = 0;
-      while (stored[static_cast<std::size_t>(shift)] != ids[0])
-        ++shift;
-      if (shift != 0) {
-        ShadowTriangle r = t;
-        for (int i = 0; i < 3; ++i) {
-          r.nodes[static_cast<std::size_t>(i)] = stored[static_cast<std::size_t>((i + shift) % 3)];
-          r.values[static_cast<std::size_t>(i)] =
-              t.values[static_cast<std::size_t>((i + shift) % 3)];
-          r.values[static_cast<std::size_t>(i) + 3] =
-              t.values[static_cast<std::size_t>((i + shift) % 3) + 3];
-        }
-        t = r;
-      }
-      if (!t.resolved) ++field.unresolved;
+  // A new triangle's decision: its values (found by this round's
+  // evaluateRound), degree, error estimate and the edges to split; stored,
+  // and its index returned.
+  auto decide = [&](Cdt::Face_handle f, int face, const std::array<int, 3>& ids,
+                    const TriangleKey& key) {
+    const std::array<Cdt::Vertex_handle, 3> v = {f->vertex(0), f->vertex(1), f->vertex(2)};
+    Decision d;
+    ShadowTriangle& t = d.triangle;
+    t.face = face;
+    t.nodes = {ids[0], ids[1], ids[2], -1, -1, -1};
+    if (!umbra(face)) {
+      const std::array<Vec2d, 3> p = {pointOf(v[0]), pointOf(v[1]), pointOf(v[2])};
+      const Vec2d centroid{(p[0].x + p[1].x + p[2].x) / 3, (p[0].y + p[1].y + p[2].y) / 3};
       for (int i = 0; i < 3; ++i) {
-        if (!d.split[static_cast<std::size_t>((i + shift) % 3)]) continue;
-        const Cdt::Vertex_handle a = v[static_cast<std::size_t>(i)],
-                                 b = v[static_cast<std::size_t>((i + 1) % 3)];
-        splits[{std::min(a->info(), b->info()), std::max(a->info(), b->info())}] = {a, b};
+        t.values[static_cast<std::size_t>(i)] =
+            atVertex(v[static_cast<std::size_t>(i)], face, centroid);
+        t.values[static_cast<std::size_t>(i) + 3] =
+            atMidpoint(v[static_cast<std::size_t>(i)], v[static_cast<std::size_t>((i + 1) % 3)],
+                       face, centroid);
       }
-      field.triangles.push_back(t);
+      // Check points inside: (2/3, 1/6, 1/6) and its permutations.
+      double linearMiss = 0, quadraticMiss = 0, worstAllowed = 1e300;
+      std::array<double, 3> edgeMiss{};
+      for (int i = 0; i < 3; ++i) {
+        const double a = t.values[static_cast<std::size_t>(i)];
+        const double b = t.values[static_cast<std::size_t>((i + 1) % 3)];
+        const double mid = t.values[static_cast<std::size_t>(i) + 3];
+        edgeMiss[static_cast<std::size_t>(i)] = std::abs(mid - 0.5 * (a + b)) / allowed(mid);
+        linearMiss = std::max(linearMiss, edgeMiss[static_cast<std::size_t>(i)]);
+      }
+      const std::array<double, 3>& checks = checkValues.at(key);
+      for (int i = 0; i < 3; ++i) {
+        std::array<double, 3> l = {1.0 / 6, 1.0 / 6, 1.0 / 6};
+        l[static_cast<std::size_t>(i)] = 2.0 / 3;
+        const double exact = checks[static_cast<std::size_t>(i)];
+        const double lin = l[0] * t.values[0] + l[1] * t.values[1] + l[2] * t.values[2];
+        linearMiss = std::max(linearMiss, std::abs(exact - lin) / allowed(exact));
+        quadraticMiss =
+            std::max(quadraticMiss,
+                     std::abs(exact - quadratic(t.values, l[0], l[1], l[2])) / allowed(exact));
+        worstAllowed = std::min(worstAllowed, allowed(exact));
+      }
+      if (linearMiss <= 1) {
+        t.degree = 1;
+        t.errorEstimate = linearMiss * worstAllowed;
+      } else {
+        t.degree = 2;
+        t.errorEstimate = quadraticMiss * worstAllowed;
+        if (quadraticMiss > 1) {
+          // Split the edges whose midpoints miss, or the longest.
+          int longest = 0;
+          double longestLength = -1;
+          for (int i = 0; i < 3; ++i) {
+            const Vec2d& a = p[static_cast<std::size_t>(i)];
+            const Vec2d& b = p[static_cast<std::size_t>((i + 1) % 3)];
+            const double len = std::hypot(b.x - a.x, b.y - a.y);
+            if (len > longestLength) {
+              longestLength = len;
+              longest = i;
+            }
+            d.split[static_cast<std::size_t>(i)] =
+                edgeMiss[static_cast<std::size_t>(i)] > 1 && len > minEdge;
+          }
+          if (!d.split[0] && !d.split[1] && !d.split[2] && longestLength > minEdge)
+            d.split[static_cast<std::size_t>(longest)] = true;
+          t.resolved = false;
+        }
+      }
+    }
+    decisions.push_back(d);
+    const int index = static_cast<int>(decisions.size()) - 1;
+    decisionOf.emplace(key, index);
+    return index;
+  };
+
+  // The triangles decided this round: at first all, then only those the
+  // last round's insertions made (a triangle with an edge to split never
+  // survives the round: the midpoint lands on that edge, or the edge was
+  // flipped by an earlier insertion, which remade the triangle too).
+  std::vector<Cdt::Face_handle> fresh;
+  for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info().face >= 0) fresh.push_back(f);
+  for (field.rounds = 1;; ++field.rounds) {
+    evaluateRound(fresh);
+    std::map<std::pair<int, int>, std::pair<Cdt::Vertex_handle, Cdt::Vertex_handle>> splits;
+    for (const Cdt::Face_handle& f : fresh) {
+      const int face = f->info().face;
+      const std::array<Cdt::Vertex_handle, 3> v = {f->vertex(0), f->vertex(1), f->vertex(2)};
+      const std::array<int, 3> ids = {v[0]->info(), v[1]->info(), v[2]->info()};
+      if (f->info().decision < 0) {
+        std::array<int, 3> sorted = ids;
+        std::sort(sorted.begin(), sorted.end());
+        const auto key = std::make_tuple(sorted[0], sorted[1], sorted[2], face);
+        if (const auto known = decisionOf.find(key); known != decisionOf.end())
+          f->info().decision = known->second;
+        else
+          f->info().decision = decide(f, face, ids, key);
+      }
+      const Decision& d = decisions[static_cast<std::size_t>(f->info().decision)];
+      for (int i = 0; i < 3; ++i) {
+        if (!d.split[static_cast<std::size_t>(i)]) continue;
+        // The decision's edge i joins its nodes i and i + 1.
+        const int na = d.triangle.nodes[static_cast<std::size_t>(i)];
+        const int nb = d.triangle.nodes[static_cast<std::size_t>((i + 1) % 3)];
+        const Cdt::Vertex_handle a = v[0]->info() == na ? v[0] : v[1]->info() == na ? v[1] : v[2];
+        const Cdt::Vertex_handle b = v[0]->info() == nb ? v[0] : v[1]->info() == nb ? v[1] : v[2];
+        splits[{std::min(na, nb), std::max(na, nb)}] = {a, b};
+      }
     }
     if (splits.empty() || field.rounds >= options.maxRounds ||
         cdt.number_of_vertices() + splits.size() > options.maxVertices)
@@ -389,25 +401,72 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
 
     // Insert the midpoints and label the new triangles with their faces.
     // Every triangle an insertion creates or flips is incident to the new
-    // vertex, so only those are unlabelled (-2); labelTriangles spreads the
-    // surviving triangles' labels into them (constraints bound the faces),
-    // instead of locating every face of the mesh again each round.
+    // vertex, so only those are unlabelled (-2, and without a decision);
+    // labelTriangles spreads their neighbours' labels into them
+    // (constraints bound the faces), instead of locating every face of the
+    // mesh again each round.
     std::vector<Point> midpoints;
     for (const auto& [k, ends] : splits)
       midpoints.push_back(CGAL::midpoint(ends.first->point(), ends.second->point()));
+    std::vector<Cdt::Vertex_handle> inserted;
     for (const Point& q : midpoints) {
       const Cdt::Vertex_handle v = cdt.insert(q);
       v->info() = static_cast<int>(field.points.size());
       field.points.push_back(toVec(q));
+      inserted.push_back(v);
       Cdt::Face_circulator f = cdt.incident_faces(v);
       const Cdt::Face_circulator first = f;
       if (f != nullptr) {
         do {
-          if (!cdt.is_infinite(f)) f->info() = -2;
+          if (!cdt.is_infinite(f)) f->info() = TriangleInfo{};
         } while (++f != first);
       }
     }
-    m.labelTriangles();
+    m.labelTriangles(inserted);
+    // The next round's triangles: those around the new vertices, once each
+    // (-3 marks one taken), in the order of insertion.
+    fresh.clear();
+    for (const Cdt::Vertex_handle& v : inserted) {
+      Cdt::Face_circulator f = cdt.incident_faces(v);
+      const Cdt::Face_circulator first = f;
+      if (f == nullptr) continue;
+      do {
+        if (cdt.is_infinite(f) || f->info().face < 0 || f->info().decision != -1) continue;
+        f->info().decision = -3;
+        fresh.push_back(f);
+      } while (++f != first);
+    }
+    for (const Cdt::Face_handle& f : fresh)
+      f->info().decision = -1;
+  }
+
+  // The field: every triangle of the final triangulation, in its node order
+  // (the decision may have been made with the same vertices in another
+  // rotation).
+  field.triangles.clear();
+  field.unresolved = 0;
+  for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info().face < 0) continue;
+    const std::array<int, 3> ids = {f->vertex(0)->info(), f->vertex(1)->info(),
+                                    f->vertex(2)->info()};
+    const Decision& d = decisions[static_cast<std::size_t>(f->info().decision)];
+    ShadowTriangle t = d.triangle;
+    const std::array<int, 3> stored = {t.nodes[0], t.nodes[1], t.nodes[2]};
+    int shift = 0;
+    while (stored[static_cast<std::size_t>(shift)] != ids[0])
+      ++shift;
+    if (shift != 0) {
+      ShadowTriangle r = t;
+      for (int i = 0; i < 3; ++i) {
+        r.nodes[static_cast<std::size_t>(i)] = stored[static_cast<std::size_t>((i + shift) % 3)];
+        r.values[static_cast<std::size_t>(i)] = t.values[static_cast<std::size_t>((i + shift) % 3)];
+        r.values[static_cast<std::size_t>(i) + 3] =
+            t.values[static_cast<std::size_t>((i + shift) % 3) + 3];
+      }
+      t = r;
+    }
+    if (!t.resolved) ++field.unresolved;
+    field.triangles.push_back(t);
   }
 
   // Conformity: a linear triangle next to a quadratic one follows the chord

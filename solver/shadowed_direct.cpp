@@ -4,7 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <map>
-#include <numeric>
+
+#include <tbb/parallel_for.h>
 
 #include "sampling/irradiance.h"
 #include "sampling/line_sampling.h"
@@ -14,24 +15,13 @@ namespace isolux {
 
 namespace {
 
-// Connected groups of occluders (polygons sharing an edge), by union-find.
+// Connected groups of occluders (polygons sharing an edge) among `members`.
 int groupCount(const OccluderSet& occluders, std::span<const int> members) {
-  std::vector<int> parent(occluders.occluders().size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int a) {
-    while (parent[static_cast<std::size_t>(a)] != a)
-      a = parent[static_cast<std::size_t>(a)] =
-          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
-    return a;
-  };
-  for (const OccluderEdge& e : occluders.edges())
-    for (int other : e.across)
-      parent[static_cast<std::size_t>(find(e.occluder))] = find(other);
-  std::vector<int> roots;
+  std::vector<int> groups;
   for (int k : members)
-    roots.push_back(find(k));
-  std::sort(roots.begin(), roots.end());
-  return static_cast<int>(std::unique(roots.begin(), roots.end()) - roots.begin());
+    groups.push_back(occluders.group(k));
+  std::sort(groups.begin(), groups.end());
+  return static_cast<int>(std::unique(groups.begin(), groups.end()) - groups.begin());
 }
 
 // Seconds since `start`, restarting it.
@@ -60,21 +50,18 @@ double ShadowedReceiver::exact(const DirectLight& light, std::span<const double>
     if (weights[e] == 0) continue;
     const Emitter& em = light.emitters()[e];
     const Region r = f.regions[e];
-    if (r == Region::kUmbra && singleGroup[e]) continue;
+    if (r == Region::kUmbra &&
+        (singleGroup[e] || hidden[static_cast<std::size_t>(face) * light.emitters().size() + e]))
+      continue;
     double g;
     if (r == Region::kLit) {
       g = irradiance(em, p, n) / light.radiance(static_cast<int>(e));
     } else if (const auto* polygon = std::get_if<PolygonEmitter>(&em)) {
-      // Only what can block this point: its tile's candidates culled by the
-      // point's own shaft (a few of them, in a room full of desks).
-      thread_local std::vector<int> near;
-      const std::span<const int> tile = tiles[e].near(q);
-      near.clear();
-      if (!tile.empty()) {
-        const Shaft shaft(polygon->vertices, std::span<const Vec3d>(&p, 1));
-        light.occluders().candidatesAmong(shaft, tile, near);
-      }
-      g = occludedFactor(*polygon, p, n, light.occluders(), near).factor;
+      // Only what can block this point: its tile's candidates (a few of
+      // them, in a room full of desks). Their projection culls them against
+      // the point's own pyramid as it clips them, so a shaft of the point's
+      // would only repeat that test.
+      g = occludedFactor(*polygon, p, n, light.occluders(), tiles[e].near(q)).factor;
     } else {
       g = light.factor(static_cast<int>(e), p, n).factor;
     }
@@ -148,7 +135,7 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, std::span<const
 ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedInput& receiver,
                                        FaceReconstruction unoccluded,
                                        const ShadowedOptions& options) {
-  ShadowedReceiver out{std::move(unoccluded), false, {}, {}, {}, {}, 0, {}, {}, {}, {}};
+  ShadowedReceiver out{std::move(unoccluded), false, {}, {}, {}, {}, 0, {}, {}, {}, {}, {}};
   auto clock = std::chrono::steady_clock::now();
 
   const std::size_t emitterCount = light.emitters().size();
@@ -201,6 +188,41 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
     return light.factor(e, p, n).visibility;  // throws for a shadowed disc
   });
 
+  // Umbra faces hidden by one group alone (EEE events, between two groups,
+  // are not traced: an umbra of several groups together may have light
+  // through a gap somewhere inside the face, and is refined like penumbra).
+  // Events clipped to their visible parts may lack a group's umbra
+  // boundary where another group hides it: then only singleGroup decides.
+  out.hidden.assign(mesh.faces().size() * emitterCount, 0);
+  if (!options.events.visibleOnly) {
+    tbb::parallel_for(std::size_t{0}, mesh.faces().size(), [&](std::size_t i) {
+      thread_local std::vector<int> members;
+      const MeshFace& f = mesh.faces()[i];
+      const Vec3d p = plane.toWorld(f.interior);
+      for (std::size_t e = 0; e < emitterCount; ++e) {
+        const auto* polygon = std::get_if<PolygonEmitter>(&light.emitters()[e]);
+        if (f.regions[e] != Region::kUmbra || out.singleGroup[e] || polygon == nullptr) continue;
+        // The tile's candidates, one group after the other (each group's
+        // polygons in index order).
+        const std::span<const int> near = out.tiles[e].near(f.interior);
+        std::vector<int> groups;
+        for (int k : near)
+          groups.push_back(light.occluders().group(k));
+        std::sort(groups.begin(), groups.end());
+        groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+        for (int g : groups) {
+          members.clear();
+          for (int k : near)
+            if (light.occluders().group(k) == g) members.push_back(k);
+          if (occludedFactor(*polygon, p, n, light.occluders(), members).visibility ==
+              Visibility::kNone) {
+            out.hidden[i * emitterCount + e] = 1;
+            break;
+          }
+        }
+      }
+    });
+  }
   out.seconds.classify = lap(clock);
 
   const std::vector<double> ones(emitterCount, 1.0);
@@ -215,7 +237,9 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   auto umbra = [&](int face) {
     const MeshFace& f = mesh.faces()[static_cast<std::size_t>(face)];
     for (std::size_t e = 0; e < emitterCount; ++e)
-      if (f.regions[e] != Region::kUmbra || !out.singleGroup[e]) return false;
+      if (f.regions[e] != Region::kUmbra ||
+          !(out.singleGroup[e] || out.hidden[static_cast<std::size_t>(face) * emitterCount + e]))
+        return false;
     return true;
   };
   ShadowFieldOptions fieldOptions;

@@ -48,6 +48,11 @@ struct ShadowedReceiver {
   std::uint64_t exactEvaluations = 0;        // kernel or backprojection calls in shadowed faces
   std::vector<std::vector<int>> candidates;  // per emitter, the occluders in its shaft
   std::vector<bool> singleGroup;             // per emitter: one connected occluder at most
+  // Per mesh face and emitter (face * emitters + emitter): 1 where one
+  // connected group alone hides the emitter from the face's interior point.
+  // That group's umbra is bounded by its extremal events, all in the mesh,
+  // so the whole face is dark: no exact value is needed there.
+  std::vector<char> hidden;
   // Per polygon emitter with candidates: those culled per tile of the
   // receiver, so that each exact value culls a short list (they refer to
   // the DirectLight's occluders: `exact` must be given the same light).
