@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "meshing/backprojection.h"
 #include "tests/sampling/helpers.h"
 
 namespace isolux {
@@ -171,6 +172,50 @@ TEST(ShadowedDirect, BoxesStandingOnTheFloorStayDarkInside) {
   EXPECT_EQ(lit, 0);
   const RasterError e = rasterError(r, light, 100, options.tolerance);
   EXPECT_LT(e.violationRate, 0.01);
+}
+
+// Umbra faces hidden by one box alone take no values (three boxes: no single
+// group in the shaft). Every such face is dark all over by exact
+// backprojection with every occluder, at its triangles' centroids and near
+// their corners.
+TEST(ShadowedDirect, FacesHiddenByOneBoxAloneAreDarkEverywhere) {
+  Scene scene;
+  addBox(scene, -0.5, -0.05, -0.3, 0.3, 1.2);
+  addBox(scene, 0.05, 0.5, -0.3, 0.3, 1.2);
+  addBox(scene, -1.2, -0.9, 0.8, 1.3, 0.5);
+  const DirectLight light = scene.light();
+  ShadowedOptions options;
+  options.tolerance = 0.1;
+  const ShadowedReceiver r = solveShadowedReceiver(light, scene.floor, 1, options);
+  ASSERT_TRUE(r.shadowed);
+  ASSERT_FALSE(r.singleGroup[0]);
+  const DiscontinuityMesh::Triangulation& t = r.mesh->triangulation();
+  const PolygonEmitter& lamp = std::get<PolygonEmitter>(light.emitters()[0]);
+  const std::vector<int> all =
+      light.occluders().candidates(Shaft(lamp.vertices, scene.floor), std::vector<int>{0, 1});
+  int hiddenFaces = 0, checked = 0, lit = 0;
+  for (std::size_t f = 0; f < r.mesh->faces().size(); ++f)
+    hiddenFaces += r.hidden[f] != 0;
+  for (std::size_t k = 0; k < t.triangles.size(); ++k) {
+    if (!r.hidden[static_cast<std::size_t>(t.face[k])]) continue;
+    const auto& tri = t.triangles[k];
+    const Vec2d& a = t.points[static_cast<std::size_t>(tri[0])];
+    const Vec2d& b = t.points[static_cast<std::size_t>(tri[1])];
+    const Vec2d& c = t.points[static_cast<std::size_t>(tri[2])];
+    for (const std::array<double, 3>& l : {std::array<double, 3>{1.0 / 3, 1.0 / 3, 1.0 / 3},
+                                           {0.9, 0.05, 0.05},
+                                           {0.05, 0.9, 0.05},
+                                           {0.05, 0.05, 0.9}}) {
+      const Vec2d q{l[0] * a.x + l[1] * b.x + l[2] * c.x, l[0] * a.y + l[1] * b.y + l[2] * c.y};
+      const Vec3d p = r.mesh->receiver().toWorld(q);
+      ++checked;
+      lit += occludedFactor(lamp, p, {0, 0, 1}, light.occluders(), all).visibility !=
+             Visibility::kNone;
+    }
+  }
+  EXPECT_GT(hiddenFaces, 3);  // at least the three footprints
+  EXPECT_GT(checked, 40);
+  EXPECT_EQ(lit, 0);
 }
 
 TEST(ShadowedDirect, UnshadowedReceiverIsTheStructuredReconstruction) {
