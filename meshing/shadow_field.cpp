@@ -214,17 +214,37 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
   auto allowed = [&](double v) {
     return options.tolerance * std::max(std::abs(v), options.floor * emax);
   };
-  // The check points of a triangle: (2/3, 1/6, 1/6) and its permutations,
-  // moved off the D0 lines.
+  // The check points of a triangle (barycentric): (2/3, 1/6, 1/6) and its
+  // permutations; in a large triangle (longest edge above largeEdge of the
+  // diameter) also (0.9, 0.05, 0.05) and its permutations, near the
+  // corners, where a quadratic through the nodes can miss a feature that
+  // the middle checks do not see (a 1.4 m penumbra triangle beside a box's
+  // corner was 20% off 4 cm from its vertex, checked within 4%). Moved off
+  // the D0 lines.
+  static constexpr std::array<std::array<double, 3>, 6> kChecks = {{{2.0 / 3, 1.0 / 6, 1.0 / 6},
+                                                                    {1.0 / 6, 2.0 / 3, 1.0 / 6},
+                                                                    {1.0 / 6, 1.0 / 6, 2.0 / 3},
+                                                                    {0.9, 0.05, 0.05},
+                                                                    {0.05, 0.9, 0.05},
+                                                                    {0.05, 0.05, 0.9}}};
+  const double largeEdge = options.largeEdge * diameter;
+  auto checkCount = [&](const std::array<Vec2d, 3>& p) {
+    double longest = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Vec2d& a = p[static_cast<std::size_t>(i)];
+      const Vec2d& b = p[static_cast<std::size_t>((i + 1) % 3)];
+      longest = std::max(longest, std::hypot(b.x - a.x, b.y - a.y));
+    }
+    return longest > largeEdge ? 6 : 3;
+  };
   auto checkPoint = [&](const std::array<Vec2d, 3>& p, const Vec2d& centroid, int face, int i) {
-    std::array<double, 3> l = {1.0 / 6, 1.0 / 6, 1.0 / 6};
-    l[static_cast<std::size_t>(i)] = 2.0 / 3;
+    const std::array<double, 3>& l = kChecks[static_cast<std::size_t>(i)];
     const Vec2d q{l[0] * p[0].x + l[1] * p[1].x + l[2] * p[2].x,
                   l[0] * p[0].y + l[1] * p[1].y + l[2] * p[2].y};
     return contacts.empty() ? q : offContacts(q, centroid, face);
   };
   using TriangleKey = std::tuple<int, int, int, int>;
-  std::unordered_map<TriangleKey, std::array<double, 3>, IdsHash> checkValues;
+  std::unordered_map<TriangleKey, std::array<double, 6>, IdsHash> checkValues;
 
   // Each round's new values are evaluated in parallel before the
   // triangles are decided (the decisions only read them): the points are
@@ -270,8 +290,9 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
         }
       }
       if (!checkValues.count(key)) {
-        std::array<double, 3>& slots = checkValues[key];
-        for (int i = 0; i < 3; ++i)
+        std::array<double, 6>& slots = checkValues[key];
+        const int count = checkCount(p);
+        for (int i = 0; i < count; ++i)
           requests.push_back(
               {face, checkPoint(p, centroid, face, i), &slots[static_cast<std::size_t>(i)]});
       }
@@ -316,10 +337,9 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
         edgeMiss[static_cast<std::size_t>(i)] = std::abs(mid - 0.5 * (a + b)) / allowed(mid);
         linearMiss = std::max(linearMiss, edgeMiss[static_cast<std::size_t>(i)]);
       }
-      const std::array<double, 3>& checks = checkValues.at(key);
-      for (int i = 0; i < 3; ++i) {
-        std::array<double, 3> l = {1.0 / 6, 1.0 / 6, 1.0 / 6};
-        l[static_cast<std::size_t>(i)] = 2.0 / 3;
+      const std::array<double, 6>& checks = checkValues.at(key);
+      for (int i = 0; i < checkCount(p); ++i) {
+        const std::array<double, 3>& l = kChecks[static_cast<std::size_t>(i)];
         const double exact = checks[static_cast<std::size_t>(i)];
         const double lin = l[0] * t.values[0] + l[1] * t.values[1] + l[2] * t.values[2];
         linearMiss = std::max(linearMiss, std::abs(exact - lin) / allowed(exact));

@@ -33,6 +33,9 @@ struct ShadowFieldOptions {
   double referenceMax = 0;  // a known upper bound of E_max (e.g. the unoccluded maximum)
   std::size_t maxVertices = 200000;
   double minEdge = 1e-5;  // of the receiver's diameter: edges shorter are not split
+  // Of the receiver's diameter: triangles with a longer edge are also
+  // checked near their corners (three more check points).
+  double largeEdge = 1.0 / 16;
   int maxRounds = 40;
 };
 

@@ -218,6 +218,29 @@ TEST(ShadowedDirect, FacesHiddenByOneBoxAloneAreDarkEverywhere) {
   EXPECT_EQ(lit, 0);
 }
 
+// Regression: in the same room a quadratic penumbra triangle 1.4 m across,
+// beside the second box's corner, passed its three middle checks (4% of
+// the tolerance's worth) and was 20.5% off 4 cm from its vertex at
+// (0.66, -0.3); the raster's violation rate was 1.13%. Large triangles are
+// now also checked near their corners.
+TEST(ShadowedDirect, LargeTrianglesAreCheckedNearTheirCorners) {
+  Scene scene;
+  addBox(scene, -0.5, -0.05, -0.3, 0.3, 1.2);
+  addBox(scene, 0.05, 0.5, -0.3, 0.3, 1.2);
+  addBox(scene, -1.2, -0.9, 0.8, 1.3, 0.5);
+  const DirectLight light = scene.light();
+  ShadowedOptions options;
+  options.tolerance = 0.1;
+  const ShadowedReceiver r = solveShadowedReceiver(light, scene.floor, 1, options);
+  for (const Vec3d& p : {Vec3d{0.66, -0.3, 0}, Vec3d{-0.66, -0.3, 0}, Vec3d{0.66, -0.34, 0}}) {
+    const std::vector<Vec3d> points = {p}, normals = {{0, 0, 1}};
+    const double exact = light.irradiance(points, normals)[0];
+    EXPECT_LT(std::abs(r.at(p) - exact), options.tolerance * exact) << p.x << " " << p.y;
+  }
+  const RasterError e = rasterError(r, light, 100, options.tolerance);
+  EXPECT_LT(e.violationRate, 0.01);
+}
+
 TEST(ShadowedDirect, UnshadowedReceiverIsTheStructuredReconstruction) {
   Scene scene;
   scene.blockers.push_back(rectangleUp(3, 4, 3, 4, 1));  // outside every shaft
