@@ -7,6 +7,7 @@
 #include <deque>
 #include <exception>
 #include <map>
+#include <optional>
 
 #include <tbb/parallel_for.h>
 
@@ -306,13 +307,21 @@ Region regionOf(Visibility v) {
 void DiscontinuityMesh::classify(
     const std::function<Visibility(int emitter, const Vec3d& point)>& visibility) {
   Impl& m = *impl_;
-  // Emitters are classified in parallel (each writes its own entry of every
-  // face's regions); an exception is rethrown for the lowest emitter that
-  // raised one, as a serial loop would.
+  classify(EmitterRegions(m.receiver, m.segments, m.emitters, visibility));
+}
+
+void DiscontinuityMesh::classify(const EmitterRegions& regions) {
+  Impl& m = *impl_;
+  ISOLUX_CHECK(regions.emitters() == m.emitters);
+  // Emitter by emitter in parallel: each writes its own entry of every
+  // face's regions, and each coarse mesh is queried by one thread only
+  // (CGAL's lazy exact numbers are not safe to share); an exception is
+  // rethrown for the lowest emitter that raised one.
   std::vector<std::exception_ptr> failures(static_cast<std::size_t>(std::max(m.emitters, 0)));
   tbb::parallel_for(0, m.emitters, [&](int e) {
     try {
-      classifyEmitter(e, visibility);
+      for (MeshFace& face : m.faces)
+        face.regions[static_cast<std::size_t>(e)] = regions.at(e, face.interior);
     } catch (...) {
       failures[static_cast<std::size_t>(e)] = std::current_exception();
     }
@@ -326,34 +335,42 @@ void DiscontinuityMesh::classify(
   }
 }
 
-void DiscontinuityMesh::classifyEmitter(
-    int e, const std::function<Visibility(int emitter, const Vec3d& point)>& visibility) {
-  Impl& m = *impl_;
-  // The emitter's extremal events and the D0 lines, in a mesh of their own.
-  std::vector<DiscontinuitySegment> extremal;
-  bool any = false;
-  for (const DiscontinuitySegment& s : m.segments) {
-    if (s.emitter != e && s.type != EventType::kD0) continue;
-    any = any || s.emitter == e;
-    if (s.extremal || s.type == EventType::kD0) extremal.push_back(s);
-  }
-  if (!any && extremal.empty()) {
-    // No event of this emitter: one region, classified at one point.
-    const Region r = m.faces.empty()
-                         ? Region::kLit
-                         : regionOf(visibility(e, m.receiver.toWorld(m.faces[0].interior)));
-    for (MeshFace& face : m.faces)
-      face.regions[static_cast<std::size_t>(e)] = r;
-    return;
-  }
-  DiscontinuityMesh coarse(m.receiver, extremal, 1);
-  coarse.classifyEachFace([&](int, const Vec3d& p) { return visibility(e, p); });
-  for (MeshFace& face : m.faces) {
-    const int j = coarse.locate(face.interior);
-    face.regions[static_cast<std::size_t>(e)] =
-        j >= 0 ? coarse.faces()[static_cast<std::size_t>(j)].regions[0]
-               : regionOf(visibility(e, m.receiver.toWorld(face.interior)));
-  }
+EmitterRegions::EmitterRegions(
+    const ReceiverPlane& receiver, std::span<const DiscontinuitySegment> segments, int emitters,
+    std::function<Visibility(int emitter, const Vec3d& point)> visibility)
+    : receiver_(receiver), visibility_(std::move(visibility)) {
+  // Per emitter its extremal events and the D0 lines, in a mesh of their
+  // own (an emitter without either: the receiver as one face).
+  std::vector<std::optional<DiscontinuityMesh>> meshes(
+      static_cast<std::size_t>(std::max(emitters, 0)));
+  std::vector<std::exception_ptr> failures(meshes.size());
+  tbb::parallel_for(0, emitters, [&](int e) {
+    try {
+      std::vector<DiscontinuitySegment> extremal;
+      for (const DiscontinuitySegment& s : segments)
+        if (s.type == EventType::kD0 || (s.emitter == e && s.extremal)) extremal.push_back(s);
+      DiscontinuityMesh& coarse =
+          meshes[static_cast<std::size_t>(e)].emplace(receiver_, extremal, 1);
+      coarse.classifyEachFace([&](int, const Vec3d& p) { return visibility_(e, p); });
+    } catch (...) {
+      failures[static_cast<std::size_t>(e)] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+  for (std::optional<DiscontinuityMesh>& mesh : meshes)
+    meshes_.push_back(std::move(*mesh));
+}
+
+EmitterRegions::~EmitterRegions() = default;
+EmitterRegions::EmitterRegions(EmitterRegions&&) noexcept = default;
+EmitterRegions& EmitterRegions::operator=(EmitterRegions&&) noexcept = default;
+
+Region EmitterRegions::at(int emitter, const Vec2d& point) const {
+  const DiscontinuityMesh& coarse = meshes_[static_cast<std::size_t>(emitter)];
+  const int j = coarse.locate(point);
+  return j >= 0 ? coarse.faces()[static_cast<std::size_t>(j)].regions[0]
+                : regionOf(visibility_(emitter, receiver_.toWorld(point)));
 }
 
 void DiscontinuityMesh::classifyEachFace(

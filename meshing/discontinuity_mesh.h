@@ -40,6 +40,8 @@ struct MeshCounts {
   std::size_t droppedSegments = 0;
 };
 
+class EmitterRegions;
+
 class DiscontinuityMesh {
  public:
   // The arrangement of the receiver's boundary and the segments (receiver
@@ -73,6 +75,9 @@ class DiscontinuityMesh {
   // Emitters are classified in parallel (TBB): `visibility` is called from
   // several threads at once; the result does not depend on them.
   void classify(const std::function<Visibility(int emitter, const Vec3d& point)>& visibility);
+  // The same from regions classified beforehand (they need only the
+  // segments, so they can be found while this mesh is built).
+  void classify(const EmitterRegions& regions);
   // The same at every face's own interior point (the oracle of the tests).
   void classifyEachFace(
       const std::function<Visibility(int emitter, const Vec3d& point)>& visibility);
@@ -101,11 +106,33 @@ class DiscontinuityMesh {
   Impl& implementation() { return *impl_; }
 
  private:
-  // classify's work for one emitter: its entry of every face's regions.
-  void classifyEmitter(
-      int emitter, const std::function<Visibility(int emitter, const Vec3d& point)>& visibility);
-
   std::unique_ptr<Impl> impl_;
+};
+
+// Per emitter, the regions (lit, penumbra, umbra) of a receiver: the mesh of
+// that emitter's extremal events and the D0 lines alone, each of its faces
+// classified at its interior point (see DiscontinuityMesh::classify).
+// Emitters are classified in parallel (TBB): `visibility` is called from
+// several threads at once, and kept to classify points off these meshes'
+// faces later (it must outlive this object); an exception is rethrown for
+// the lowest emitter that raised one.
+class EmitterRegions {
+ public:
+  EmitterRegions(const ReceiverPlane& receiver, std::span<const DiscontinuitySegment> segments,
+                 int emitters,
+                 std::function<Visibility(int emitter, const Vec3d& point)> visibility);
+  ~EmitterRegions();
+  EmitterRegions(EmitterRegions&&) noexcept;
+  EmitterRegions& operator=(EmitterRegions&&) noexcept;
+
+  int emitters() const { return static_cast<int>(meshes_.size()); }
+  // The region of `emitter` at a receiver point (receiver frame).
+  Region at(int emitter, const Vec2d& point) const;
+
+ private:
+  ReceiverPlane receiver_;
+  std::vector<DiscontinuityMesh> meshes_;
+  std::function<Visibility(int emitter, const Vec3d& point)> visibility_;
 };
 
 }  // namespace isolux

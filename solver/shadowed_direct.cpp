@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <map>
+#include <optional>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "sampling/irradiance.h"
 #include "sampling/line_sampling.h"
@@ -167,17 +170,14 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
     out.segments.insert(out.segments.end(), s.begin(), s.end());
   }
   out.seconds.segments = lap(clock);
-  out.mesh.emplace(plane, out.segments, static_cast<int>(emitterCount));
-  out.seconds.mesh = lap(clock);
   out.tiles.resize(emitterCount);
   for (int e : out.shadowingEmitters)
     if (const auto* polygon =
             std::get_if<PolygonEmitter>(&light.emitters()[static_cast<std::size_t>(e)]))
       out.tiles[static_cast<std::size_t>(e)] = CandidateTiles(
           plane, polygon->vertices, light.occluders(), out.candidates[static_cast<std::size_t>(e)]);
-  DiscontinuityMesh& mesh = *out.mesh;
   const Vec3d n = plane.frame.w;
-  mesh.classify([&](int e, const Vec3d& p) {
+  auto visibility = [&](int e, const Vec3d& p) {
     const std::vector<int>& near = out.candidates[static_cast<std::size_t>(e)];
     if (near.empty()) return Visibility::kFull;
     const Emitter& em = light.emitters()[static_cast<std::size_t>(e)];
@@ -186,7 +186,27 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
     if (const auto* polygon = std::get_if<PolygonEmitter>(&em))
       return occludedFactor(*polygon, p, n, light.occluders(), near).visibility;
     return light.factor(e, p, n).visibility;  // throws for a shadowed disc
-  });
+  };
+  // The mesh (a serial CGAL arrangement and triangulation) and the regions
+  // per emitter (their own coarse meshes, classified in parallel) need only
+  // the segments: they are built at the same time. seconds.mesh is the
+  // time of both; the regions' exception, if any, is rethrown after the
+  // mesh is done.
+  std::optional<EmitterRegions> regions;
+  std::exception_ptr regionsFailed;
+  tbb::parallel_invoke(
+      [&] { out.mesh.emplace(plane, out.segments, static_cast<int>(emitterCount)); },
+      [&] {
+        try {
+          regions.emplace(plane, out.segments, static_cast<int>(emitterCount), visibility);
+        } catch (...) {
+          regionsFailed = std::current_exception();
+        }
+      });
+  if (regionsFailed) std::rethrow_exception(regionsFailed);
+  out.seconds.mesh = lap(clock);
+  DiscontinuityMesh& mesh = *out.mesh;
+  mesh.classify(*regions);
 
   // Umbra faces hidden by one group alone (EEE events, between two groups,
   // are not traced: an umbra of several groups together may have light
