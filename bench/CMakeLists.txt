@@ -58,3 +58,10 @@ isolux_warnings(isolux_bench_shadow_profile)
 add_executable(isolux_bench_emitter_split emitter_split_bench.cpp)
 target_link_libraries(isolux_bench_emitter_split PRIVATE isolux_io isolux_solver isolux_sampling)
 isolux_warnings(isolux_bench_emitter_split)
+
+# The reflected light alone against a reference's indirect part, per
+# surface and for the worst points (issue #7, the office's accuracy): a
+# diagnostic of the final gather that runs only the interreflection.
+add_executable(isolux_bench_indirect_accuracy indirect_accuracy.cpp)
+target_link_libraries(isolux_bench_indirect_accuracy PRIVATE isolux_io isolux_solver TBB::tbb)
+isolux_warnings(isolux_bench_indirect_accuracy)

@@ -28,12 +28,28 @@
 
 namespace isolux {
 
+// Finer shooters near the points (item "near field" in docs/radiosity.md):
+// each element cut into steps x steps equal triangles (subPatches of
+// solver/ray_visibility.h, in its order), each with its own reflected
+// radiosity, e.g. rho (E_dir + E_ind) with E_dir at the sub-triangle's
+// centroid, so that a shadow edge across a 1 m element is not spread over
+// it. A point within `near` x the element's longest edge of its centroid
+// gathers from the sub-triangles; farther points from the element as one
+// polygon of their mean radiosity (the kernel varies little across it
+// there, and the mean is the better estimate of its flux).
+struct GatherChildren {
+  int steps = 0;               // 0: no children
+  std::vector<Rgb> reflected;  // per element, steps^2 values, W/m^2 per channel
+  double near = 2.0;
+};
+
 class IndirectGather {
  public:
   // `reflected`: per element of `mesh`, its reflected radiosity B_j (W/m^2
-  // per channel). Keeps references to all three.
+  // per channel). Keeps references to the mesh, `reflected` and the
+  // visibility.
   IndirectGather(const ElementMesh& mesh, std::span<const Rgb> reflected,
-                 const ElementVisibility& visibility);
+                 const ElementVisibility& visibility, GatherChildren children = {});
 
   // E_ind (W/m^2 per channel) at each point, which lies on surface
   // `surfaces[k]` of the mesh and faces along its normal. One shot per
@@ -52,6 +68,9 @@ class IndirectGather {
   std::span<const Rgb> reflected_;
   const ElementVisibility& visibility_;
   std::vector<std::size_t> shooters_;  // the elements with light
+  GatherChildren children_;
+  std::vector<Rgb> means_;     // with children: per element, their mean
+  std::vector<double> reach_;  // with children: per element, the near distance squared, m^2
   mutable std::size_t gathered_ = 0;
 };
 

@@ -15,6 +15,9 @@ namespace {
 
 // How far towards its triangles' centroids a boundary node is gathered.
 constexpr double kInset = 0.05;
+// A triangle whose longest edge is more than this times its height over
+// that edge is a sliver: only its longest edge is halved.
+constexpr double kSliver = 3;
 
 using Edge = std::pair<int, int>;  // node indices, smaller first
 Edge edgeOf(int a, int b) {
@@ -55,13 +58,27 @@ struct Surface {
             values[static_cast<std::size_t>(t[2])]) *
            (1.0 / 3.0);
   }
+  double edgeLength(const std::array<int, 3>& t, int e) const {
+    const Vec2d &a = point(t[static_cast<std::size_t>(e)]),
+                &b = point(t[static_cast<std::size_t>((e + 1) % 3)]);
+    return std::hypot(b.x - a.x, b.y - a.y);
+  }
   double longestEdge(const std::array<int, 3>& t) const {
-    double longest = 0;
-    for (int e = 0; e < 3; ++e) {
-      const Vec2d &a = point(t[e]), &b = point(t[(e + 1) % 3]);
-      longest = std::max(longest, std::hypot(b.x - a.x, b.y - a.y));
-    }
-    return longest;
+    return edgeLength(t, longestEdgeIndex(t));
+  }
+  // The edge e (from t[e] to t[e + 1]) that is longest; the first of equals.
+  int longestEdgeIndex(const std::array<int, 3>& t) const {
+    int best = 0;
+    for (int e = 1; e < 3; ++e)
+      if (edgeLength(t, e) > edgeLength(t, best)) best = e;
+    return best;
+  }
+  // A sliver: its longest edge more than kSliver times its height over it.
+  bool sliver(const std::array<int, 3>& t) const {
+    const Vec2d &a = point(t[0]), &b = point(t[1]), &c = point(t[2]);
+    const double twiceArea = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    const double longest = longestEdge(t);
+    return longest * longest > kSliver * twiceArea;
   }
   // How far `value` (E_ind found at a point) is from `linear` (the
   // interpolant there), and whether that is beyond the tolerance.
@@ -197,29 +214,38 @@ bool toCut(const Surface& s, std::size_t k, const IndirectRefinementOptions& opt
 // it cut any.
 bool refineOnce(Surface& s, const IndirectRefinementOptions& options) {
   const std::size_t count = s.triangles.size();
-  std::vector<char> red(count, 0);
+  std::vector<char> cut(count, 0);
   for (std::size_t k = 0; k < count; ++k)
-    red[k] = toCut(s, k, options) ? 1 : 0;
-  if (std::none_of(red.begin(), red.end(), [](char r) { return r != 0; })) return false;
+    cut[k] = toCut(s, k, options) ? 1 : 0;
+  if (std::none_of(cut.begin(), cut.end(), [](char r) { return r != 0; })) return false;
 
-  // Closure: a triangle with two or three cut edges is cut in four too.
+  // The edges to halve: all three of a flagged triangle, or only the
+  // longest of a sliver (a desk leg's face is 5 cm x 72 cm: halving its
+  // short edges too would spend most nodes across it). Closure (Rivara):
+  // a triangle with any edge halved has its longest halved too, so that
+  // every triangle can be split conformingly (see the split below).
   std::map<Edge, int> midpoints;  // the node, once made
-  auto cutEdges = [&](std::size_t k) {
+  auto edgeAt = [&](std::size_t k, int e) {
     const auto& t = s.triangles[k];
-    for (int e = 0; e < 3; ++e)
-      midpoints.emplace(edgeOf(t[e], t[(e + 1) % 3]), -1);
+    return edgeOf(t[e], t[(e + 1) % 3]);
   };
-  for (std::size_t k = 0; k < count; ++k)
-    if (red[k]) cutEdges(k);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!cut[k]) continue;
+    if (s.sliver(s.triangles[k])) {
+      midpoints.emplace(edgeAt(k, s.longestEdgeIndex(s.triangles[k])), -1);
+    } else {
+      for (int e = 0; e < 3; ++e)
+        midpoints.emplace(edgeAt(k, e), -1);
+    }
+  }
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t k = 0; k < count; ++k) {
-      if (red[k]) continue;
-      const auto& t = s.triangles[k];
-      int cuts = 0;
+      bool any = false;
       for (int e = 0; e < 3; ++e)
-        cuts += midpoints.count(edgeOf(t[e], t[(e + 1) % 3])) > 0 ? 1 : 0;
-      if (cuts >= 2) red[k] = 1, cutEdges(k), changed = true;
+        any = any || midpoints.count(edgeAt(k, e)) > 0;
+      if (any && midpoints.emplace(edgeAt(k, s.longestEdgeIndex(s.triangles[k])), -1).second)
+        changed = true;
     }
   }
   // The midpoints as nodes, in the order of their edges (deterministic).
@@ -248,14 +274,26 @@ bool refineOnce(Surface& s, const IndirectRefinementOptions& options) {
     const auto t = s.triangles[k];
     const int m01 = mid(t[0], t[1]), m12 = mid(t[1], t[2]), m20 = mid(t[2], t[0]);
     std::vector<std::array<int, 3>> children;
-    if (red[k])
+    if (m01 >= 0 && m12 >= 0 && m20 >= 0) {
+      // All three: in four similar triangles (red).
       children = {{t[0], m01, m20}, {m01, t[1], m12}, {m20, m12, t[2]}, {m01, m12, m20}};
-    else if (m01 >= 0)
-      children = {{t[0], m01, t[2]}, {m01, t[1], t[2]}};
-    else if (m12 >= 0)
-      children = {{t[1], m12, t[0]}, {m12, t[2], t[0]}};
-    else if (m20 >= 0)
-      children = {{t[2], m20, t[1]}, {m20, t[0], t[1]}};
+    } else if (m01 >= 0 || m12 >= 0 || m20 >= 0) {
+      // The longest edge (a, b), halved at m, with c opposite: (a, m, c)
+      // and (m, b, c), each halved again where its other old edge is.
+      const int e = s.longestEdgeIndex(t);
+      const int a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)],
+                c = t[static_cast<std::size_t>((e + 2) % 3)];
+      const int m = mid(a, b), q = mid(c, a), r = mid(b, c);
+      ISOLUX_CHECK_GE(m, 0);
+      if (q >= 0)
+        children.push_back({a, m, q}), children.push_back({q, m, c});
+      else
+        children.push_back({a, m, c});
+      if (r >= 0)
+        children.push_back({m, b, r}), children.push_back({m, r, c});
+      else
+        children.push_back({m, b, c});
+    }
     if (children.empty()) {
       triangles.push_back(t);
       dark.push_back(s.dark[k]);
@@ -357,10 +395,14 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
 
   for (int round = 0; round < options.maxRounds && gather.gathered() - before < maxPoints;
        ++round) {
-    // Within the budget, the largest first (then the worst): a jump that
-    // no triangle can follow (a panel's edge) must not take the points
-    // that coarser misses elsewhere need. A cut costs about two new nodes
-    // (three midpoints, shared with the neighbours, and the closure's).
+    // Within the budget, by miss over allowance times longest edge (then
+    // the largest): a jump that no triangle can follow (a panel's edge)
+    // must not take the points that coarser misses elsewhere need, nor may
+    // the large triangles starve a thin face's boundary layer (the largest
+    // first left the desks' legs 8% low under their tops, 20% at worst; by
+    // miss alone, 1.28% against 1.23% RMS on the office). A cut costs about
+    // two new nodes (three midpoints, shared with the neighbours, and the
+    // closure's; a sliver's one).
     struct Flag {
       double size, severity;
       std::size_t surface, triangle;
@@ -376,6 +418,8 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
     const std::size_t affordable = (maxPoints - (gather.gathered() - before)) / 2;
     if (flags.size() > affordable) {
       std::sort(flags.begin(), flags.end(), [](const Flag& a, const Flag& b) {
+        const double wa = a.severity * a.size, wb = b.severity * b.size;
+        if (wa != wb) return wa > wb;
         if (a.size != b.size) return a.size > b.size;
         if (a.severity != b.severity) return a.severity > b.severity;
         return a.surface < b.surface || (a.surface == b.surface && a.triangle < b.triangle);

@@ -15,6 +15,7 @@
 #include "core/triangulate.h"
 #include "solver/indirect_gather.h"
 #include "solver/indirect_refinement.h"
+#include "solver/ray_visibility.h"
 
 namespace isolux {
 
@@ -97,6 +98,52 @@ double worstRatio(const Rgb& unshot, const Rgb& injected) {
   for (int c = 0; c < 3; ++c)
     if (injected[c] > 0) worst = std::max(worst, unshot[c] / injected[c]);
   return worst;
+}
+
+// Per element of the mesh, steps^2 values (its sub-triangles, in
+// subPatches order): rho (E_dir + E_ind) with E_dir at the sub-triangle's
+// centroid, from `direct` when given, else from the emitters' own polygons
+// (shooters [0, emitters)) through the visibility; E_ind the element's.
+std::vector<Rgb> childRadiosities(std::span<const RadiositySurface> surfaces,
+                                  const ElementMesh& mesh, std::span<const Shooter> shooters,
+                                  std::size_t emitters, const ElementVisibility& visibility,
+                                  const DirectIrradiance* direct, std::span<const Rgb> indirect,
+                                  int steps) {
+  const std::size_t n = mesh.elements.size();
+  const auto per = static_cast<std::size_t>(steps * steps);
+  std::vector<Vec3d> centroids(n * per);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    const auto c = mesh.corners(mesh.elements[i]);
+    const std::vector<SubPatch> patches = subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, steps);
+    for (std::size_t q = 0; q < per; ++q)
+      centroids[i * per + q] = (patches[q][0] + patches[q][1] + patches[q][2]) / 3.0;
+  });
+  std::vector<Rgb> lit(n * per);
+  if (direct) {
+    tbb::parallel_for(std::size_t(0), n * per, [&](std::size_t q) {
+      lit[q] = (*direct)(static_cast<std::size_t>(mesh.elements[q / per].surface), centroids[q]);
+    });
+  } else {
+    for (std::size_t k = 0; k < emitters; ++k) {
+      const Shooter& emitter = shooters[k];
+      const Rgb exitance = surfaces[static_cast<std::size_t>(emitter.surface)].radiance * kPi;
+      const auto shot = visibility.shot(emitter.polygon, emitter.surface, mesh);
+      tbb::parallel_for(std::size_t(0), n * per, [&](std::size_t q) {
+        const RadiosityElement& e = mesh.elements[q / per];
+        const ReceivingPoint receiver{centroids[q], e.normal, e.surface,
+                                      std::span<const Vec3d>(&centroids[q], 1)};
+        const double f = shot->factorAt(receiver) / kPi;
+        if (f > 0) lit[q] += exitance * f;
+      });
+    }
+  }
+  std::vector<Rgb> out(n * per);
+  for (std::size_t q = 0; q < n * per; ++q) {
+    const std::size_t i = q / per;
+    out[q] = surfaces[static_cast<std::size_t>(mesh.elements[i].surface)].reflectance *
+             (lit[q] + indirect[i]);
+  }
+  return out;
 }
 
 }  // namespace
@@ -292,7 +339,14 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
         options.gatherVisibility ? options.gatherVisibility
         : options.visibility     ? visibility
                                  : chooseVisibility(surfaces, kGatherSubdivisions);
-    const IndirectGather gather(mesh, reflected, *gatherVisibility);
+    GatherChildren children;
+    if (options.gatherSteps > 0) {
+      children.steps = options.gatherSteps;
+      children.near = options.gatherNear;
+      children.reflected = childRadiosities(surfaces, mesh, shooters, firstElementShooter,
+                                            *visibility, direct, out.indirect, options.gatherSteps);
+    }
+    const IndirectGather gather(mesh, reflected, *gatherVisibility, std::move(children));
     IndirectRefinementOptions refinement = options.refinement;
     if (!(refinement.minEdge > 0)) refinement.minEdge = options.elementSize / 32;
     RefinedIndirect refined =

@@ -63,6 +63,14 @@ struct RadiosityOptions {
   // (false) the classic area-weighted averages of the elements' centroid
   // values at their vertices, as element-meshing radiosity does.
   bool finalGather = true;
+  // The gather's finer shooters near its points (GatherChildren,
+  // solver/indirect_gather.h): each element cut into gatherSteps x
+  // gatherSteps triangles of their own reflected radiosity rho (E_dir +
+  // E_ind), E_dir at their centroids (the given direct light, or the
+  // emitters' shots), E_ind the element's; gathered from within gatherNear
+  // x the element's longest edge. 0: none.
+  int gatherSteps = 2;
+  double gatherNear = 2.0;
   // The gather's refinement; minEdge 0: elementSize / 32.
   IndirectRefinementOptions refinement{.minEdge = 0};
   // Visibility; null: chooseVisibility(surfaces) (the enclosure test, else

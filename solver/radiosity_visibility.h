@@ -43,6 +43,15 @@ class ShotVisibility {
   // The same at any point of a receiving surface; 0 on the shooter's own
   // surface.
   virtual double factorAt(const ReceivingPoint& receiver) const = 0;
+  // The shot of `piece`, a polygon inside this shot's shooter (on its plane,
+  // e.g. a sub-triangle of an element), reusing this shot's culling where
+  // the strategy can (the shooter's candidates are a superset of the
+  // piece's); null when it cannot (then ask ElementVisibility::shot). The
+  // result may keep references into this shot: it must not outlive it.
+  virtual std::unique_ptr<ShotVisibility> part(const PolygonEmitter& piece) const {
+    (void)piece;
+    return nullptr;
+  }
 
  protected:
   const ElementMesh& mesh_;

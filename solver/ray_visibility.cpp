@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 
 #include "core/error.h"
 #include "core/triangulate.h"
@@ -33,23 +34,43 @@ class RayShot final : public ShotVisibility {
       : ShotVisibility(mesh),
         shooter_(shooter),
         surface_(shooterSurface),
-        near_(shooter, shooterSurface, mesh, occluders, outlines, receivers),
+        near_(std::make_shared<const ShotOccluders>(shooter, shooterSurface, mesh, occluders,
+                                                    outlines, receivers)),
         rays_(rays),
         tolerance_(tolerance),
         partial_(partial),
+        subdivisions_(subdivisions),
         patches_(subPatches(shooter.vertices, subdivisions)) {
     for (const SubPatch& p : patches_)
       centroids_.push_back((p[0] + p[1] + p[2]) / 3.0);
+  }
+  // A piece of `parent`'s shooter, sharing its culling.
+  RayShot(const RayShot& parent, const PolygonEmitter& piece, int subdivisions)
+      : ShotVisibility(parent.mesh_),
+        shooter_(piece),
+        surface_(parent.surface_),
+        near_(parent.near_),
+        rays_(parent.rays_),
+        tolerance_(parent.tolerance_),
+        partial_(parent.partial_),
+        subdivisions_(subdivisions),
+        patches_(subPatches(piece.vertices, subdivisions)) {
+    for (const SubPatch& p : patches_)
+      centroids_.push_back((p[0] + p[1] + p[2]) / 3.0);
+  }
+
+  std::unique_ptr<ShotVisibility> part(const PolygonEmitter& piece) const override {
+    return std::make_unique<RayShot>(*this, piece, subdivisions_);
   }
 
   double factorAt(const ReceivingPoint& e) const override {
     if (e.surface == surface_) return 0;
     const double unblocked = polygonFactor(shooter_.vertices, shooter_.normal, e.point, e.normal);
-    if (unblocked == 0 || near_.ofSurface(static_cast<std::size_t>(e.surface)).empty())
+    if (unblocked == 0 || near_->ofSurface(static_cast<std::size_t>(e.surface)).empty())
       return unblocked;
     // The box cull, not the receiver's shaft: 28% less time in the Cornell
     // box, and the rays settle what the box lets through.
-    if (!near_.mayBlock(e)) return unblocked;
+    if (!near_->mayBlock(e)) return unblocked;
 
     // One ray per sub-patch whose centroid is in front of both planes; the
     // others send (nearly) no light and count as free. Per-thread scratch,
@@ -83,7 +104,7 @@ class RayShot final : public ShotVisibility {
         return unblocked * static_cast<double>(centroids_.size() - hidden) /
                static_cast<double>(centroids_.size());
       case RayVisibility::Partial::kBackprojection:
-        return occludedFactor(shooter_, e.point, e.normal, near_.occluders(), near_.ofReceiver(e))
+        return occludedFactor(shooter_, e.point, e.normal, near_->occluders(), near_->ofReceiver(e))
             .factor;
       case RayVisibility::Partial::kSubPatches:
         break;
@@ -104,10 +125,12 @@ class RayShot final : public ShotVisibility {
  private:
   const PolygonEmitter shooter_;  // a copy: the caller's may be a temporary
   int surface_;
-  ShotOccluders near_;
+  // Shared with the shot's pieces (part()).
+  std::shared_ptr<const ShotOccluders> near_;
   const RayScene& rays_;
   double tolerance_;
   RayVisibility::Partial partial_;
+  int subdivisions_;
   std::vector<SubPatch> patches_;
   std::vector<Vec3d> centroids_;
 };
