@@ -8,7 +8,7 @@
 //   build/release/bench/isolux_bench_indirect_accuracy SCENE.json REFERENCE.csv
 //       [--element-size M] [--worst N] [--threads N] [--factors F]
 //       [--per-element P] [--tolerance T] [--gather-rays K (-1: exact)]
-//       [--steps K] [--near X] [--rounds R]
+//       [--steps K] [--near X] [--rounds R] [--piece-indirect 0|1]
 //
 // Relative errors are over max(E_ref, 1% of the mean E_ref) of the total
 // (as `isolux compare` does), so that they add up with the direct part's.
@@ -94,6 +94,7 @@ int run(int argc, char** argv) {
     if (name == "--gather-rays") gatherRays = static_cast<int>(value);
     if (name == "--steps") options.gatherSteps = static_cast<int>(value);
     if (name == "--near") options.gatherNear = value;
+    if (name == "--piece-indirect") options.gatherPieceIndirect = value != 0;
     if (name == "--rounds") options.refinement.maxRounds = static_cast<int>(value);
   }
 

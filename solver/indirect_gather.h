@@ -40,7 +40,7 @@ namespace isolux {
 struct GatherChildren {
   int steps = 0;               // 0: no children
   std::vector<Rgb> reflected;  // per element, steps^2 values, W/m^2 per channel
-  double near = 2.0;
+  double near = 1.5;
 };
 
 class IndirectGather {

@@ -15,9 +15,9 @@ namespace {
 
 // How far towards its triangles' centroids a boundary node is gathered.
 constexpr double kInset = 0.05;
-// A triangle whose longest edge is more than this times its height over
-// that edge is a sliver: only its longest edge is halved.
-constexpr double kSliver = 3;
+// A flagged triangle's edges at least this fraction of its longest are
+// halved.
+constexpr double kLongEdges = 0.5;
 
 using Edge = std::pair<int, int>;  // node indices, smaller first
 Edge edgeOf(int a, int b) {
@@ -72,13 +72,6 @@ struct Surface {
     for (int e = 1; e < 3; ++e)
       if (edgeLength(t, e) > edgeLength(t, best)) best = e;
     return best;
-  }
-  // A sliver: its longest edge more than kSliver times its height over it.
-  bool sliver(const std::array<int, 3>& t) const {
-    const Vec2d &a = point(t[0]), &b = point(t[1]), &c = point(t[2]);
-    const double twiceArea = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-    const double longest = longestEdge(t);
-    return longest * longest > kSliver * twiceArea;
   }
   // How far `value` (E_ind found at a point) is from `linear` (the
   // interpolant there), and whether that is beyond the tolerance.
@@ -219,11 +212,12 @@ bool refineOnce(Surface& s, const IndirectRefinementOptions& options) {
     cut[k] = toCut(s, k, options) ? 1 : 0;
   if (std::none_of(cut.begin(), cut.end(), [](char r) { return r != 0; })) return false;
 
-  // The edges to halve: all three of a flagged triangle, or only the
-  // longest of a sliver (a desk leg's face is 5 cm x 72 cm: halving its
-  // short edges too would spend most nodes across it). Closure (Rivara):
-  // a triangle with any edge halved has its longest halved too, so that
-  // every triangle can be split conformingly (see the split below).
+  // The edges to halve: those of a flagged triangle at least half as long
+  // as its longest (all three of a well-shaped one; the two long ones of a
+  // sliver: a desk leg's face is 5 cm x 72 cm, and halving its short edges
+  // too would spend most nodes across it). Closure (Rivara): a triangle
+  // with any edge halved has its longest halved too, so that every
+  // triangle can be split conformingly (see the split below).
   std::map<Edge, int> midpoints;  // the node, once made
   auto edgeAt = [&](std::size_t k, int e) {
     const auto& t = s.triangles[k];
@@ -231,12 +225,10 @@ bool refineOnce(Surface& s, const IndirectRefinementOptions& options) {
   };
   for (std::size_t k = 0; k < count; ++k) {
     if (!cut[k]) continue;
-    if (s.sliver(s.triangles[k])) {
-      midpoints.emplace(edgeAt(k, s.longestEdgeIndex(s.triangles[k])), -1);
-    } else {
-      for (int e = 0; e < 3; ++e)
+    const double longest = s.longestEdge(s.triangles[k]);
+    for (int e = 0; e < 3; ++e)
+      if (s.edgeLength(s.triangles[k], e) >= kLongEdges * longest)
         midpoints.emplace(edgeAt(k, e), -1);
-    }
   }
   for (bool changed = true; changed;) {
     changed = false;
@@ -402,7 +394,7 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
     // first left the desks' legs 8% low under their tops, 20% at worst; by
     // miss alone, 1.28% against 1.23% RMS on the office). A cut costs about
     // two new nodes (three midpoints, shared with the neighbours, and the
-    // closure's; a sliver's one).
+    // closure's; fewer for a sliver).
     struct Flag {
       double size, severity;
       std::size_t surface, triangle;

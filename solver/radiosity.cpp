@@ -100,48 +100,49 @@ double worstRatio(const Rgb& unshot, const Rgb& injected) {
   return worst;
 }
 
-// Per element of the mesh, steps^2 values (its sub-triangles, in
-// subPatches order): rho (E_dir + E_ind) with E_dir at the sub-triangle's
-// centroid, from `direct` when given, else from the emitters' own polygons
-// (shooters [0, emitters)) through the visibility; E_ind the element's.
-std::vector<Rgb> childRadiosities(std::span<const RadiositySurface> surfaces,
-                                  const ElementMesh& mesh, std::span<const Shooter> shooters,
-                                  std::size_t emitters, const ElementVisibility& visibility,
-                                  const DirectIrradiance* direct, std::span<const Rgb> indirect,
-                                  int steps) {
+// The gather's pieces of every element (steps^2 each, in subPatches
+// order): their centroids and the direct irradiance there, from `direct`
+// when given, else from the emitters' own polygons (shooters [0,
+// emitters)) through the visibility.
+struct Pieces {
+  std::vector<Vec3d> centroids;
+  std::vector<int> surfaces;
+  std::vector<Rgb> direct;  // W/m^2 per channel
+};
+Pieces piecesOf(std::span<const RadiositySurface> surfaces, const ElementMesh& mesh,
+                std::span<const Shooter> shooters, std::size_t emitters,
+                const ElementVisibility& visibility, const DirectIrradiance* direct, int steps) {
   const std::size_t n = mesh.elements.size();
   const auto per = static_cast<std::size_t>(steps * steps);
-  std::vector<Vec3d> centroids(n * per);
+  Pieces out;
+  out.centroids.resize(n * per);
+  out.surfaces.resize(n * per);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     const auto c = mesh.corners(mesh.elements[i]);
     const std::vector<SubPatch> patches = subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, steps);
-    for (std::size_t q = 0; q < per; ++q)
-      centroids[i * per + q] = (patches[q][0] + patches[q][1] + patches[q][2]) / 3.0;
+    for (std::size_t q = 0; q < per; ++q) {
+      out.centroids[i * per + q] = (patches[q][0] + patches[q][1] + patches[q][2]) / 3.0;
+      out.surfaces[i * per + q] = mesh.elements[i].surface;
+    }
   });
-  std::vector<Rgb> lit(n * per);
+  out.direct.resize(n * per);
   if (direct) {
     tbb::parallel_for(std::size_t(0), n * per, [&](std::size_t q) {
-      lit[q] = (*direct)(static_cast<std::size_t>(mesh.elements[q / per].surface), centroids[q]);
+      out.direct[q] = (*direct)(static_cast<std::size_t>(out.surfaces[q]), out.centroids[q]);
     });
-  } else {
-    for (std::size_t k = 0; k < emitters; ++k) {
-      const Shooter& emitter = shooters[k];
-      const Rgb exitance = surfaces[static_cast<std::size_t>(emitter.surface)].radiance * kPi;
-      const auto shot = visibility.shot(emitter.polygon, emitter.surface, mesh);
-      tbb::parallel_for(std::size_t(0), n * per, [&](std::size_t q) {
-        const RadiosityElement& e = mesh.elements[q / per];
-        const ReceivingPoint receiver{centroids[q], e.normal, e.surface,
-                                      std::span<const Vec3d>(&centroids[q], 1)};
-        const double f = shot->factorAt(receiver) / kPi;
-        if (f > 0) lit[q] += exitance * f;
-      });
-    }
+    return out;
   }
-  std::vector<Rgb> out(n * per);
-  for (std::size_t q = 0; q < n * per; ++q) {
-    const std::size_t i = q / per;
-    out[q] = surfaces[static_cast<std::size_t>(mesh.elements[i].surface)].reflectance *
-             (lit[q] + indirect[i]);
+  for (std::size_t k = 0; k < emitters; ++k) {
+    const Shooter& emitter = shooters[k];
+    const Rgb exitance = surfaces[static_cast<std::size_t>(emitter.surface)].radiance * kPi;
+    const auto shot = visibility.shot(emitter.polygon, emitter.surface, mesh);
+    tbb::parallel_for(std::size_t(0), n * per, [&](std::size_t q) {
+      const ReceivingPoint receiver{out.centroids[q],
+                                    mesh.normals[static_cast<std::size_t>(out.surfaces[q])],
+                                    out.surfaces[q], std::span<const Vec3d>(&out.centroids[q], 1)};
+      const double f = shot->factorAt(receiver) / kPi;
+      if (f > 0) out.direct[q] += exitance * f;
+    });
   }
   return out;
 }
@@ -339,12 +340,26 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
         options.gatherVisibility ? options.gatherVisibility
         : options.visibility     ? visibility
                                  : chooseVisibility(surfaces, kGatherSubdivisions);
+    // The pieces: rho (E_dir + E_ind) with E_dir at their centroids and
+    // E_ind first the element's, then (gatherPieceIndirect) gathered at
+    // their centroids from those first pieces: the reflected light varies
+    // within a 1 m element too (a ceiling towards a bright wall).
     GatherChildren children;
     if (options.gatherSteps > 0) {
       children.steps = options.gatherSteps;
       children.near = options.gatherNear;
-      children.reflected = childRadiosities(surfaces, mesh, shooters, firstElementShooter,
-                                            *visibility, direct, out.indirect, options.gatherSteps);
+      const auto per = static_cast<std::size_t>(options.gatherSteps * options.gatherSteps);
+      const Pieces pieces = piecesOf(surfaces, mesh, shooters, firstElementShooter, *visibility,
+                                     direct, options.gatherSteps);
+      children.reflected.resize(n * per);
+      for (std::size_t q = 0; q < n * per; ++q)
+        children.reflected[q] = reflectanceOf(q / per) * (pieces.direct[q] + out.indirect[q / per]);
+      if (options.gatherPieceIndirect) {
+        const IndirectGather first(mesh, reflected, *gatherVisibility, children);
+        const std::vector<Rgb> gathered = first.at(pieces.centroids, pieces.surfaces);
+        for (std::size_t q = 0; q < n * per; ++q)
+          children.reflected[q] = reflectanceOf(q / per) * (pieces.direct[q] + gathered[q]);
+      }
     }
     const IndirectGather gather(mesh, reflected, *gatherVisibility, std::move(children));
     IndirectRefinementOptions refinement = options.refinement;

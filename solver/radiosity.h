@@ -70,7 +70,11 @@ struct RadiosityOptions {
   // emitters' shots), E_ind the element's; gathered from within gatherNear
   // x the element's longest edge. 0: none.
   int gatherSteps = 2;
-  double gatherNear = 2.0;
+  double gatherNear = 1.5;
+  // The pieces' E_ind gathered at their centroids (one gather of
+  // gatherSteps^2 points per element before the refinement's) rather than
+  // their element's.
+  bool gatherPieceIndirect = true;
   // The gather's refinement; minEdge 0: elementSize / 32.
   IndirectRefinementOptions refinement{.minEdge = 0};
   // Visibility; null: chooseVisibility(surfaces) (the enclosure test, else

@@ -134,6 +134,7 @@ TEST(IndirectRefinement, FollowsTheGatheredLightWhereGouraudDoesNot) {
   const std::size_t strip = scene.size() - 1;
   RadiosityOptions options;
   options.elementSize = 0.5;
+  options.gatherSteps = 0;  // the oracle below gathers from whole elements
   const IndirectSolution refined = solveIndirect(scene, options);
   options.finalGather = false;
   const IndirectSolution classic = solveIndirect(scene, options);

@@ -1,0 +1,195 @@
+// The final gather's pieces (GatherChildren, solver/indirect_gather.h):
+// near a point an element shoots as its sub-triangles, each of its own
+// radiosity, farther away as one polygon of their mean. Oracles: the exact
+// kernel summed by brute force, its additivity over a polygon's pieces, and
+// a step in radiosity across one element integrated on a fine lattice.
+// Also RayVisibility's part(): a piece's shot that shares its element's
+// culling gives the factors of the piece's own shot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "sampling/irradiance.h"
+#include "solver/indirect_gather.h"
+#include "solver/radiosity.h"
+#include "solver/ray_visibility.h"
+#include "tests/solver/radiosity_scenes.h"
+
+namespace isolux {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::vector<Vec3d> cornersOf(const ElementMesh& mesh, const RadiosityElement& e) {
+  const auto c = mesh.corners(e);
+  return {c[0], c[1], c[2]};
+}
+
+double longestEdge(const std::vector<Vec3d>& t) {
+  return std::max({length(t[1] - t[0]), length(t[2] - t[1]), length(t[0] - t[2])});
+}
+
+// Points over a closed box's surfaces, some a few centimetres from the
+// elements of the other surfaces (the near field), some far.
+struct Points {
+  std::vector<Vec3d> at;
+  std::vector<int> on;
+};
+Points boxPoints(const std::vector<RadiositySurface>& box, int count) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  Points out;
+  for (int k = 0; k < count; ++k) {
+    const auto& q = box[static_cast<std::size_t>(k % 6)].outer;
+    // Half of them within 5 cm of an edge of the face: next to the other
+    // faces' elements.
+    const double u = k % 2 ? 0.02 * unit(random) : unit(random), v = unit(random);
+    out.at.push_back(q[0] + u * (q[1] - q[0]) + v * (q[3] - q[0]));
+    out.on.push_back(k % 6);
+  }
+  return out;
+}
+
+TEST(GatherPieces, UniformPiecesChangeNothing) {
+  const auto box = test::closedBox(2, 3, 1.5, grey(0.5), {});
+  const ElementMesh mesh = buildElementMesh(box, 0.8);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(0.1, 1);
+  std::vector<Rgb> reflected;
+  GatherChildren pieces{.steps = 2, .reflected = {}, .near = 2.0};
+  for (std::size_t j = 0; j < mesh.elements.size(); ++j) {
+    reflected.push_back({unit(random), unit(random), unit(random)});
+    for (int q = 0; q < 4; ++q)
+      pieces.reflected.push_back(reflected.back());
+  }
+  const UnoccludedVisibility visibility;
+  const IndirectGather plain(mesh, reflected, visibility);
+  const IndirectGather split(mesh, reflected, visibility, pieces);
+  const Points points = boxPoints(box, 60);
+  const std::vector<Rgb> a = plain.at(points.at, points.on), b = split.at(points.at, points.on);
+  // The kernel is additive over a polygon's pieces.
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(channel(b[i], c), channel(a[i], c), 1e-12 * channel(a[i], c)) << i;
+}
+
+TEST(GatherPieces, NearPiecesFarMeansByBruteForce) {
+  const auto box = test::closedBox(2, 3, 1.5, grey(0.5), {});
+  const ElementMesh mesh = buildElementMesh(box, 0.8);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const int steps = 3;
+  GatherChildren pieces{.steps = steps, .reflected = {}, .near = 1.5};
+  for (std::size_t q = 0; q < mesh.elements.size() * steps * steps; ++q)
+    pieces.reflected.push_back({unit(random), 2 * unit(random), 0.5});
+  const std::vector<Rgb> ignored(mesh.elements.size(), grey(100));  // replaced by the means
+  const UnoccludedVisibility visibility;
+  const IndirectGather gather(mesh, ignored, visibility, pieces);
+  const Points points = boxPoints(box, 60);
+  const std::vector<Rgb> got = gather.at(points.at, points.on);
+  int near = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    const Vec3d& n = mesh.normals[static_cast<std::size_t>(points.on[i])];
+    Rgb want;
+    for (std::size_t j = 0; j < mesh.elements.size(); ++j) {
+      const RadiosityElement& e = mesh.elements[j];
+      if (e.surface == points.on[i]) continue;
+      const std::vector<Vec3d> t = cornersOf(mesh, e);
+      const std::vector<SubPatch> sub = subPatches(t, steps);
+      const double reach = pieces.near * longestEdge(t);
+      if (lengthSquared(points.at[i] - e.centroid) < reach * reach) {
+        ++near;
+        for (std::size_t q = 0; q < sub.size(); ++q)
+          want = want + pieces.reflected[j * sub.size() + q] *
+                            (polygonFactor(sub[q], e.normal, points.at[i], n) / kPi);
+      } else {
+        Rgb mean;
+        for (std::size_t q = 0; q < sub.size(); ++q)
+          mean =
+              mean + pieces.reflected[j * sub.size() + q] * (1.0 / static_cast<double>(sub.size()));
+        want = want + mean * (polygonFactor(t, e.normal, points.at[i], n) / kPi);
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(channel(got[i], c), channel(want, c), 1e-12 * channel(want, c)) << i;
+  }
+  EXPECT_GT(near, 60);  // the near field is exercised
+}
+
+// A 1 m floor (two elements) of radiosity 1 on x < 0.5 (a shadow edge
+// across both) and 0 beyond, seen from 25 cm above, facing down. The truth
+// integrates the step on a fine lattice (64 x 64 sub-triangles per
+// element); the pieces (3 x 3, radiosity at their centroids) must come far
+// closer than the elements' one value each (their centroids').
+TEST(GatherPieces, FollowAStepAcrossAnElement) {
+  const std::vector<RadiositySurface> scene = {
+      {test::quad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}), {}, grey(0.5), {}},
+      {test::quad({0, 0, 0.25}, {0, 1, 0}, {1, 0, 0}), {}, grey(0.5), {}}};
+  const ElementMesh mesh = buildElementMesh(scene, 1.5);
+  ASSERT_EQ(mesh.elementsOf(0).size(), 2u);
+  auto step = [](const Vec3d& p) { return p.x < 0.5 ? 1.0 : 0.0; };
+  const int steps = 3;
+  std::vector<Rgb> centroidValues;
+  GatherChildren pieces{.steps = steps, .reflected = {}, .near = 2.0};
+  for (const RadiosityElement& e : mesh.elements) {
+    centroidValues.push_back(grey(e.surface == 0 ? step(e.centroid) : 0.0));
+    for (const SubPatch& p : subPatches(cornersOf(mesh, e), steps))
+      pieces.reflected.push_back(grey(e.surface == 0 ? step((p[0] + p[1] + p[2]) / 3.0) : 0.0));
+  }
+  const UnoccludedVisibility visibility;
+  const IndirectGather plain(mesh, centroidValues, visibility);
+  const IndirectGather split(mesh, centroidValues, visibility, pieces);
+  double finerSquares = 0, uniformSquares = 0;
+  for (double x = 0.1; x < 1; x += 0.1)
+    for (double y = 0.15; y < 1; y += 0.35) {
+      const Vec3d p{x, y, 0.25};
+      double truth = 0;
+      for (const RadiosityElement& e : mesh.elementsOf(0))
+        for (const SubPatch& t : subPatches(cornersOf(mesh, e), 64))
+          truth +=
+              step((t[0] + t[1] + t[2]) / 3.0) * polygonFactor(t, e.normal, p, {0, 0, -1}) / kPi;
+      const Vec3d at[] = {p};
+      const int on[] = {1};
+      const double uniform = plain.at(at, on)[0].r, finer = split.at(at, on)[0].r;
+      finerSquares += (finer - truth) * (finer - truth);
+      uniformSquares += (uniform - truth) * (uniform - truth);
+    }
+  const double finer = std::sqrt(finerSquares), uniform = std::sqrt(uniformSquares);
+  // Measured: 0.097 against 0.95 (RMS over the points, of E).
+  EXPECT_LT(finer, 0.4 * uniform) << "pieces " << finer << ", elements " << uniform;
+}
+
+// A piece's shot that shares its element's culling (part()) against the
+// piece's own shot: the same rays, the same factors.
+TEST(GatherPieces, RayPartsGiveTheFactorsOfTheirOwnShots) {
+  const auto scene = test::furnishedCorner();
+  const ElementMesh mesh = buildElementMesh(scene, 0.4);
+  const RayVisibility rays(scene, 2);
+  int compared = 0, shadowed = 0;
+  for (std::size_t j = 0; j < mesh.elements.size(); j += 7) {
+    const RadiosityElement& e = mesh.elements[j];
+    const auto whole =
+        rays.shot(PolygonEmitter{cornersOf(mesh, e), e.normal, 1.0}, e.surface, mesh);
+    for (const SubPatch& p : subPatches(cornersOf(mesh, e), 2)) {
+      const PolygonEmitter piece{{p[0], p[1], p[2]}, e.normal, 1.0};
+      const auto part = whole->part(piece);
+      ASSERT_NE(part, nullptr);
+      const auto own = rays.shot(piece, e.surface, mesh);
+      for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+        const double a = part->factor(i), b = own->factor(i);
+        EXPECT_NEAR(a, b, 1e-12 * std::max(1.0, b)) << "shooter " << j << ", element " << i;
+        const double unblocked = polygonFactor(piece.vertices, piece.normal,
+                                               mesh.elements[i].centroid, mesh.elements[i].normal);
+        if (b < unblocked * (1 - 1e-9)) ++shadowed;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(shadowed, 20);  // occlusion is exercised
+}
+
+}  // namespace
+}  // namespace isolux
