@@ -151,9 +151,11 @@ int run(int argc, char** argv) {
     groups[group].push_back(e);
     groups["all"].push_back(e);
   }
-  std::printf("elements %zu, gathered points %zu, rounds %d, %.1f s (gather %.1f s)\n",
-              solution.mesh.elements.size(), solution.gather.points, solution.gather.rounds,
-              seconds, solution.gather.seconds);
+  std::printf(
+      "elements %zu, gathered points %zu (+ %zu for the pieces), rounds %d, %.1f s (gather %.1f "
+      "s)\n",
+      solution.mesh.elements.size(), solution.gather.points, solution.gather.pieces,
+      solution.gather.rounds, seconds, solution.gather.seconds);
   for (const auto& [name, v] : groups) {
     double sum = 0, squares = 0, largest = 0;
     for (double e : v)

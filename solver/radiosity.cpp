@@ -345,6 +345,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
     // their centroids from those first pieces: the reflected light varies
     // within a 1 m element too (a ceiling towards a bright wall).
     GatherChildren children;
+    std::size_t piecePoints = 0;  // gathered for the pieces' E_ind
     if (options.gatherSteps > 0) {
       children.steps = options.gatherSteps;
       children.near = options.gatherNear;
@@ -357,6 +358,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
       if (options.gatherPieceIndirect) {
         const IndirectGather first(mesh, reflected, *gatherVisibility, children);
         const std::vector<Rgb> gathered = first.at(pieces.centroids, pieces.surfaces);
+        piecePoints = first.gathered();
         for (std::size_t q = 0; q < n * per; ++q)
           children.reflected[q] = reflectanceOf(q / per) * (pieces.direct[q] + gathered[q]);
       }
@@ -368,7 +370,11 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
         refinedIndirectFields(mesh, out.indirect, out.direct, gather, refinement);
     out.fields = std::move(refined.fields);
     out.gather = {
-        refined.points, refined.triangles, refined.rounds, refined.converged,
+        refined.points,
+        piecePoints,
+        refined.triangles,
+        refined.rounds,
+        refined.converged,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - gatherStart).count()};
   } else {
     for (std::size_t s = 0; s < surfaces.size(); ++s)

@@ -122,9 +122,11 @@ struct IndirectSolution {
   double unshotRatio = 0;  // max over channels of unshot / injected at the stop
   std::string visibility;  // the strategy's name
   double seconds = 0;      // wall-clock time, the gather included
-  // The final gather (all 0 without it).
+  // The final gather (all 0 without it): the refinement's points, and
+  // those gathered for the pieces' E_ind (RadiosityOptions::
+  // gatherPieceIndirect: gatherSteps^2 per element, before the refinement).
   struct Gather {
-    std::size_t points = 0, triangles = 0;
+    std::size_t points = 0, pieces = 0, triangles = 0;
     int rounds = 0;
     bool converged = false;
     double seconds = 0;
