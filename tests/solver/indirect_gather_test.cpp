@@ -199,6 +199,45 @@ TEST(IndirectRefinement, FollowsTheGatheredLightWhereGouraudDoesNot) {
   EXPECT_GT(classicStrip, 1.5 * refinedStrip);
 }
 
+// A thin leg (5 cm x 60 cm) under the table's edge, 5 cm in, facing out:
+// its top is in the table's shade (a boundary layer a few centimetres
+// deep, like the office's desk legs). With a tight budget the refinement
+// must still reach it: cutting the largest triangles first left it at its
+// first cuts (the office's legs 8% low 7 cm under the desk tops, 20% at
+// worst). Against the gather itself at points along the leg's top third.
+TEST(IndirectRefinement, ATightBudgetStillReachesAThinFacesBoundaryLayer) {
+  auto scene = test::furnishedCorner();
+  scene.push_back({quad({0.75, 0.75, 0}, {0.05, 0, 0}, {0, 0, 0.6}), {}, grey(0.5), {}});
+  const std::size_t leg = scene.size() - 1;
+  RadiosityOptions options;
+  options.elementSize = 0.5;
+  options.gatherSteps = 0;  // the oracle gathers from whole elements
+  const IndirectSolution free = solveIndirect(scene, options);
+  options.refinement.maxPoints = free.gather.points / 3;
+  const IndirectSolution capped = solveIndirect(scene, options);
+  ASSERT_LT(capped.gather.points, free.gather.points);
+  std::vector<Rgb> reflected;
+  for (std::size_t j = 0; j < capped.mesh.elements.size(); ++j)
+    reflected.push_back(
+        scene[static_cast<std::size_t>(capped.mesh.elements[j].surface)].reflectance *
+        (capped.direct[j] + capped.indirect[j]));
+  const auto visibility = chooseVisibility(scene, 2);
+  const IndirectGather gather(capped.mesh, reflected, *visibility);
+  std::vector<Vec3d> points;
+  for (double z = 0.4; z < 0.6; z += 0.02)
+    points.push_back({0.775, 0.75, z});
+  const std::vector<int> on(points.size(), static_cast<int>(leg));
+  const std::vector<Rgb> want = gather.at(points, on);
+  double squares = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double relative =
+        (capped.fields[leg].at(points[i]) - luminance(want[i])) / luminance(want[i]);
+    squares += relative * relative;
+  }
+  // Measured with the largest cut first: 5.1%.
+  EXPECT_LT(std::sqrt(squares / static_cast<double>(points.size())), 0.03);
+}
+
 // The gather's rounds and sums are in a fixed order: one thread or all give
 // the same fields, bit for bit.
 TEST(IndirectRefinement, SameFieldsOnOneThreadOrAll) {
