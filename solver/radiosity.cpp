@@ -41,6 +41,11 @@ constexpr double kPi = std::numbers::pi;
 // The gather builds its own ray scene and occluder set, once per solve.
 constexpr int kGatherSubdivisions = 2;
 
+// The pieces' own gather (RadiosityOptions::gatherPieceIndirect) runs while
+// it costs at most this share of the refinement's factor budget (office:
+// 9,152 pieces x 2,288 elements, 0.26 of 8e7).
+constexpr double kPieceFactorShare = 0.3;
+
 Rgb& operator+=(Rgb& a, const Rgb& b) {
   return a = a + b;
 }
@@ -341,8 +346,8 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
         : options.visibility     ? visibility
                                  : chooseVisibility(surfaces, kGatherSubdivisions);
     // The pieces: rho (E_dir + E_ind) with E_dir at their centroids and
-    // E_ind first the element's, then (gatherPieceIndirect) gathered at
-    // their centroids from those first pieces: the reflected light varies
+    // E_ind the element's, or (gatherPieceIndirect) gathered at their
+    // centroids from the whole elements: the reflected light varies
     // within a 1 m element too (a ceiling towards a bright wall).
     GatherChildren children;
     std::size_t piecePoints = 0;  // gathered for the pieces' E_ind
@@ -355,12 +360,30 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
       children.reflected.resize(n * per);
       for (std::size_t q = 0; q < n * per; ++q)
         children.reflected[q] = reflectanceOf(q / per) * (pieces.direct[q] + out.indirect[q / per]);
-      if (options.gatherPieceIndirect) {
-        const IndirectGather first(mesh, reflected, *gatherVisibility, children);
-        const std::vector<Rgb> gathered = first.at(pieces.centroids, pieces.surfaces);
+      // Only where the element reflects, and only while that gather costs
+      // at most kPieceFactorShare of the refinement's factor budget (the
+      // corridor's 8,872 elements would need 4 times the whole budget).
+      std::vector<std::size_t> reflecting;
+      for (std::size_t q = 0; q < n * per; ++q)
+        if (maxChannel(reflectanceOf(q / per)) > 0) reflecting.push_back(q);
+      // From whole elements: with the pieces too it was 1.14% against
+      // 1.08% RMS on the office (walls 0.40% against 0.56%), at about the
+      // same cost.
+      const IndirectGather first(mesh, reflected, *gatherVisibility);
+      const double factors =
+          static_cast<double>(reflecting.size()) * static_cast<double>(first.shooters());
+      if (options.gatherPieceIndirect &&
+          factors <= kPieceFactorShare * options.refinement.maxFactors) {
+        std::vector<Vec3d> points;
+        std::vector<int> on;
+        for (std::size_t q : reflecting)
+          points.push_back(pieces.centroids[q]), on.push_back(pieces.surfaces[q]);
+        const std::vector<Rgb> gathered = first.at(points, on);
         piecePoints = first.gathered();
-        for (std::size_t q = 0; q < n * per; ++q)
-          children.reflected[q] = reflectanceOf(q / per) * (pieces.direct[q] + gathered[q]);
+        for (std::size_t k = 0; k < reflecting.size(); ++k) {
+          const std::size_t q = reflecting[k];
+          children.reflected[q] = reflectanceOf(q / per) * (pieces.direct[q] + gathered[k]);
+        }
       }
     }
     const IndirectGather gather(mesh, reflected, *gatherVisibility, std::move(children));

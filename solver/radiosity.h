@@ -71,9 +71,10 @@ struct RadiosityOptions {
   // x the element's longest edge. 0: none.
   int gatherSteps = 2;
   double gatherNear = 1.5;
-  // The pieces' E_ind gathered at their centroids (one gather of
-  // gatherSteps^2 points per element before the refinement's) rather than
-  // their element's.
+  // The pieces' E_ind gathered at their centroids from the whole elements
+  // (one gather of gatherSteps^2 points per reflecting element before the
+  // refinement's) rather than their element's; skipped when that gather would cost more
+  // than 0.3 x refinement.maxFactors (a scene of many elements).
   bool gatherPieceIndirect = true;
   // The gather's refinement; minEdge 0: elementSize / 32.
   IndirectRefinementOptions refinement{.minEdge = 0};
