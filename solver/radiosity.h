@@ -89,7 +89,8 @@ struct RadiosityOptions {
 // The direct irradiance on surface `surface` at `point` (W/m^2 per
 // channel), e.g. the direct solver's reconstruction (solver/direct.h) or
 // exact direct light (solver/direct_light.h). Called concurrently from TBB
-// tasks, once per element at its centroid.
+// tasks, once per element at its centroid, and with the final gather's
+// pieces (gatherSteps > 0) once per piece at its centroid.
 using DirectIrradiance = std::function<Rgb(std::size_t surface, const Vec3d& point)>;
 
 // Fluxes in W (per channel), summed over the whole solve.

@@ -201,6 +201,7 @@ TEST(ElementDirect, ClosedEnclosureReachesItsMeanIrradiance) {
   RadiosityOptions radiosity;
   radiosity.elementSize = size;
   radiosity.tolerance = 1e-6;
+  radiosity.finalGather = false;  // `given` knows the centroids only; the test reads elements
   const IndirectSolution solution = solveIndirect(box, radiosity, &given);
   ASSERT_EQ(solution.mesh.elements.size(), mesh.elements.size());
   EXPECT_LT(solution.balance.relativeResidual(), 1e-6);
