@@ -46,17 +46,18 @@ struct GatherChildren {
 class IndirectGather {
  public:
   // `reflected`: per element of `mesh`, its reflected radiosity B_j (W/m^2
-  // per channel). Keeps references to the mesh, `reflected` and the
-  // visibility.
+  // per channel); with `children`, the pieces' means are used instead
+  // (and the pieces near each point). Keeps references to the mesh,
+  // `reflected` and the visibility.
   IndirectGather(const ElementMesh& mesh, std::span<const Rgb> reflected,
                  const ElementVisibility& visibility, GatherChildren children = {});
 
   // E_ind (W/m^2 per channel) at each point, which lies on surface
   // `surfaces[k]` of the mesh and faces along its normal. One shot per
   // element with light (set up in parallel, in batches), received by the
-  // points in parallel (TBB); each point adds the elements in index order,
-  // so the result does not depend on the thread count. Counts the points
-  // (gathered()).
+  // points in parallel (TBB); each point adds the elements in index order
+  // (an element near it as its pieces, in their order), so the result does
+  // not depend on the thread count. Counts the points (gathered()).
   std::vector<Rgb> at(std::span<const Vec3d> points, std::span<const int> surfaces) const;
 
   std::size_t gathered() const { return gathered_; }

@@ -13,21 +13,24 @@
 // the total the user sees, and reflected light under a lit floor's 2%
 // matters less than on a ceiling that only reflected light reaches; floor
 // = floorFraction x the surface's mean vertex value of E_ind).
-// Round: the flagged triangles whose longest edge is at least twice
-// minEdge are cut in four at their edge midpoints (red); their neighbours
-// are closed (green: cut in two through a midpoint on one edge; red when
-// two or three of their edges are cut), so the triangulation stays
-// conforming and the field continuous. The new nodes are gathered, all
-// surfaces in one gather, and a new node that misses its edge's chord
-// flags the triangles around it. Flagged at first: the elements whose own
-// value misses at their centroids. Up to maxRounds rounds, or until
-// nothing is cut; about maxPoints points gathered in all, and about
-// maxFactors factors (a round is planned at two new nodes per cut; the
-// closure may add some): when a round's cuts would pass it, the largest
-// triangles are cut first (then those that
-// miss worst relative to their allowance), so that a jump no triangle can
-// follow (a panel's edge on a ceiling) does not take the points that
-// coarser misses elsewhere need.
+// Round: in the flagged triangles whose longest edge is at least twice
+// minEdge, every edge at least half as long as the longest is halved (all
+// three of a well-shaped triangle; the two long ones of a sliver, so that
+// a 5 cm x 72 cm face is cut along its length); any triangle with a halved
+// edge has its longest halved too (Rivara's closure) and is split through
+// that midpoint, then through its other halved edges' (all three halved:
+// in four similar triangles, red), so the triangulation stays conforming
+// and the field continuous. The new nodes are gathered, all surfaces in
+// one gather, and a new node that misses its edge's chord flags the
+// triangles around it. Flagged at first: the elements whose own value
+// misses at their centroids. Up to maxRounds rounds, or until nothing is
+// cut; about maxPoints points gathered in all, and about maxFactors
+// factors (a round is planned at two new nodes per cut; the closure may
+// add some): when a round's cuts would pass it, the triangles are cut in
+// order of miss over allowance times longest edge, so that a jump no
+// triangle can follow (a panel's edge on a ceiling) does not take the
+// points that coarser misses elsewhere need, and the large triangles do
+// not starve a thin face's boundary layer (a desk leg under its top).
 //
 // Where a node is gathered: a node on a region's boundary (a surface's
 // edge, a footprint's outline, solver/element_footprints.h) is gathered a
