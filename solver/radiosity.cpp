@@ -15,6 +15,7 @@
 #include "core/triangulate.h"
 #include "solver/indirect_gather.h"
 #include "solver/indirect_refinement.h"
+#include "solver/ray_visibility.h"
 
 namespace isolux {
 
@@ -39,6 +40,11 @@ constexpr double kPi = std::numbers::pi;
 // the reference 2.43% with 2 x 2, 2.23% with 4 x 4 and 16% more points).
 // The gather builds its own ray scene and occluder set, once per solve.
 constexpr int kGatherSubdivisions = 2;
+
+// The pieces' own gather (RadiosityOptions::gatherPieceIndirect) runs while
+// it costs at most this share of the refinement's factor budget (office:
+// 9,152 pieces x 2,288 elements, 0.26 of 8e7).
+constexpr double kPieceFactorShare = 0.3;
 
 Rgb& operator+=(Rgb& a, const Rgb& b) {
   return a = a + b;
@@ -97,6 +103,53 @@ double worstRatio(const Rgb& unshot, const Rgb& injected) {
   for (int c = 0; c < 3; ++c)
     if (injected[c] > 0) worst = std::max(worst, unshot[c] / injected[c]);
   return worst;
+}
+
+// The gather's pieces of every element (steps^2 each, in subPatches
+// order): their centroids and the direct irradiance there, from `direct`
+// when given, else from the emitters' own polygons (shooters [0,
+// emitters)) through the visibility.
+struct Pieces {
+  std::vector<Vec3d> centroids;
+  std::vector<int> surfaces;
+  std::vector<Rgb> direct;  // W/m^2 per channel
+};
+Pieces piecesOf(std::span<const RadiositySurface> surfaces, const ElementMesh& mesh,
+                std::span<const Shooter> shooters, std::size_t emitters,
+                const ElementVisibility& visibility, const DirectIrradiance* direct, int steps) {
+  const std::size_t n = mesh.elements.size();
+  const auto per = static_cast<std::size_t>(steps * steps);
+  Pieces out;
+  out.centroids.resize(n * per);
+  out.surfaces.resize(n * per);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    const auto c = mesh.corners(mesh.elements[i]);
+    const std::vector<SubPatch> patches = subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, steps);
+    for (std::size_t q = 0; q < per; ++q) {
+      out.centroids[i * per + q] = (patches[q][0] + patches[q][1] + patches[q][2]) / 3.0;
+      out.surfaces[i * per + q] = mesh.elements[i].surface;
+    }
+  });
+  out.direct.resize(n * per);
+  if (direct) {
+    tbb::parallel_for(std::size_t(0), n * per, [&](std::size_t q) {
+      out.direct[q] = (*direct)(static_cast<std::size_t>(out.surfaces[q]), out.centroids[q]);
+    });
+    return out;
+  }
+  for (std::size_t k = 0; k < emitters; ++k) {
+    const Shooter& emitter = shooters[k];
+    const Rgb exitance = surfaces[static_cast<std::size_t>(emitter.surface)].radiance * kPi;
+    const auto shot = visibility.shot(emitter.polygon, emitter.surface, mesh);
+    tbb::parallel_for(std::size_t(0), n * per, [&](std::size_t q) {
+      const ReceivingPoint receiver{out.centroids[q],
+                                    mesh.normals[static_cast<std::size_t>(out.surfaces[q])],
+                                    out.surfaces[q], std::span<const Vec3d>(&out.centroids[q], 1)};
+      const double f = shot->factorAt(receiver) / kPi;
+      if (f > 0) out.direct[q] += exitance * f;
+    });
+  }
+  return out;
 }
 
 }  // namespace
@@ -292,14 +345,59 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
         options.gatherVisibility ? options.gatherVisibility
         : options.visibility     ? visibility
                                  : chooseVisibility(surfaces, kGatherSubdivisions);
-    const IndirectGather gather(mesh, reflected, *gatherVisibility);
+    // The pieces: rho (E_dir + E_ind) with E_dir at their centroids and
+    // E_ind the element's, or (gatherPieceIndirect) gathered at their
+    // centroids from the whole elements: the reflected light varies
+    // within a 1 m element too (a ceiling towards a bright wall).
+    GatherChildren children;
+    std::size_t piecePoints = 0;  // gathered for the pieces' E_ind
+    if (options.gatherSteps > 0) {
+      children.steps = options.gatherSteps;
+      children.near = options.gatherNear;
+      const auto per = static_cast<std::size_t>(options.gatherSteps * options.gatherSteps);
+      const Pieces pieces = piecesOf(surfaces, mesh, shooters, firstElementShooter, *visibility,
+                                     direct, options.gatherSteps);
+      children.reflected.resize(n * per);
+      for (std::size_t q = 0; q < n * per; ++q)
+        children.reflected[q] = reflectanceOf(q / per) * (pieces.direct[q] + out.indirect[q / per]);
+      // Only where the element reflects, and only while that gather costs
+      // at most kPieceFactorShare of the refinement's factor budget (the
+      // corridor's 8,872 elements would need 4 times the whole budget).
+      std::vector<std::size_t> reflecting;
+      for (std::size_t q = 0; q < n * per; ++q)
+        if (maxChannel(reflectanceOf(q / per)) > 0) reflecting.push_back(q);
+      // From whole elements: with the pieces too it was 1.14% against
+      // 1.08% RMS on the office (walls 0.40% against 0.56%), at about the
+      // same cost.
+      const IndirectGather first(mesh, reflected, *gatherVisibility);
+      const double factors =
+          static_cast<double>(reflecting.size()) * static_cast<double>(first.shooters());
+      if (options.gatherPieceIndirect &&
+          factors <= kPieceFactorShare * options.refinement.maxFactors) {
+        std::vector<Vec3d> points;
+        std::vector<int> on;
+        for (std::size_t q : reflecting)
+          points.push_back(pieces.centroids[q]), on.push_back(pieces.surfaces[q]);
+        const std::vector<Rgb> gathered = first.at(points, on);
+        piecePoints = first.gathered();
+        for (std::size_t k = 0; k < reflecting.size(); ++k) {
+          const std::size_t q = reflecting[k];
+          children.reflected[q] = reflectanceOf(q / per) * (pieces.direct[q] + gathered[k]);
+        }
+      }
+    }
+    const IndirectGather gather(mesh, reflected, *gatherVisibility, std::move(children));
     IndirectRefinementOptions refinement = options.refinement;
     if (!(refinement.minEdge > 0)) refinement.minEdge = options.elementSize / 32;
     RefinedIndirect refined =
         refinedIndirectFields(mesh, out.indirect, out.direct, gather, refinement);
     out.fields = std::move(refined.fields);
     out.gather = {
-        refined.points, refined.triangles, refined.rounds, refined.converged,
+        refined.points,
+        piecePoints,
+        refined.triangles,
+        refined.rounds,
+        refined.converged,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - gatherStart).count()};
   } else {
     for (std::size_t s = 0; s < surfaces.size(); ++s)

@@ -63,6 +63,19 @@ struct RadiosityOptions {
   // (false) the classic area-weighted averages of the elements' centroid
   // values at their vertices, as element-meshing radiosity does.
   bool finalGather = true;
+  // The gather's finer shooters near its points (GatherChildren,
+  // solver/indirect_gather.h): each element cut into gatherSteps x
+  // gatherSteps triangles of their own reflected radiosity rho (E_dir +
+  // E_ind), E_dir at their centroids (the given direct light, or the
+  // emitters' shots), E_ind the element's; gathered from within gatherNear
+  // x the element's longest edge. 0: none.
+  int gatherSteps = 2;
+  double gatherNear = 1.5;
+  // The pieces' E_ind gathered at their centroids from the whole elements
+  // (one gather of gatherSteps^2 points per reflecting element before the
+  // refinement's) rather than their element's; skipped when that gather would cost more
+  // than 0.3 x refinement.maxFactors (a scene of many elements).
+  bool gatherPieceIndirect = true;
   // The gather's refinement; minEdge 0: elementSize / 32.
   IndirectRefinementOptions refinement{.minEdge = 0};
   // Visibility; null: chooseVisibility(surfaces) (the enclosure test, else
@@ -76,7 +89,8 @@ struct RadiosityOptions {
 // The direct irradiance on surface `surface` at `point` (W/m^2 per
 // channel), e.g. the direct solver's reconstruction (solver/direct.h) or
 // exact direct light (solver/direct_light.h). Called concurrently from TBB
-// tasks, once per element at its centroid.
+// tasks, once per element at its centroid, and with the final gather's
+// pieces (gatherSteps > 0) once per piece at its centroid.
 using DirectIrradiance = std::function<Rgb(std::size_t surface, const Vec3d& point)>;
 
 // Fluxes in W (per channel), summed over the whole solve.
@@ -110,9 +124,11 @@ struct IndirectSolution {
   double unshotRatio = 0;  // max over channels of unshot / injected at the stop
   std::string visibility;  // the strategy's name
   double seconds = 0;      // wall-clock time, the gather included
-  // The final gather (all 0 without it).
+  // The final gather (all 0 without it): the refinement's points, and
+  // those gathered for the pieces' E_ind (RadiosityOptions::
+  // gatherPieceIndirect: gatherSteps^2 per element, before the refinement).
   struct Gather {
-    std::size_t points = 0, triangles = 0;
+    std::size_t points = 0, pieces = 0, triangles = 0;
     int rounds = 0;
     bool converged = false;
     double seconds = 0;
