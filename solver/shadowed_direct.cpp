@@ -182,9 +182,14 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
     if (near.empty()) return Visibility::kFull;
     const Emitter& em = light.emitters()[static_cast<std::size_t>(e)];
     // The fragment method's visibility (its areas decide, at 1e-12 of the
-    // emitter's): interior points lie well inside their faces.
-    if (const auto* polygon = std::get_if<PolygonEmitter>(&em))
-      return occludedFactor(*polygon, p, n, light.occluders(), near).visibility;
+    // emitter's) with the candidates of the point's tile: interior points
+    // lie well inside their faces.
+    if (const auto* polygon = std::get_if<PolygonEmitter>(&em)) {
+      const Vec3d l = plane.frame.toLocal(p);
+      return occludedFactor(*polygon, p, n, light.occluders(),
+                            out.tiles[static_cast<std::size_t>(e)].near({l.x, l.y}))
+          .visibility;
+    }
     return light.factor(e, p, n).visibility;  // throws for a shadowed disc
   };
   // The mesh (a serial CGAL arrangement and triangulation) and the regions
