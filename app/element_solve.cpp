@@ -7,7 +7,6 @@
 #include "app/occlusion.h"
 #include "core/cancellation.h"
 #include "core/error.h"
-#include "solver/monte_carlo.h"
 
 namespace isolux {
 
@@ -17,27 +16,6 @@ namespace {
 // (app/interreflection.cpp) makes them: the receivers, then the emitters (a
 // disc as a 64-gon of its area), which reflect too. `ownIds` receives the
 // scene surfaces each is made of (they never block it).
-std::vector<RadiositySurface> radiositySurfaces(const Scene& scene,
-                                                std::span<const Receiver> receivers,
-                                                std::vector<std::vector<int>>& ownIds) {
-  std::vector<RadiositySurface> surfaces;
-  for (const Receiver& r : receivers) {
-    surfaces.push_back({r.outer, r.holes, r.reflectance, {}});
-    ownIds.emplace_back(r.faces.begin(), r.faces.end());
-  }
-  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-    const Surface& s = scene.surfaces[i];
-    if (!s.isEmitter()) continue;
-    surfaces.push_back(
-        {s.disc ? discPolygon(s.disc->center, s.disc->normal, s.disc->radius, 64) : s.vertices,
-         {},
-         s.reflectance,
-         s.emission});
-    ownIds.push_back({static_cast<int>(i)});
-  }
-  return surfaces;
-}
-
 // The emitters alone, nothing blocking (the caller's word, or a convex
 // enclosure).
 DirectLight unoccludedLight(const Scene& scene, std::vector<int>& emitterSurfaces) {
@@ -77,7 +55,7 @@ TriangleMesh trianglesOf(const ElementMesh& mesh, std::size_t surface,
 ElementSolve solveElements(const Scene& scene, std::span<const Receiver> receivers,
                            const ElementSolveOptions& options) {
   std::vector<std::vector<int>> ownIds;
-  const std::vector<RadiositySurface> surfaces = radiositySurfaces(scene, receivers, ownIds);
+  const std::vector<RadiositySurface> surfaces = radiositySurfaces(scene, receivers, &ownIds);
   std::vector<int> emitterSurfaces;
   const bool blocking = options.direct.visibility != ElementDirectOptions::Visibility::kNone;
   const DirectLight light =

@@ -6,7 +6,6 @@
 
 #include "app/occlusion.h"
 #include "core/polygon.h"
-#include "solver/monte_carlo.h"
 
 namespace isolux {
 
@@ -30,20 +29,8 @@ IndirectSolution solveInterreflection(const Scene& scene, std::span<const Receiv
                                       std::span<const SurfaceSolution> solved,
                                       const SolveShadows* shadows,
                                       const RadiosityOptions& options) {
-  // The receivers first (surface k = receiver k), then the emitters, which
-  // reflect too; a disc emitter as a 64-gon of its area (it only reflects
-  // here: its light is in the direct field already).
-  std::vector<RadiositySurface> surfaces;
-  for (const Receiver& r : receivers)
-    surfaces.push_back({r.outer, r.holes, r.reflectance, {}});
-  for (const Surface& s : scene.surfaces) {
-    if (!s.isEmitter()) continue;
-    surfaces.push_back(
-        {s.disc ? discPolygon(s.disc->center, s.disc->normal, s.disc->radius, 64) : s.vertices,
-         {},
-         s.reflectance,
-         s.emission});
-  }
+  // The receivers first (surface k = receiver k), then the emitters.
+  const std::vector<RadiositySurface> surfaces = radiositySurfaces(scene, receivers);
 
   // Direct light at the elements: the solve's reconstruction where it is
   // unshadowed, exact (backprojection, per channel) elsewhere and on the

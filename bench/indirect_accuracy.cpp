@@ -31,7 +31,6 @@
 #include "io/receivers.h"
 #include "io/scene.h"
 #include "solver/indirect_gather.h"
-#include "solver/monte_carlo.h"
 #include "solver/radiosity.h"
 #include "solver/ray_visibility.h"
 
@@ -99,19 +98,10 @@ int run(int argc, char** argv) {
   }
 
   const std::vector<Receiver> receivers = receiversOf(scene);
-  std::vector<RadiositySurface> surfaces;
-  std::map<int, std::size_t> byId;
-  for (const Receiver& r : receivers) {
-    byId[r.id] = surfaces.size();
-    surfaces.push_back({r.outer, r.holes, r.reflectance, {}});
-  }
-  for (const Surface& s : scene.surfaces)
-    if (s.isEmitter())
-      surfaces.push_back(
-          {s.disc ? discPolygon(s.disc->center, s.disc->normal, s.disc->radius, 64) : s.vertices,
-           {},
-           s.reflectance,
-           s.emission});
+  const std::vector<RadiositySurface> surfaces = radiositySurfaces(scene, receivers);
+  std::map<int, std::size_t> byId;  // receiver id -> surface (receiver k is surface k)
+  for (std::size_t k = 0; k < receivers.size(); ++k)
+    byId[receivers[k].id] = k;
   if (gatherRays > 0)
     options.gatherVisibility = std::make_shared<RayVisibility>(surfaces, gatherRays);
   if (gatherRays < 0)

@@ -25,7 +25,6 @@
 
 #include "io/receivers.h"
 #include "io/scene.h"
-#include "solver/monte_carlo.h"
 #include "solver/radiosity.h"
 #include "solver/ray_visibility.h"
 
@@ -160,17 +159,7 @@ BENCHMARK(BM_ProgressiveRefinementOccluded)
 // 64-gon).
 std::vector<RadiositySurface> shippedScene(const std::string& name) {
   const Scene scene = readScene(std::string(ISOLUX_SOURCE_DIR "/data/scenes/") + name);
-  std::vector<RadiositySurface> surfaces;
-  for (const Receiver& r : receiversOf(scene))
-    surfaces.push_back({r.outer, r.holes, r.reflectance, {}});
-  for (const Surface& s : scene.surfaces)
-    if (s.isEmitter())
-      surfaces.push_back(
-          {s.disc ? discPolygon(s.disc->center, s.disc->normal, s.disc->radius, 64) : s.vertices,
-           {},
-           s.reflectance,
-           s.emission});
-  return surfaces;
+  return radiositySurfaces(scene, receiversOf(scene));
 }
 
 // range(0): element edge in mm; range(1): visibility (0 shadow rays, 1 rays

@@ -1,6 +1,8 @@
 // Merging coplanar faces into receiver regions (io/receivers.h).
 #include "io/receivers.h"
 
+#include "solver/monte_carlo.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -185,6 +187,27 @@ std::vector<Receiver> receiversOf(const Scene& scene) {
     if (object >= 0 && perObject[object] > 1) r.name += " #" + std::to_string(seen[object]++);
   }
   return out;
+}
+
+std::vector<RadiositySurface> radiositySurfaces(const Scene& scene,
+                                                std::span<const Receiver> receivers,
+                                                std::vector<std::vector<int>>* ownIds) {
+  std::vector<RadiositySurface> surfaces;
+  for (const Receiver& r : receivers) {
+    surfaces.push_back({r.outer, r.holes, r.reflectance, {}});
+    if (ownIds) ownIds->emplace_back(r.faces.begin(), r.faces.end());
+  }
+  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+    const Surface& s = scene.surfaces[i];
+    if (!s.isEmitter()) continue;
+    surfaces.push_back(
+        {s.disc ? discPolygon(s.disc->center, s.disc->normal, s.disc->radius, 64) : s.vertices,
+         {},
+         s.reflectance,
+         s.emission});
+    if (ownIds) ownIds->push_back({static_cast<int>(i)});
+  }
+  return surfaces;
 }
 
 }  // namespace isolux

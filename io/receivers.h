@@ -22,12 +22,14 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/colour.h"
 #include "core/vecmath.h"
 #include "io/scene.h"
+#include "solver/radiosity_elements.h"
 
 namespace isolux {
 
@@ -48,5 +50,14 @@ struct Receiver {
 // non-emitting disc (only polygons receive) and for a scene with no
 // receiving surface.
 std::vector<Receiver> receiversOf(const Scene& scene);
+
+// The scene as radiosity surfaces (solver/radiosity.h): every receiver
+// first (surface k = receiver k), then every emitter, which reflects too (a
+// disc as a 64-gon of its area: it only reflects there, its light is in
+// the direct field already). With `ownIds`, each surface's scene surfaces
+// (a receiver's faces, an emitter's own index) are appended to it.
+std::vector<RadiositySurface> radiositySurfaces(const Scene& scene,
+                                                std::span<const Receiver> receivers,
+                                                std::vector<std::vector<int>>* ownIds = nullptr);
 
 }  // namespace isolux

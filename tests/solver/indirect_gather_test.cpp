@@ -36,6 +36,16 @@ Vec3d onQuad(const std::vector<Vec3d>& q, double u, double v) {
   return q[0] + u * (q[1] - q[0]) + v * (q[3] - q[0]);
 }
 
+// A solve's own element radiosities, rho (E_dir + E_ind) per element: what
+// the refinement tests' oracle gathers from.
+std::vector<Rgb> reflectedOf(std::span<const RadiositySurface> scene, const IndirectSolution& s) {
+  std::vector<Rgb> out;
+  for (std::size_t j = 0; j < s.mesh.elements.size(); ++j)
+    out.push_back(scene[static_cast<std::size_t>(s.mesh.elements[j].surface)].reflectance *
+                  (s.direct[j] + s.indirect[j]));
+  return out;
+}
+
 TEST(IndirectGather, IsTheSumOfTheElementsKernels) {
   const auto box = closedBox(2, 3, 1.5, grey(0.5), {});
   const ElementMesh mesh = buildElementMesh(box, 0.8);
@@ -142,11 +152,7 @@ TEST(IndirectRefinement, FollowsTheGatheredLightWhereGouraudDoesNot) {
 
   // The oracle: the gather at the points, from the refined solve's own
   // radiosities (the same element solution as the classic one's).
-  std::vector<Rgb> reflected;
-  for (std::size_t j = 0; j < refined.mesh.elements.size(); ++j)
-    reflected.push_back(
-        scene[static_cast<std::size_t>(refined.mesh.elements[j].surface)].reflectance *
-        (refined.direct[j] + refined.indirect[j]));
+  const std::vector<Rgb> reflected = reflectedOf(scene, refined);
   const auto visibility = chooseVisibility(scene, 2);
   const IndirectGather gather(refined.mesh, reflected, *visibility);
   std::vector<Vec3d> points;
@@ -216,11 +222,7 @@ TEST(IndirectRefinement, ATightBudgetStillReachesAThinFacesBoundaryLayer) {
   options.refinement.maxPoints = free.gather.points / 3;
   const IndirectSolution capped = solveIndirect(scene, options);
   ASSERT_LT(capped.gather.points, free.gather.points);
-  std::vector<Rgb> reflected;
-  for (std::size_t j = 0; j < capped.mesh.elements.size(); ++j)
-    reflected.push_back(
-        scene[static_cast<std::size_t>(capped.mesh.elements[j].surface)].reflectance *
-        (capped.direct[j] + capped.indirect[j]));
+  const std::vector<Rgb> reflected = reflectedOf(scene, capped);
   const auto visibility = chooseVisibility(scene, 2);
   const IndirectGather gather(capped.mesh, reflected, *visibility);
   std::vector<Vec3d> points;

@@ -174,15 +174,21 @@ TEST(ShadowedDirect, BoxesStandingOnTheFloorStayDarkInside) {
   EXPECT_LT(e.violationRate, 0.01);
 }
 
+// Two tall boxes 10 cm apart under the lamp and a low one aside.
+Scene threeBoxes() {
+  Scene scene;
+  addBox(scene, -0.5, -0.05, -0.3, 0.3, 1.2);
+  addBox(scene, 0.05, 0.5, -0.3, 0.3, 1.2);
+  addBox(scene, -1.2, -0.9, 0.8, 1.3, 0.5);
+  return scene;
+}
+
 // Umbra faces hidden by one box alone take no values (three boxes: no single
 // group in the shaft). Every such face is dark all over by exact
 // backprojection with every occluder, at its triangles' centroids and near
 // their corners.
 TEST(ShadowedDirect, FacesHiddenByOneBoxAloneAreDarkEverywhere) {
-  Scene scene;
-  addBox(scene, -0.5, -0.05, -0.3, 0.3, 1.2);
-  addBox(scene, 0.05, 0.5, -0.3, 0.3, 1.2);
-  addBox(scene, -1.2, -0.9, 0.8, 1.3, 0.5);
+  const Scene scene = threeBoxes();
   const DirectLight light = scene.light();
   ShadowedOptions options;
   options.tolerance = 0.1;
@@ -224,10 +230,7 @@ TEST(ShadowedDirect, FacesHiddenByOneBoxAloneAreDarkEverywhere) {
 // (0.66, -0.3); the raster's violation rate was 1.13%. Large triangles are
 // now also checked near their corners.
 TEST(ShadowedDirect, LargeTrianglesAreCheckedNearTheirCorners) {
-  Scene scene;
-  addBox(scene, -0.5, -0.05, -0.3, 0.3, 1.2);
-  addBox(scene, 0.05, 0.5, -0.3, 0.3, 1.2);
-  addBox(scene, -1.2, -0.9, 0.8, 1.3, 0.5);
+  const Scene scene = threeBoxes();
   const DirectLight light = scene.light();
   ShadowedOptions options;
   options.tolerance = 0.1;
