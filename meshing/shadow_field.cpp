@@ -237,11 +237,10 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
     }
     return longest > largeEdge ? 6 : 3;
   };
-  auto checkPoint = [&](const std::array<Vec2d, 3>& p, const Vec2d& centroid, int face, int i) {
+  auto checkAt = [&](const std::array<Vec2d, 3>& p, int i) {
     const std::array<double, 3>& l = kChecks[static_cast<std::size_t>(i)];
-    const Vec2d q{l[0] * p[0].x + l[1] * p[1].x + l[2] * p[2].x,
-                  l[0] * p[0].y + l[1] * p[1].y + l[2] * p[2].y};
-    return contacts.empty() ? q : offContacts(q, centroid, face);
+    return Vec2d{l[0] * p[0].x + l[1] * p[1].x + l[2] * p[2].x,
+                 l[0] * p[0].y + l[1] * p[1].y + l[2] * p[2].y};
   };
   using TriangleKey = std::tuple<int, int, int, int>;
   std::unordered_map<TriangleKey, std::array<double, 6>, IdsHash> checkValues;
@@ -251,10 +250,15 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
   // found in the triangulation's order, the first triangle to ask for a
   // node deciding where it is evaluated (as the decisions would), so the
   // result does not depend on the threads.
+  // A request's point is moved off the D0 lines (and a node towards its
+  // triangle's centroid) in the parallel part too: those moves only read
+  // the grid of D0 lines.
   struct Request {
     int face;
-    Vec2d point;
-    double* slot;  // where the value goes (a map entry, stable)
+    Vec2d point;     // the node or check point as found
+    Vec2d centroid;  // of the triangle that asked
+    bool node;       // a vertex or midpoint (moved inward), or a check point
+    double* slot;    // where the value goes (a map entry, stable)
   };
   auto evaluateRound = [&](std::span<const Cdt::Face_handle> fresh) {
     std::vector<Request> requests;
@@ -278,7 +282,7 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
         const auto vkey = std::make_pair(a->info(), sideOf(a, face));
         if (!vertexValues.count(vkey)) {
           double& slot = vertexValues[vkey];
-          requests.push_back({face, inward(pointOf(a), centroid, face), &slot});
+          requests.push_back({face, pointOf(a), centroid, true, &slot});
         }
         const Vec2d mid = midpointOf(a, b);
         const auto mkey =
@@ -286,7 +290,7 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
                             contactDistance(mid) <= onLine ? face : -1);
         if (!midpointValues.count(mkey)) {
           double& slot = midpointValues[mkey];
-          requests.push_back({face, inward(mid, centroid, face), &slot});
+          requests.push_back({face, mid, centroid, true, &slot});
         }
       }
       if (!checkValues.count(key)) {
@@ -294,13 +298,19 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
         const int count = checkCount(p);
         for (int i = 0; i < count; ++i)
           requests.push_back(
-              {face, checkPoint(p, centroid, face, i), &slots[static_cast<std::size_t>(i)]});
+              {face, checkAt(p, i), centroid, false, &slots[static_cast<std::size_t>(i)]});
       }
     }
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, requests.size(), 16),
                       [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t k = range.begin(); k != range.end(); ++k)
-                          *requests[k].slot = value(requests[k].face, requests[k].point);
+                        for (std::size_t k = range.begin(); k != range.end(); ++k) {
+                          const Request& r = requests[k];
+                          const Vec2d q = r.node ? inward(r.point, r.centroid, r.face)
+                                          : contacts.empty()
+                                              ? r.point
+                                              : offContacts(r.point, r.centroid, r.face);
+                          *r.slot = value(r.face, q);
+                        }
                       });
     field.evaluations += requests.size();
     for (const Request& r : requests)
