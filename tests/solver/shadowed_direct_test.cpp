@@ -224,7 +224,43 @@ TEST(ShadowedDirect, FacesHiddenByOneBoxAloneAreDarkEverywhere) {
   EXPECT_EQ(lit, 0);
 }
 
-// Regression: in the same room a quadratic penumbra triangle 1.4 m across,
+// Two plates at different heights whose edges overlap as seen from the
+// floor under the lamp's centre: there the two together hide the lamp, and
+// neither alone does; a little further on (x > 0.1) light comes through
+// the gap between them, across an EEE event that is not traced. The umbra
+// faces there must not count as hidden: every point of a hidden face is
+// dark by exact backprojection, and the field gives the light through the
+// gap.
+TEST(ShadowedDirect, UmbraOfTwoGroupsTogetherIsNotHidden) {
+  Scene scene;
+  scene.blockers.push_back(rectangleUp(-1.5, 0.02, -1.5, 1.5, 1.0));
+  scene.blockers.push_back(rectangleUp(-0.02, 1.5, -1.5, 1.5, 1.5));
+  const DirectLight light = scene.light();
+  ShadowedOptions options;
+  options.tolerance = 0.1;
+  const ShadowedReceiver r = solveShadowedReceiver(light, scene.floor, 1, options);
+  ASSERT_TRUE(r.shadowed);
+  ASSERT_FALSE(r.singleGroup[0]);
+  const PolygonEmitter& lamp = std::get<PolygonEmitter>(light.emitters()[0]);
+  const std::vector<int> all =
+      light.occluders().candidates(Shaft(lamp.vertices, scene.floor), std::vector<int>{0, 1});
+  int litInHidden = 0, lit = 0, dark = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const Vec3d p{-0.2 + 0.6 * i / 200.0, 0.013, 0};
+    const Vec3d l = r.mesh->receiver().frame.toLocal(p);
+    const int face = r.mesh->locate({l.x, l.y});
+    ASSERT_GE(face, 0);
+    const bool sees =
+        occludedFactor(lamp, p, {0, 0, 1}, light.occluders(), all).visibility != Visibility::kNone;
+    (sees ? lit : dark) += 1;
+    litInHidden += sees && r.hidden[static_cast<std::size_t>(face)];
+  }
+  EXPECT_GT(lit, 20);  // through the gap
+  EXPECT_GT(dark, 20);
+  EXPECT_EQ(litInHidden, 0);
+}
+
+// Regression: in the three-box room a quadratic penumbra triangle 1.4 m across,
 // beside the second box's corner, passed its three middle checks (4% of
 // the tolerance's worth) and was 20.5% off 4 cm from its vertex at
 // (0.66, -0.3); the raster's violation rate was 1.13%. Large triangles are
