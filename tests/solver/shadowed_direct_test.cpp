@@ -175,6 +175,14 @@ TEST(ShadowedDirect, BoxesStandingOnTheFloorStayDarkInside) {
 }
 
 // Two tall boxes 10 cm apart under the lamp and a low one aside.
+// The floor's shadowed solve at `tolerance`.
+ShadowedReceiver solveFloor(const Scene& scene, const DirectLight& light, double tolerance) {
+  ShadowedOptions options;
+  options.tolerance = tolerance;
+  return solveShadowedReceiver(light, scene.floor, 1, options);
+}
+constexpr double kTolerance = 0.1;
+
 Scene threeBoxes() {
   Scene scene;
   addBox(scene, -0.5, -0.05, -0.3, 0.3, 1.2);
@@ -190,9 +198,7 @@ Scene threeBoxes() {
 TEST(ShadowedDirect, FacesHiddenByOneBoxAloneAreDarkEverywhere) {
   const Scene scene = threeBoxes();
   const DirectLight light = scene.light();
-  ShadowedOptions options;
-  options.tolerance = 0.1;
-  const ShadowedReceiver r = solveShadowedReceiver(light, scene.floor, 1, options);
+  const ShadowedReceiver r = solveFloor(scene, light, kTolerance);
   ASSERT_TRUE(r.shadowed);
   ASSERT_FALSE(r.singleGroup[0]);
   const DiscontinuityMesh::Triangulation& t = r.mesh->triangulation();
@@ -236,9 +242,7 @@ TEST(ShadowedDirect, UmbraOfTwoGroupsTogetherIsNotHidden) {
   scene.blockers.push_back(rectangleUp(-1.5, 0.02, -1.5, 1.5, 1.0));
   scene.blockers.push_back(rectangleUp(-0.02, 1.5, -1.5, 1.5, 1.5));
   const DirectLight light = scene.light();
-  ShadowedOptions options;
-  options.tolerance = 0.1;
-  const ShadowedReceiver r = solveShadowedReceiver(light, scene.floor, 1, options);
+  const ShadowedReceiver r = solveFloor(scene, light, kTolerance);
   ASSERT_TRUE(r.shadowed);
   ASSERT_FALSE(r.singleGroup[0]);
   const PolygonEmitter& lamp = std::get<PolygonEmitter>(light.emitters()[0]);
@@ -268,15 +272,13 @@ TEST(ShadowedDirect, UmbraOfTwoGroupsTogetherIsNotHidden) {
 TEST(ShadowedDirect, LargeTrianglesAreCheckedNearTheirCorners) {
   const Scene scene = threeBoxes();
   const DirectLight light = scene.light();
-  ShadowedOptions options;
-  options.tolerance = 0.1;
-  const ShadowedReceiver r = solveShadowedReceiver(light, scene.floor, 1, options);
+  const ShadowedReceiver r = solveFloor(scene, light, kTolerance);
   for (const Vec3d& p : {Vec3d{0.66, -0.3, 0}, Vec3d{-0.66, -0.3, 0}, Vec3d{0.66, -0.34, 0}}) {
     const std::vector<Vec3d> points = {p}, normals = {{0, 0, 1}};
     const double exact = light.irradiance(points, normals)[0];
-    EXPECT_LT(std::abs(r.at(p) - exact), options.tolerance * exact) << p.x << " " << p.y;
+    EXPECT_LT(std::abs(r.at(p) - exact), kTolerance * exact) << p.x << " " << p.y;
   }
-  const RasterError e = rasterError(r, light, 100, options.tolerance);
+  const RasterError e = rasterError(r, light, 100, kTolerance);
   EXPECT_LT(e.violationRate, 0.01);
 }
 
