@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <optional>
+#include <span>
 
 #include "core/polygon.h"
 #include "core/triangulate.h"
@@ -103,6 +105,32 @@ int root(std::vector<int>& parent, int k) {
   return k;
 }
 
+// The plane of a hole's loop facing out of the solid whose vertices are
+// given: every loop vertex on it, every vertex behind or on it, some
+// strictly behind (within `tol`); none if the loop is not such a face.
+std::optional<Plane> holePlane(std::span<const Vec3d> loop, std::span<const Vec3d> vertices,
+                               double tol) {
+  const Vec3d normal = newellNormal(loop);
+  if (!(length(normal) > 0)) return std::nullopt;
+  Plane plane = Plane::throughPoint(normalize(normal), polygonCentroid(loop));
+  // Facing away from the vertices' mean, which lies inside the solid.
+  Vec3d mean{0, 0, 0};
+  for (const Vec3d& v : vertices)
+    mean += v;
+  if (plane.signedDistance(mean / static_cast<double>(vertices.size())) > 0)
+    plane = {-plane.normal, -plane.offset};
+  double lowest = 0;
+  for (const Vec3d& v : vertices) {
+    const double d = plane.signedDistance(v);
+    if (d > tol) return std::nullopt;
+    lowest = std::min(lowest, d);
+  }
+  for (const Vec3d& v : loop)
+    if (std::abs(plane.signedDistance(v)) > tol) return std::nullopt;
+  if (lowest >= -tol) return std::nullopt;
+  return plane;
+}
+
 }  // namespace
 
 void OccluderSet::findGroupsAndSolids() {
@@ -172,30 +200,12 @@ void OccluderSet::findGroupsAndSolids() {
         convex = false;  // not closed
         break;
       }
-      Vec3d normal = newellNormal(loop);
-      if (!(length(normal) > 0)) {
+      const std::optional<Plane> plane = holePlane(loop, vertices, tol);
+      if (!plane) {
         convex = false;
         break;
       }
-      Plane plane = Plane::throughPoint(normalize(normal), polygonCentroid(loop));
-      double lowest = 0, highest = 0;
-      for (const Vec3d& v : vertices) {
-        lowest = std::min(lowest, plane.signedDistance(v));
-        highest = std::max(highest, plane.signedDistance(v));
-      }
-      if (highest > tol) {  // facing in: turn it round
-        plane = {-plane.normal, -plane.offset};
-        std::swap(lowest, highest);
-        lowest = -lowest;
-        highest = -highest;
-      }
-      if (highest > tol || lowest >= -tol) {
-        convex = false;
-        break;
-      }
-      for (const Vec3d& v : loop)
-        convex = convex && std::abs(plane.signedDistance(v)) <= tol;
-      solid.openings.push_back(plane);
+      solid.openings.push_back(*plane);
     }
     if (!convex) continue;
     for (int k : members)
