@@ -26,7 +26,7 @@ fi
 # scene file, points per surface, points per m^2, paths per point
 settings() {
   case "$1" in
-    office) echo "data/scenes/office/office.json 4 2 65536" ;;
+    office) echo "data/scenes/office/office.json 4 2 262144" ;;
     cornell) echo "data/scenes/cornell/cornell.json 32 0 131072" ;;
     corridor) echo "data/scenes/corridor/corridor.json 4 2 32768" ;;
     room) echo "data/scenes/room.json 8 4 65536" ;;
