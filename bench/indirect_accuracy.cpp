@@ -8,7 +8,8 @@
 //   build/release/bench/isolux_bench_indirect_accuracy SCENE.json REFERENCE.csv
 //       [--element-size M] [--worst N] [--threads N] [--factors F]
 //       [--per-element P] [--tolerance T] [--gather-rays K (-1: exact)]
-//       [--steps K] [--near X] [--rounds R] [--piece-indirect 0|1]
+//       [--steps K] [--near X] [--rounds R] [--piece-indirect 0|1] [--min-edge M]
+//       [--there-rays K (the worst points' own gather; -1: exact)]
 //
 // Relative errors are over max(E_ref, 1% of the mean E_ref) of the total
 // (as `isolux compare` does), so that they add up with the direct part's.
@@ -75,6 +76,7 @@ int run(int argc, char** argv) {
   RadiosityOptions options;
   int worst = 20;
   int gatherRays = 0;  // 0: solveIndirect's default; -1: exact backprojection
+  int thereRays = 4;   // the worst points' own gather: rays per shooter triangle, -1: exact
   std::optional<tbb::global_control> threads;
   double area = 0;
   for (const Surface& s : scene.surfaces)
@@ -91,10 +93,12 @@ int run(int argc, char** argv) {
     if (name == "--per-element") options.refinement.maxPoints = static_cast<std::size_t>(value);
     if (name == "--tolerance") options.refinement.tolerance = value;
     if (name == "--gather-rays") gatherRays = static_cast<int>(value);
+    if (name == "--there-rays") thereRays = static_cast<int>(value);
     if (name == "--steps") options.gatherSteps = static_cast<int>(value);
     if (name == "--near") options.gatherNear = value;
     if (name == "--piece-indirect") options.gatherPieceIndirect = value != 0;
     if (name == "--rounds") options.refinement.maxRounds = static_cast<int>(value);
+    if (name == "--min-edge") options.refinement.minEdge = value;
   }
 
   const std::vector<Receiver> receivers = receiversOf(scene);
@@ -164,8 +168,12 @@ int run(int argc, char** argv) {
     reflected[i] =
         surfaces[static_cast<std::size_t>(solution.mesh.elements[i].surface)].reflectance *
         (solution.direct[i] + solution.indirect[i]);
-  const RayVisibility gatherRays2(surfaces, 2);
-  const IndirectGather gather(solution.mesh, reflected, gatherRays2);
+  std::unique_ptr<ElementVisibility> thereVisibility;
+  if (thereRays > 0)
+    thereVisibility = std::make_unique<RayVisibility>(surfaces, thereRays);
+  else
+    thereVisibility = std::make_unique<BackprojectionVisibility>(surfaces);
+  const IndirectGather gather(solution.mesh, reflected, *thereVisibility);
   for (int i = 0; i < worst && i < static_cast<int>(errors.size()); ++i) {
     const Error& e = errors[static_cast<std::size_t>(i)];
     const int k = static_cast<int>(byId.at(e.point->surface));

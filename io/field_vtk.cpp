@@ -161,10 +161,14 @@ void markHoles(const FieldSurface& s, FaceMesh& mesh) {
 }
 
 // Refinement for the reflected light (solver/refined_mesh.h): the written
-// field follows it to 1% of the surface's largest total value at its
-// unrefined nodes, with cells down to 1/256 of the face's longer side (of
-// the nodes' extent, for triangles).
+// field follows it to 1% of the total there, and at least to 1% of 5% of
+// the surface's largest total at its unrefined nodes (a fixed 1% of the
+// largest let the written ceiling be 10% off inside the office's panel
+// outlines, where 7-20 lx come through the slit beside 170 lx outside),
+// with cells down to 1/256 of the face's longer side (of the nodes'
+// extent, for triangles).
 constexpr double kRefinementTolerance = 0.01;
+constexpr double kRefinementFloor = 0.05;
 constexpr double kRefinementMinEdge = 1.0 / 256;
 
 AddedField indirectLuminance(const FieldSurface& s) {
@@ -172,9 +176,9 @@ AddedField indirectLuminance(const FieldSurface& s) {
 }
 
 // The tolerance (W/m^2) and the smallest cell (m, from the nodes' extent).
-std::pair<double, double> indirectRefinement(const FieldSurface& s,
-                                             std::span<const Vec3d> positions,
-                                             std::span<const double> direct) {
+std::pair<AddedTolerance, double> indirectRefinement(const FieldSurface& s,
+                                                     std::span<const Vec3d> positions,
+                                                     std::span<const double> direct) {
   double largest = 0;
   Vec3d lo = positions.empty() ? Vec3d{} : positions[0], hi = lo;
   for (std::size_t n = 0; n < positions.size(); ++n) {
@@ -184,7 +188,8 @@ std::pair<double, double> indirectRefinement(const FieldSurface& s,
     hi = {std::max(hi.x, positions[n].x), std::max(hi.y, positions[n].y),
           std::max(hi.z, positions[n].z)};
   }
-  return {kRefinementTolerance * largest, length(hi - lo) * kRefinementMinEdge};
+  return {AddedTolerance{kRefinementTolerance * kRefinementFloor * largest, kRefinementTolerance},
+          length(hi - lo) * kRefinementMinEdge};
 }
 
 // The grid of every surface's cells, with the documented arrays (docs/outputs.md).

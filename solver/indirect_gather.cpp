@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <utility>
 
@@ -58,20 +59,24 @@ std::vector<Rgb> IndirectGather::at(std::span<const Vec3d> points,
   std::vector<char> receivers(mesh_.surfaceCount(), 0);
   for (int s : surfaces)
     receivers[static_cast<std::size_t>(s)] = 1;
-  std::vector<std::unique_ptr<ShotVisibility>> batch, subBatch;
+  // Every shooter's shot, prepared for every surface, once for all calls
+  // (the refinement asks six times: 0.65 s of set-up each on the office).
+  std::call_once(prepared_, [&] {
+    shots_.resize(shooters_.size());
+    tbb::parallel_for(std::size_t(0), shooters_.size(), [&](std::size_t k) {
+      const RadiosityElement& e = mesh_.elements[shooters_[k]];
+      const auto c = mesh_.corners(e);
+      shots_[k] =
+          visibility_.shot(PolygonEmitter{{c[0], c[1], c[2]}, e.normal, 1.0}, e.surface, mesh_);
+    });
+  });
+  std::vector<std::unique_ptr<ShotVisibility>> subBatch;
   const std::size_t per =
       children_.steps > 0 ? static_cast<std::size_t>(children_.steps * children_.steps) : 0;
   for (std::size_t first = 0; first < shooters_.size(); first += kBatch) {
     throwIfCancelled();
     const std::size_t size = std::min(kBatch, shooters_.size() - first);
-    batch.clear();
-    batch.resize(size);
-    tbb::parallel_for(std::size_t(0), size, [&](std::size_t k) {
-      const RadiosityElement& e = mesh_.elements[shooters_[first + k]];
-      const auto c = mesh_.corners(e);
-      batch[k] = visibility_.shot(PolygonEmitter{{c[0], c[1], c[2]}, e.normal, 1.0}, e.surface,
-                                  mesh_, receivers);
-    });
+    const std::span<const std::unique_ptr<ShotVisibility>> batch(shots_.data() + first, size);
     // The pieces of the elements near some point of this call, each
     // sharing its element's culling where the strategy can.
     subBatch.clear();

@@ -19,6 +19,8 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -54,10 +56,12 @@ class IndirectGather {
 
   // E_ind (W/m^2 per channel) at each point, which lies on surface
   // `surfaces[k]` of the mesh and faces along its normal. One shot per
-  // element with light (set up in parallel, in batches), received by the
-  // points in parallel (TBB); each point adds the elements in index order
-  // (an element near it as its pieces, in their order), so the result does
-  // not depend on the thread count. Counts the points (gathered()).
+  // element with light (set up in parallel at the first call, kept for the
+  // later ones), received by the points in parallel (TBB) in batches of
+  // shooters; each point adds the elements in index order (an element near
+  // it as its pieces, in their order), so the result does not depend on
+  // the thread count. Counts the points (gathered()). Not to be called
+  // from two threads at once.
   std::vector<Rgb> at(std::span<const Vec3d> points, std::span<const int> surfaces) const;
 
   std::size_t gathered() const { return gathered_; }
@@ -73,6 +77,9 @@ class IndirectGather {
   std::vector<Rgb> means_;     // with children: per element, their mean
   std::vector<double> reach_;  // with children: per element, the near distance squared, m^2
   mutable std::size_t gathered_ = 0;
+  // Per shooter, its shot (prepared for every surface at the first call).
+  mutable std::vector<std::unique_ptr<ShotVisibility>> shots_;
+  mutable std::once_flag prepared_;
 };
 
 }  // namespace isolux

@@ -34,12 +34,17 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Shadow rays per shooter triangle in the final gather: 2 x 2 sub-patches
-// (a gathered value sums every element, whose visibility errors average
-// out; the solve's 4 x 4 took 1.9x as long per point. Office: RMS against
-// the reference 2.43% with 2 x 2, 2.23% with 4 x 4 and 16% more points).
+// Shadow rays per shooter triangle in the final gather: 4 x 4 sub-patches,
+// also on each piece near a point (solver/indirect_gather.h). Office, the
+// reflected light alone against the reference (bench/indirect_accuracy.cpp,
+// 4 x 4 pieces): 0.77% RMS against 0.89% with 2 x 2 rays, the ceiling
+// 0.70% against 0.99% (inside the panels' outlines it sees the far walls'
+// top bands through a 5 cm slit), the gather 1.35x as long. Fewer rays
+// per piece than per element let thin blockers through: the whole solve
+// 1.02% (2 x 2 per piece) and 1.07% (one) against 0.97% RMS, its mean
+// error +0.37% against +0.32%.
 // The gather builds its own ray scene and occluder set, once per solve.
-constexpr int kGatherSubdivisions = 2;
+constexpr int kGatherSubdivisions = 4;
 
 // The pieces' own gather (RadiosityOptions::gatherPieceIndirect) runs while
 // it costs at most this share of the refinement's factor budget (office:
@@ -346,9 +351,9 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
         : options.visibility     ? visibility
                                  : chooseVisibility(surfaces, kGatherSubdivisions);
     // The pieces: rho (E_dir + E_ind) with E_dir at their centroids and
-    // E_ind the element's, or (gatherPieceIndirect) gathered at their
-    // centroids from the whole elements: the reflected light varies
-    // within a 1 m element too (a ceiling towards a bright wall).
+    // E_ind the element's, or (gatherPieceIndirect) gathered from the
+    // whole elements at coarser points of the element: the reflected light
+    // varies within a 1 m element too (a ceiling towards a bright wall).
     GatherChildren children;
     std::size_t piecePoints = 0;  // gathered for the pieces' E_ind
     if (options.gatherSteps > 0) {
@@ -363,27 +368,46 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
       // Only where the element reflects, and only while that gather costs
       // at most kPieceFactorShare of the refinement's factor budget (the
       // corridor's 8,872 elements would need 4 times the whole budget).
-      std::vector<std::size_t> reflecting;
-      for (std::size_t q = 0; q < n * per; ++q)
-        if (maxChannel(reflectanceOf(q / per)) > 0) reflecting.push_back(q);
+      // Gathered at gatherIndirectSteps^2 points per element (coarser than
+      // the pieces: E_ind is smooth), each piece taking its nearest.
+      const int coarseSteps = std::min(options.gatherIndirectSteps, options.gatherSteps);
+      const auto perCoarse = static_cast<std::size_t>(coarseSteps * coarseSteps);
+      std::vector<std::size_t> reflecting;  // elements
+      for (std::size_t i = 0; i < n; ++i)
+        if (maxChannel(reflectanceOf(i)) > 0) reflecting.push_back(i);
       // From whole elements: with the pieces too it was 1.14% against
       // 1.08% RMS on the office (walls 0.40% against 0.56%), at about the
       // same cost.
       const IndirectGather first(mesh, reflected, *gatherVisibility);
-      const double factors =
-          static_cast<double>(reflecting.size()) * static_cast<double>(first.shooters());
-      if (options.gatherPieceIndirect &&
+      const double factors = static_cast<double>(reflecting.size() * perCoarse) *
+                             static_cast<double>(first.shooters());
+      if (options.gatherPieceIndirect && coarseSteps > 0 &&
           factors <= kPieceFactorShare * options.refinement.maxFactors) {
-        std::vector<Vec3d> points;
-        std::vector<int> on;
-        for (std::size_t q : reflecting)
-          points.push_back(pieces.centroids[q]), on.push_back(pieces.surfaces[q]);
+        std::vector<Vec3d> points(reflecting.size() * perCoarse);
+        std::vector<int> on(points.size());
+        tbb::parallel_for(std::size_t(0), reflecting.size(), [&](std::size_t k) {
+          const std::size_t i = reflecting[k];
+          const auto c = mesh.corners(mesh.elements[i]);
+          const std::vector<SubPatch> coarse =
+              subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, coarseSteps);
+          for (std::size_t m = 0; m < perCoarse; ++m) {
+            points[k * perCoarse + m] = (coarse[m][0] + coarse[m][1] + coarse[m][2]) / 3.0;
+            on[k * perCoarse + m] = mesh.elements[i].surface;
+          }
+        });
         const std::vector<Rgb> gathered = first.at(points, on);
         piecePoints = first.gathered();
-        for (std::size_t k = 0; k < reflecting.size(); ++k) {
-          const std::size_t q = reflecting[k];
-          children.reflected[q] = reflectanceOf(q / per) * (pieces.direct[q] + gathered[k]);
-        }
+        tbb::parallel_for(std::size_t(0), reflecting.size(), [&](std::size_t k) {
+          const std::size_t i = reflecting[k];
+          for (std::size_t q = i * per; q < (i + 1) * per; ++q) {
+            std::size_t nearest = k * perCoarse;
+            for (std::size_t m = nearest + 1; m < (k + 1) * perCoarse; ++m)
+              if (length(points[m] - pieces.centroids[q]) <
+                  length(points[nearest] - pieces.centroids[q]))
+                nearest = m;
+            children.reflected[q] = reflectanceOf(i) * (pieces.direct[q] + gathered[nearest]);
+          }
+        });
       }
     }
     const IndirectGather gather(mesh, reflected, *gatherVisibility, std::move(children));

@@ -68,21 +68,30 @@ struct RadiosityOptions {
   // gatherSteps triangles of their own reflected radiosity rho (E_dir +
   // E_ind), E_dir at their centroids (the given direct light, or the
   // emitters' shots), E_ind the element's; gathered from within gatherNear
-  // x the element's longest edge. 0: none.
-  int gatherSteps = 2;
+  // x the element's longest edge. 0: none. 4 x 4 against 2 x 2 (their
+  // E_ind from 2 x 2 points either way): office 0.77% against 0.92% RMS in
+  // the reflected light (bench/indirect_accuracy.cpp); a desk's leg 22 cm
+  // from a partition sees the partition's shade under the desk top, the
+  // west wall's top corner the north wall's dark band above the panels'
+  // plane (docs/radiosity.md).
+  int gatherSteps = 4;
   double gatherNear = 1.5;
-  // The pieces' E_ind gathered at their centroids from the whole elements
-  // (one gather of gatherSteps^2 points per reflecting element before the
-  // refinement's) rather than their element's; skipped when that gather would cost more
-  // than 0.3 x refinement.maxFactors (a scene of many elements).
+  // The pieces' E_ind gathered from the whole elements rather than their
+  // element's: at the centroids of each reflecting element's
+  // gatherIndirectSteps^2 triangles (the same cut, coarser), one gather
+  // before the refinement's, each piece taking the value at the nearest of
+  // its element's points (E_ind is smooth; the direct light that sets the
+  // pieces apart is at their own centroids). Skipped when that gather would
+  // cost more than 0.3 x refinement.maxFactors (a scene of many elements).
   bool gatherPieceIndirect = true;
+  int gatherIndirectSteps = 2;
   // The gather's refinement; minEdge 0: elementSize / 32.
   IndirectRefinementOptions refinement{.minEdge = 0};
   // Visibility; null: chooseVisibility(surfaces) (the enclosure test, else
   // shadow rays).
   std::shared_ptr<const ElementVisibility> visibility;
   // The final gather's; null: `visibility` when given, else
-  // chooseVisibility(surfaces, 2) (shadow rays on 2 x 2 sub-patches).
+  // chooseVisibility(surfaces, 4) (shadow rays on 4 x 4 sub-patches).
   std::shared_ptr<const ElementVisibility> gatherVisibility;
 };
 

@@ -29,8 +29,8 @@ void shape(int n, double x, double (&w)[3]) {
 
 }  // namespace
 
-RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added, double tolerance,
-                       double minEdge) {
+RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
+                       const AddedTolerance& tolerance, double minEdge) {
   const FaceFrame& frame = field.frame();
   // Check points at most 1/32 of the longer side apart, at least 3 per axis.
   const double spacing = std::max(frame.width, frame.height) / 32;
@@ -58,7 +58,7 @@ RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
         for (int a = 0; a < n; ++a)
           for (int b = 0; b < n; ++b)
             node[a][b] = g(a / (n - 1.0), b / (n - 1.0));
-        double miss = 0;
+        bool misses = false;
         const int na = std::max(3, static_cast<int>(std::ceil(w / spacing)));
         const int nb = std::max(3, static_cast<int>(std::ceil(h / spacing)));
         for (int ka = 1; ka <= na; ++ka)
@@ -71,9 +71,11 @@ RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
             for (int p = 0; p < n; ++p)
               for (int q = 0; q < n; ++q)
                 interpolant += wa[p] * wb[q] * node[p][q];
-            miss = std::max(miss, std::abs(g(a, b) - interpolant));
+            const double ga = g(a, b);
+            const double direct = field(s0 + a * (s1 - s0), t0 + b * (t1 - t0));
+            misses = misses || std::abs(ga - interpolant) > tolerance.at(direct, ga);
           }
-        if (!(miss > tolerance)) continue;
+        if (!misses) continue;
         if (canS) cutS[i] = 1;
         if (canT) cutT[j] = 1;
       }
@@ -168,8 +170,8 @@ FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygo
   return mesh;
 }
 
-TriangleMesh refineTriangles(const TriangleMesh& in, const AddedField& added, double tolerance,
-                             double minEdge) {
+TriangleMesh refineTriangles(const TriangleMesh& in, const AddedField& added,
+                             const AddedTolerance& tolerance, double minEdge) {
   TriangleMesh out = in;
   out.cells.clear();
   using Bary = std::array<double, 3>;
@@ -237,12 +239,18 @@ TriangleMesh refineTriangles(const TriangleMesh& in, const AddedField& added, do
         const Vec3d centre = (a + b + c) / 3.0;
         auto inside = [&](const Vec3d& q) { return added(q + 1e-6 * (centre - q)); };
         const double ga = inside(a), gb = inside(b), gc = inside(c);
-        double miss;
+        // Whether g at piece coordinates w misses `interpolant` there.
+        auto misses = [&](const Bary& w, double g, double interpolant) {
+          Bary l{};
+          for (int k = 0; k < 3; ++k)
+            l[k] = w[0] * p.at[0][k] + w[1] * p.at[1][k] + w[2] * p.at[2][k];
+          return std::abs(g - interpolant) > tolerance.at(shape(in.irradiance, l), g);
+        };
         if (cell.nodeCount == 3) {
-          miss = std::max({std::abs(inside(0.5 * (a + b)) - 0.5 * (ga + gb)),
-                           std::abs(inside(0.5 * (b + c)) - 0.5 * (gb + gc)),
-                           std::abs(inside(0.5 * (c + a)) - 0.5 * (gc + ga)),
-                           std::abs(added(centre) - (ga + gb + gc) / 3)});
+          cut = misses({0.5, 0.5, 0}, inside(0.5 * (a + b)), 0.5 * (ga + gb)) ||
+                misses({0, 0.5, 0.5}, inside(0.5 * (b + c)), 0.5 * (gb + gc)) ||
+                misses({0.5, 0, 0.5}, inside(0.5 * (c + a)), 0.5 * (gc + ga)) ||
+                misses({1.0 / 3, 1.0 / 3, 1.0 / 3}, added(centre), (ga + gb + gc) / 3);
         } else {
           // Quadratic: g at the corners and edge midpoints, checked at the
           // centroid and at the midpoints of the four sub-triangles' inner
@@ -253,13 +261,13 @@ TriangleMesh refineTriangles(const TriangleMesh& in, const AddedField& added, do
             return l0 * (2 * l0 - 1) * ga + l1 * (2 * l1 - 1) * gb + l2 * (2 * l2 - 1) * gc +
                    4 * (l0 * l1 * mab + l1 * l2 * mbc + l2 * l0 * mca);
           };
-          miss = std::abs(added(centre) - quadratic(1.0 / 3, 1.0 / 3, 1.0 / 3));
-          const double l[3][3] = {{0.5, 0.25, 0.25}, {0.25, 0.5, 0.25}, {0.25, 0.25, 0.5}};
-          for (const auto& w : l)
-            miss = std::max(miss, std::abs(added(w[0] * a + w[1] * b + w[2] * c) -
-                                           quadratic(w[0], w[1], w[2])));
+          cut = misses({1.0 / 3, 1.0 / 3, 1.0 / 3}, added(centre),
+                       quadratic(1.0 / 3, 1.0 / 3, 1.0 / 3));
+          const Bary l[3] = {{0.5, 0.25, 0.25}, {0.25, 0.5, 0.25}, {0.25, 0.25, 0.5}};
+          for (const Bary& w : l)
+            cut = cut ||
+                  misses(w, added(w[0] * a + w[1] * b + w[2] * c), quadratic(w[0], w[1], w[2]));
         }
-        cut = miss > tolerance;
       }
       if (!cut) {
         emit(p);

@@ -12,11 +12,11 @@
 // sub-rectangle, or of a linear or quadratic triangle to a sub-triangle, is
 // in the same space), so the direct field written is the same function.
 //
-// Criterion: a cell is cut while the added field g differs by more than
-// `tolerance` (in g's unit) from the interpolant of g at the cell's own
-// nodes (its shape functions: bilinear or 9-node biquadratic, linear or
-// quadratic triangle), at check points inside it, and the cell is longer
-// than `minEdge`. Tensor cells: an n x m lattice of interior points, at
+// Criterion: a cell is cut while the added field g differs from the
+// interpolant of g at the cell's own nodes (its shape functions: bilinear
+// or 9-node biquadratic, linear or quadratic triangle) by more than the
+// tolerance (AddedTolerance) at check points inside it, and the cell is
+// longer than `minEdge`. Tensor cells: an n x m lattice of interior points, at
 // least 3 x 3 (quarters) and at most 1/32 of the face's longer side apart,
 // so a feature of g wider than that is seen in any cell; triangles: the
 // edge midpoints and the centroid, or for quadratic ones the centroid and
@@ -26,6 +26,8 @@
 // cell overshoots there, within minEdge of the jump.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <span>
 #include <vector>
@@ -36,8 +38,23 @@
 
 namespace isolux {
 
-// The added field at a point of the face, in the unit of `tolerance`.
+// The added field at a point of the face, in the unit of the tolerance.
 using AddedField = std::function<double(const Vec3d&)>;
+
+// How far the written g may be from g at a check point: max(absolute,
+// relative x (direct + g)), direct the field already in the cell there
+// (the reconstruction, or the parent triangle's interpolant), in g's unit.
+// The relative part holds the total that is written to a fraction of
+// itself where it is small (a ceiling inside a hung panel's outline gets
+// 7 lx through the slit beside 170 lx outside it); the absolute part is
+// the floor where the total is near 0.
+struct AddedTolerance {
+  double absolute = 0;
+  double relative = 0;
+  double at(double direct, double g) const {
+    return std::max(absolute, relative * std::abs(direct + g));
+  }
+};
 
 // The knots of a refined tensor grid, local coordinates in [0, 1],
 // increasing, every knot of the reconstruction among them.
@@ -49,8 +66,8 @@ struct RefinedGrid {
 // metres. Inserting a knot cuts every cell of its column or row (the grid
 // stays a tensor product, as io/field_lookup.h expects). Where g needs
 // nothing, the grid is the reconstruction's own.
-RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added, double tolerance,
-                       double minEdge);
+RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
+                       const AddedTolerance& tolerance, double minEdge);
 
 // faceMesh(field, polygon) on the refined grid: each cell has the degrees,
 // node count and bound of the cell of faceMesh(field, polygon) it lies in,
@@ -65,8 +82,8 @@ FaceMesh faceMesh(const FaceReconstruction& field, std::span<const Vec3d> polygo
 // error estimate. New nodes on an edge are shared by the two triangles of
 // the edge when both are cut; otherwise a node lies on its neighbour's edge
 // (the field may step there by at most the tolerance).
-TriangleMesh refineTriangles(const TriangleMesh& mesh, const AddedField& added, double tolerance,
-                             double minEdge);
+TriangleMesh refineTriangles(const TriangleMesh& mesh, const AddedField& added,
+                             const AddedTolerance& tolerance, double minEdge);
 
 // Each node of `mesh` moved a hair (1e-6 of the way) towards the centroid of
 // the first cell that uses it: where a field added at the nodes should be

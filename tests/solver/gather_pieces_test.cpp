@@ -7,6 +7,7 @@
 // culling gives the factors of the piece's own shot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -159,6 +160,42 @@ TEST(GatherPieces, FollowAStepAcrossAnElement) {
   const double finer = std::sqrt(finerSquares), uniform = std::sqrt(uniformSquares);
   // Measured: 0.097 against 0.95 (RMS over the points, of E).
   EXPECT_LT(finer, 0.4 * uniform) << "pieces " << finer << ", elements " << uniform;
+}
+
+// The pieces' reflected light is gathered at gatherIndirectSteps^2 points
+// per element, coarser than the pieces, each piece taking its nearest: in
+// the lit box the reflected light is smooth, so 4 x 4 pieces fed from
+// 2 x 2 points give nearly the fields of 4 x 4 pieces fed from their own
+// points, for a quarter of the points.
+TEST(GatherPieces, TheirReflectedLightIsGatheredCoarser) {
+  const auto box = test::closedBox(2, 3, 1.5, grey(0.5), grey(1));
+  RadiosityOptions options;
+  options.elementSize = 0.8;
+  options.gatherSteps = 4;
+  options.gatherIndirectSteps = 4;
+  const IndirectSolution own = solveIndirect(box, options);
+  options.gatherIndirectSteps = 2;
+  const IndirectSolution coarse = solveIndirect(box, options);
+  std::size_t reflecting = 0;  // elements of the five reflecting faces and the ceiling
+  for (const RadiosityElement& e : coarse.mesh.elements)
+    reflecting += box[static_cast<std::size_t>(e.surface)].reflectance.r > 0 ? 1 : 0;
+  EXPECT_EQ(own.gather.pieces, 16 * reflecting);
+  EXPECT_EQ(coarse.gather.pieces, 4 * reflecting);
+  double squares = 0;
+  int count = 0;
+  for (std::size_t k = 0; k < box.size(); ++k)
+    for (double u = 0.05; u < 1; u += 0.15)
+      for (double v = 0.07; v < 1; v += 0.15) {
+        const auto& q = box[k].outer;
+        const Vec3d p = q[0] + u * (q[1] - q[0]) + v * (q[3] - q[0]);
+        const double a = own.fields[k].at(p), b = coarse.fields[k].at(p);
+        ASSERT_GT(a, 0);
+        squares += (b - a) * (b - a) / (a * a);
+        ++count;
+      }
+  // Measured: 0.27% RMS; with each piece fed from the next element's
+  // points, 0.49% (the solve is deterministic, whatever the threads).
+  EXPECT_LT(std::sqrt(squares / count), 0.004);
 }
 
 // A piece's shot that shares its element's culling (part()) against the

@@ -82,6 +82,41 @@ TEST(IndirectGather, IsTheSumOfTheElementsKernels) {
   }
 }
 
+// The shots are set up at the first call and kept: a later call on other
+// surfaces must get what a fresh gather gets (the shots are prepared for
+// every surface, not only the first call's: past the table and the
+// partition, RayVisibility culls occluders per receiving surface).
+TEST(IndirectGather, LaterCallsOnOtherSurfacesMatchAFreshGather) {
+  const auto scene = test::furnishedCorner();
+  const ElementMesh mesh = buildElementMesh(scene, 0.5);
+  std::mt19937 random(4);
+  std::uniform_real_distribution<double> unit(0.05, 0.95);
+  std::vector<Rgb> reflected;
+  for (std::size_t j = 0; j < mesh.elements.size(); ++j)
+    reflected.push_back(grey(unit(random)));
+  const auto visibility = chooseVisibility(scene, 2);
+  ASSERT_EQ(visibility->name(), "rays");
+  auto pointsOn = [&](int s, int count) {
+    std::vector<Vec3d> points;
+    for (int k = 0; k < count; ++k)
+      points.push_back(
+          onQuad(scene[static_cast<std::size_t>(s)].outer, unit(random), unit(random)));
+    return points;
+  };
+  const std::vector<Vec3d> onFloor = pointsOn(0, 10), onWall = pointsOn(1, 20);
+  const std::vector<int> floorIds(onFloor.size(), 0), wallIds(onWall.size(), 1);
+  const IndirectGather kept(mesh, reflected, *visibility);
+  kept.at(onFloor, floorIds);
+  const std::vector<Rgb> later = kept.at(onWall, wallIds);
+  const IndirectGather fresh(mesh, reflected, *visibility);
+  const std::vector<Rgb> want = fresh.at(onWall, wallIds);
+  EXPECT_EQ(kept.gathered(), onFloor.size() + onWall.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_GT(want[i].r, 0) << i;
+    EXPECT_EQ(later[i].r, want[i].r) << i;
+  }
+}
+
 // Every surface emits M and reflects rho: B = M / (1 - rho) everywhere, so
 // the reflected light E - M = M rho / (1 - rho) is uniform, and at any
 // point of a closed box the kernels of all elements sum to pi. The fields

@@ -34,7 +34,7 @@ TEST(RefinedMesh, TensorCellsKeepTheReconstructionAndFollowTheAddedField) {
   options.tolerance = 0.02;
   const FaceReconstruction field = reconstructFace(kLamp, kFloor, options);
   const double tolerance = 0.1, minEdge = 4.0 / 256;
-  const RefinedGrid grid = refineGrid(field, cone, tolerance, minEdge);
+  const RefinedGrid grid = refineGrid(field, cone, {tolerance, 0}, minEdge);
   for (double k : field.knotsU())
     EXPECT_TRUE(std::binary_search(grid.s.begin(), grid.s.end(), k));
   for (double k : field.knotsV())
@@ -81,7 +81,7 @@ TEST(RefinedMesh, TensorCellsKeepTheReconstructionAndFollowTheAddedField) {
     EXPECT_EQ(same.cells[k].nodes, plain.cells[k].nodes);
   // A flat added field asks for nothing: the grid is the reconstruction's.
   const RefinedGrid flat = refineGrid(
-      field, [](const Vec3d&) { return 3.0; }, tolerance, minEdge);
+      field, [](const Vec3d&) { return 3.0; }, {tolerance, 0}, minEdge);
   EXPECT_EQ(flat.s, field.knotsU());
   EXPECT_EQ(flat.t, field.knotsV());
 }
@@ -104,7 +104,7 @@ TEST(RefinedMesh, TrianglesKeepTheirShapeFunctions) {
   }
   mesh.cells = {{3, {0, 1, 2, 0, 0, 0}, 0.5, 1, 3}, {6, {3, 4, 5, 6, 7, 8}, 0.25, 0, -1}};
   const double tolerance = 0.05, minEdge = 0.01;
-  const TriangleMesh out = refineTriangles(mesh, cone, tolerance, minEdge);
+  const TriangleMesh out = refineTriangles(mesh, cone, {tolerance, 0}, minEdge);
   EXPECT_GT(out.cells.size(), 50u);
   double worstAdded = 0;
   for (const TriangleMeshCell& c : out.cells) {
@@ -128,6 +128,42 @@ TEST(RefinedMesh, TrianglesKeepTheirShapeFunctions) {
                             std::abs((cone(a) + cone(b) + cone(d)) / 3 - cone((a + b + d) / 3.0)));
   }
   EXPECT_LE(worstAdded, tolerance);
+}
+
+// A relative tolerance holds the total to a fraction of itself: on a dark
+// triangle (direct 0) a dim cone (0.05 W/m^2 high, on 0.01) is followed to
+// 1% of itself, which an absolute 1% of a bright neighbour's total would
+// not ask for; where the direct light is 100 W/m^2, 1% of the total lets
+// the same cone be.
+TEST(RefinedMesh, ARelativeToleranceFollowsTheTotalWhereItIsSmall) {
+  const auto dim = [](const Vec3d& p) { return 0.01 + 0.005 * cone(p); };
+  auto flat = [](double direct) {
+    TriangleMesh mesh;
+    mesh.positions = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+    mesh.irradiance.assign(4, direct);
+    for (auto& c : mesh.channels)
+      c.assign(4, direct);
+    mesh.cells = {{3, {0, 1, 2, 0, 0, 0}, 0, 0, -1}, {3, {0, 2, 3, 0, 0, 0}, 0, 0, -1}};
+    return mesh;
+  };
+  const double minEdge = 0.005;
+  const AddedTolerance relative{.absolute = 1e-5, .relative = 0.01};
+  const TriangleMesh dark = refineTriangles(flat(0), dim, relative, minEdge);
+  double worst = 0;
+  for (const TriangleMeshCell& c : dark.cells) {
+    const Vec3d& a = dark.positions[static_cast<std::size_t>(c.nodes[0])];
+    const Vec3d& b = dark.positions[static_cast<std::size_t>(c.nodes[1])];
+    const Vec3d& d = dark.positions[static_cast<std::size_t>(c.nodes[2])];
+    if (std::max({length(b - a), length(d - b), length(a - d)}) <= minEdge) continue;
+    const Vec3d centre = (a + b + d) / 3.0;
+    worst = std::max(worst, std::abs((dim(a) + dim(b) + dim(d)) / 3 - dim(centre)) / dim(centre));
+  }
+  EXPECT_LE(worst, 0.01);
+  EXPECT_GT(dark.cells.size(), 50u);
+  // 1% of a bright neighbour's 100 W/m^2 asks for nothing here.
+  EXPECT_EQ(refineTriangles(flat(0), dim, {.absolute = 1.0}, minEdge).cells.size(), 2u);
+  // Under 100 W/m^2 of direct light the cone is within 1% of the total.
+  EXPECT_EQ(refineTriangles(flat(100), dim, relative, minEdge).cells.size(), 2u);
 }
 
 // Two faces meeting along x = 1 with doubled nodes there (a D0 line): each
