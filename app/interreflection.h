@@ -25,6 +25,12 @@ IndirectSolution solveInterreflection(const Scene& scene, std::span<const Receiv
                                       std::span<const SurfaceSolution> solved,
                                       const SolveShadows* shadows, const RadiosityOptions& options);
 
+// Whether reflected light can reach some receiver: a reflecting surface
+// (receiver or emitter) and another receiver, each with a vertex in front
+// of the other's plane. A floor under a lamp and nothing else: no (what it
+// reflects leaves), so the direct light may keep the whole tolerance.
+bool reflectedLightCanArrive(const Scene& scene, std::span<const Receiver> receivers);
+
 // The element size `isolux solve` uses without --element-size, m: the edge
 // that cuts the scene's surfaces (emitters included, total area A) into
 // about 400 elements, sqrt(4 A / 400), at most 1 m: about 0.77 m in a

@@ -70,7 +70,10 @@ scene's "settings" give defaults for --method,
                     edge at most H (--element-size, required), direct light
                     at their vertices, interreflection on the same
                     elements, linear per element; no bound.
-  --tolerance TOL   structured only: relative error, in (0, 1); default 0.05
+  --tolerance TOL   structured only: relative error, in (0, 1); default 0.05.
+                    With interreflection, half of it goes to the direct
+                    light's reconstruction, the rest to the reflected
+                    light's (report.json: direct_tolerance)
   --budget N        uniform methods only, required: samples (grid nodes) per
                     face, at most; >= 4 for uniform-linear, >= 9 for
                     uniform-quadratic, at most 1000000
@@ -429,6 +432,18 @@ int runSolve(std::span<const std::string> args) {
       usage("--events: expected all or extremal, got '" + *value + "'");
     }
   }
+  // The tolerance is on the total the user sees: where reflected light can
+  // arrive, half of it goes to the direct light's reconstruction and shadow field, the
+  // rest to the reflected light's (its refinement's own, 2% by default, at
+  // most that). Office at 5%: 0.97% -> 0.91% RMS, max of the direct part
+  // alone 7.0% -> 4.3%, for the same time (the shadow meshes dominate).
+  const bool reflects = interreflection && reflectedLightCanArrive(scene, receivers);
+  DirectOptions direct = options;
+  if (reflects && options.method == DirectOptions::kStructured) {
+    direct.tolerance = options.tolerance / 2;
+    radiosity.refinement.tolerance =
+        std::min(radiosity.refinement.tolerance, options.tolerance / 2);
+  }
   const std::vector<Emitter> emitters = scene.emitters();
   const std::vector<Rgb> radiances = scene.emitterRadiances();
   std::vector<SurfaceInput> inputs;
@@ -446,14 +461,14 @@ int runSolve(std::span<const std::string> args) {
   std::optional<tbb::global_control> threadLimit;
   if (threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *threads);
   Progress progress("isolux solve", "surfaces", receivers.size(), verbosity);
-  options.progress = [&progress](std::size_t done, std::size_t) { progress.update(done); };
-  const std::vector<SurfaceSolution> solved = solveDirect(emitters, radiances, inputs, options);
+  direct.progress = [&progress](std::size_t done, std::size_t) { progress.update(done); };
+  const std::vector<SurfaceSolution> solved = solveDirect(emitters, radiances, inputs, direct);
   progress.finish();
   std::optional<SolveShadows> shadows;
   if (visibility) {
     Progress shadowProgress("isolux solve", "shadowed surfaces", receivers.size(), verbosity);
     std::atomic<std::size_t> done{0};
-    shadows = solveShadows(scene, receivers, solved, options.tolerance, events,
+    shadows = solveShadows(scene, receivers, solved, direct.tolerance, events,
                            [&] { shadowProgress.update(++done); });
     shadowProgress.finish();
   }
@@ -504,6 +519,8 @@ int runSolve(std::span<const std::string> args) {
 
   Json json = reportJson(scene, options, receivers, solved, emitters.size(), phases,
                          shadows ? &*shadows : nullptr);
+  json["direct_tolerance"] =
+      options.method == DirectOptions::kStructured ? Json(direct.tolerance) : Json(nullptr);
   json["interreflection"] =
       interreflectionJson(indirect ? &*indirect : nullptr, radiosity.elementSize);
   json["peak_memory_bytes"] = peakMemoryBytes();

@@ -24,11 +24,17 @@ class InterreflectionCli : public cli_testing::CliFixture {};
 
 TEST_F(InterreflectionCli, ReflectedLightIsAddedAndTheBalanceCloses) {
   write("cube.json", cli_testing::kClosedCube);
-  cli_testing::Result r = run("solve cube.json --out direct --quiet --no-interreflection");
+  // With reflected light the direct light gets half the tolerance
+  // (docs/cli.md): the direct-only solve to compare with is at 2.5%.
+  cli_testing::Result r =
+      run("solve cube.json --out direct --quiet --no-interreflection --tolerance 0.025");
   ASSERT_EQ(r.status, 0) << r.err;
   r = run("solve cube.json --out total --quiet --element-size 0.5");
   ASSERT_EQ(r.status, 0) << r.err;
   const json report = json::parse(read("total/report.json"));
+  EXPECT_EQ(report["tolerance"], 0.05);
+  EXPECT_EQ(report["direct_tolerance"], 0.025);
+  EXPECT_EQ(json::parse(read("direct/report.json"))["direct_tolerance"], 0.025);
   const json& pass = report["interreflection"];
   ASSERT_TRUE(pass["ran"].get<bool>());
   EXPECT_EQ(pass["reason"], "some reflectance is above zero");
@@ -114,9 +120,12 @@ TEST_F(InterreflectionCli, NothingReflectsSoThePassIsSkipped) {
     {"name": "lamp", "emission": 10, "vertices": [[0,0,2],[0,1,2],[1,1,2],[1,0,2]]},
     {"name": "floor", "vertices": [[-1,-1,0],[2,-1,0],[2,2,0],[-1,2,0]]}]})");
   ASSERT_EQ(run("solve dark.json --out out --quiet").status, 0);
-  const json pass = json::parse(read("out/report.json"))["interreflection"];
+  const json report = json::parse(read("out/report.json"));
+  const json& pass = report["interreflection"];
   EXPECT_FALSE(pass["ran"].get<bool>());
   EXPECT_EQ(pass["reason"], "every reflectance is zero");
+  // Nothing reflected: the direct light has the whole tolerance.
+  EXPECT_EQ(report["direct_tolerance"], 0.05);
 }
 
 // A two-sided table between the lamp and a reflecting floor: not a convex

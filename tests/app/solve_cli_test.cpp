@@ -53,6 +53,9 @@ TEST_F(SolveCli, WritesTheFieldAndAReportWhoseTotalsAddUp) {
   const json report = solve(kSquareLamp);
   EXPECT_EQ(report["method"], "structured");
   EXPECT_EQ(report["tolerance"], 0.05);
+  // The floor reflects, but nothing it faces receives: no reflected light
+  // can arrive, so the direct light keeps the whole tolerance.
+  EXPECT_EQ(report["direct_tolerance"], 0.05);
   EXPECT_TRUE(report["budget"].is_null());
   EXPECT_EQ(report["unit"], "W/m^2");
   EXPECT_EQ(report["field"], "field.vtu");
