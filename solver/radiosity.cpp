@@ -64,6 +64,11 @@ struct Shooter {
   double area = 0;
   Rgb unshot;                   // W/m^2 per channel
   std::ptrdiff_t element = -1;  // its element, or -1 for an emitter's own polygon
+  // F to every element (G / pi at its centroid), kept from its first shot
+  // while kFactorCacheBytes allows: a shooter shoots again each time it has
+  // gathered enough (the office: 9,976 shots from 2,300 shooters), and the
+  // visibility is the same every time (RadiosityOptions::factorCacheBytes).
+  std::vector<double> factors;
 };
 
 // The emitters' own polygons, each with unshot radiosity M = pi L.
@@ -236,10 +241,12 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
     std::size_t best = 0;
   };
   struct Shot {
-    std::unique_ptr<ShotVisibility> visibility;
-    Rgb dB;  // the unshot radiosity shot, W/m^2
+    std::unique_ptr<ShotVisibility> visibility;  // null when the factors are kept
+    Rgb dB;                                      // the unshot radiosity shot, W/m^2
     bool fromEmitter = false;
+    std::vector<double>* factors = nullptr;  // the shooter's kept factors, or null
   };
+  std::size_t cachedBytes = 0;
   std::vector<ChunkSums> sums(chunks);
   // One chunk's share of the pass's shots (none at first), then its sums.
   auto receive = [&](std::size_t c, std::span<const Shot> pass) {
@@ -249,7 +256,15 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
     for (std::size_t i = c * kChunk; i < end; ++i) {
       Shooter& receiver = shooters[firstElementShooter + i];
       for (std::size_t k = 0; k < pass.size(); ++k) {
-        const double f = pass[k].visibility->factor(i) / kPi;
+        // Kept from an earlier shot, or found now (and kept: each chunk
+        // fills its own elements).
+        double f;
+        if (!pass[k].visibility) {
+          f = (*pass[k].factors)[i];
+        } else {
+          f = pass[k].visibility->factor(i) / kPi;
+          if (pass[k].factors) (*pass[k].factors)[i] = f;
+        }
         if (!(f > 0)) continue;
         sum.received[k] += receiver.area * f;
         const Rgb irradiance = pass[k].dB * f;
@@ -310,14 +325,22 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
                         return a.first > b.first || (a.first == b.first && a.second < b.second);
                       });
     pass.clear();
+    std::vector<char> kept;  // per shot: its factors were kept before this pass
     for (std::size_t k = 0; k < take; ++k) {
       if (k > 0 && !(candidates[k].first >= 0.5 * candidates[0].first)) break;
       Shooter& shooter = shooters[candidates[k].second];
-      pass.push_back({nullptr, shooter.unshot, shooter.element < 0});
+      kept.push_back(shooter.factors.empty() ? 0 : 1);
+      if (shooter.factors.empty() && cachedBytes + n * sizeof(double) <= options.factorCacheBytes) {
+        shooter.factors.assign(n, 0.0);
+        cachedBytes += n * sizeof(double);
+      }
+      pass.push_back({nullptr, shooter.unshot, shooter.element < 0,
+                      shooter.factors.empty() ? nullptr : &shooter.factors});
       shooter.unshot = {};
     }
     out.shots += static_cast<long long>(pass.size());
     tbb::parallel_for(std::size_t(0), pass.size(), [&](std::size_t k) {
+      if (kept[k]) return;
       const Shooter& shooter = shooters[candidates[k].second];
       pass[k].visibility = visibility->shot(shooter.polygon, shooter.surface, mesh);
     });

@@ -85,6 +85,13 @@ struct RadiosityOptions {
   // cost more than 0.3 x refinement.maxFactors (a scene of many elements).
   bool gatherPieceIndirect = true;
   int gatherIndirectSteps = 2;
+  // Each shooter's factors to every element are kept from its first shot
+  // for its later ones, up to this many bytes in all (8 per element per
+  // shooter: the office's 2,300 shooters 42 MB; the corridor's 8,872
+  // elements would need 630 MB and keep the rows of those that shoot
+  // first). The results are the same either way. Office: the progressive
+  // solve 12.0 s -> 2.5 s.
+  std::size_t factorCacheBytes = std::size_t(384) << 20;
   // The gather's refinement; minEdge 0: elementSize / 32.
   IndirectRefinementOptions refinement{.minEdge = 0};
   // Visibility; null: chooseVisibility(surfaces) (the enclosure test, else

@@ -248,6 +248,33 @@ TEST(Radiosity, ResultsDoNotDependOnThreads) {
   EXPECT_EQ(runs[0].balance.escaped, runs[1].balance.escaped);
 }
 
+// The shooters' factors are kept from their first shot for their later
+// ones (RadiosityOptions::factorCacheBytes): the same numbers whether every
+// row is kept, only a few (the budget runs out), or none, past occluders
+// (shadow rays) as in an empty box.
+TEST(Radiosity, KeptFactorsGiveTheSameSolution) {
+  for (const auto& scene :
+       {closedBox(3, 2, 2.5, {0.7, 0.5, 0.3}, {1, 2, 3}), test::furnishedCorner()}) {
+    RadiosityOptions options;
+    options.elementSize = 0.4;
+    options.finalGather = false;
+    const IndirectSolution all = solveIndirect(scene, options);
+    const std::size_t row = all.mesh.elements.size() * sizeof(double);
+    ASSERT_GT(all.shots, static_cast<long long>(2 * all.mesh.elements.size()))
+        << "shooters shoot more than once";
+    for (const std::size_t bytes : {std::size_t(0), 5 * row}) {
+      options.factorCacheBytes = bytes;
+      const IndirectSolution some = solveIndirect(scene, options);
+      EXPECT_EQ(some.shots, all.shots) << bytes;
+      for (std::size_t i = 0; i < all.indirect.size(); ++i) {
+        EXPECT_EQ(some.indirect[i], all.indirect[i]) << "element " << i << ", " << bytes;
+        EXPECT_EQ(some.direct[i], all.direct[i]) << "element " << i << ", " << bytes;
+      }
+      EXPECT_EQ(some.balance.escaped, all.balance.escaped);
+    }
+  }
+}
+
 TEST(Radiosity, NothingReflectsSoNoPassIsMade) {
   const auto scene = openCorner({}, {}, 3);
   std::atomic<int> calls{0};
