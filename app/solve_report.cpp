@@ -198,6 +198,7 @@ Json elementReportJson(const Scene& scene, const ElementSolveOptions& options,
   Json out;
   out["method"] = "elements";
   out["tolerance"] = nullptr;
+  out["direct_tolerance"] = nullptr;
   out["budget"] = nullptr;
   out["unit"] = irradianceUnit(scene.units);
   out["scene"] = scene.path;

@@ -65,9 +65,9 @@ struct Shooter {
   Rgb unshot;                   // W/m^2 per channel
   std::ptrdiff_t element = -1;  // its element, or -1 for an emitter's own polygon
   // F to every element (G / pi at its centroid), kept from its first shot
-  // while kFactorCacheBytes allows: a shooter shoots again each time it has
-  // gathered enough (the office: 9,976 shots from 2,300 shooters), and the
-  // visibility is the same every time (RadiosityOptions::factorCacheBytes).
+  // while RadiosityOptions::factorCacheBytes allows: a shooter shoots again
+  // each time it has gathered enough (the office: 9,976 shots from 2,300
+  // shooters), and the visibility is the same every time.
   std::vector<double> factors;
 };
 
@@ -355,6 +355,8 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
       balance.absorbed += sum.absorbed;
   }
   balance.unshot = unshotFlux(shooters);
+  for (Shooter& shooter : shooters)  // the kept factors, before the gather's memory
+    std::vector<double>().swap(shooter.factors);
 
   // Radiosity, and the smooth indirect field of every surface.
   out.radiosity.resize(n);

@@ -71,9 +71,9 @@ scene's "settings" give defaults for --method,
                     at their vertices, interreflection on the same
                     elements, linear per element; no bound.
   --tolerance TOL   structured only: relative error, in (0, 1); default 0.05.
-                    With interreflection, half of it goes to the direct
-                    light's reconstruction, the rest to the reflected
-                    light's (report.json: direct_tolerance)
+                    Where reflected light can arrive, half of it goes to
+                    the direct light's reconstruction, the rest to the
+                    reflected light's (report.json: direct_tolerance)
   --budget N        uniform methods only, required: samples (grid nodes) per
                     face, at most; >= 4 for uniform-linear, >= 9 for
                     uniform-quadratic, at most 1000000
@@ -433,10 +433,11 @@ int runSolve(std::span<const std::string> args) {
     }
   }
   // The tolerance is on the total the user sees: where reflected light can
-  // arrive, half of it goes to the direct light's reconstruction and shadow field, the
-  // rest to the reflected light's (its refinement's own, 2% by default, at
-  // most that). Office at 5%: 0.97% -> 0.91% RMS, max of the direct part
-  // alone 7.0% -> 4.3%, for the same time (the shadow meshes dominate).
+  // arrive, half of it goes to the direct light's reconstruction and shadow
+  // field, the rest to the reflected light's (its refinement's own, 2% by
+  // default, at most that). Office at 5%: 0.97% -> 0.91% RMS, max of the
+  // direct part alone 7.0% -> 4.3%, for the same time (the shadow meshes
+  // dominate); the Cornell box 2.4 s -> 7.6 s (its floor's shadow field).
   const bool reflects = interreflection && reflectedLightCanArrive(scene, receivers);
   DirectOptions direct = options;
   if (reflects && options.method == DirectOptions::kStructured) {

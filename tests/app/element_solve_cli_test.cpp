@@ -62,6 +62,7 @@ TEST_F(ElementSolveCli, NodesCarryTheExactKernelAndCompareSeesConvergence) {
     const json report = json::parse(read(out + "/report.json"));
     EXPECT_EQ(report["method"], "elements");
     EXPECT_TRUE(report["tolerance"].is_null());
+    EXPECT_TRUE(report["direct_tolerance"].is_null());
     EXPECT_EQ(report["visibility"], "none needed");
     EXPECT_FALSE(report["interreflection"]["ran"].get<bool>());
     const FieldFile field = readFieldVtu((dir / out / "field.vtu").string());

@@ -156,6 +156,7 @@ TEST_F(SolveCli, UniformMethodsSpendTheirBudget) {
     const json report = solve(kSquareLamp + " --method " + method + " --budget 100");
     EXPECT_EQ(report["method"], method);
     EXPECT_TRUE(report["tolerance"].is_null());
+    EXPECT_TRUE(report["direct_tolerance"].is_null());
     EXPECT_EQ(report["budget"], 100);
     const json& floor = report["surfaces"][0];
     EXPECT_LE(floor["evaluations"]["value"].get<int>(), 100);
