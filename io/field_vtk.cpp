@@ -165,11 +165,16 @@ void markHoles(const FieldSurface& s, FaceMesh& mesh) {
 // the surface's largest total at its unrefined nodes (a fixed 1% of the
 // largest let the written ceiling be 10% off inside the office's panel
 // outlines, where 7-20 lx come through the slit beside 170 lx outside),
-// with cells down to 1/256 of the face's longer side (of the nodes'
-// extent, for triangles).
+// with cells down to 1/512 of the face's longer side in tensor grids (a
+// knot cuts a whole row or column; at 1/256, 3 cm on the office's 8 m
+// ceiling, the written field was 6.7% off 4 mm inside a panel's outline,
+// where the slit's light rises from 20 to 170 lx within 10 cm: 2.5% at
+// 1/512, the file 51 -> 66 MB) and 1/256 of the nodes' extent in
+// triangles.
 constexpr double kRefinementTolerance = 0.01;
 constexpr double kRefinementFloor = 0.05;
 constexpr double kRefinementMinEdge = 1.0 / 256;
+constexpr double kGridMinEdge = 1.0 / 512;
 
 AddedField indirectLuminance(const FieldSurface& s) {
   return [&s](const Vec3d& p) { return luminance(s.indirect(p)); };
@@ -221,7 +226,7 @@ vtkSmartPointer<vtkUnstructuredGrid> buildGrid(const std::vector<FieldSurface>& 
       const FaceFrame& frame = s.field.frame();
       auto [tolerance, minEdge] =
           indirectRefinement(s, meshes.back().positions, meshes.back().irradiance);
-      minEdge = std::max(frame.width, frame.height) * kRefinementMinEdge;
+      minEdge = std::max(frame.width, frame.height) * kGridMinEdge;
       grid = refineGrid(s.field, indirectLuminance(s), tolerance, minEdge);
       // No new knot: the plain mesh, bit for bit as without reflected light.
       if (grid->s.size() == s.field.knotsU().size() && grid->t.size() == s.field.knotsV().size())

@@ -366,7 +366,7 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
       options.maxFactors / static_cast<double>(std::max<std::size_t>(gather.shooters(), 1)));
   const std::size_t maxPoints =
       std::min(options.maxPoints > 0 ? options.maxPoints
-                                     : 12 * std::max<std::size_t>(mesh.elements.size(), 1),
+                                     : 18 * std::max<std::size_t>(mesh.elements.size(), 1),
                byFactors);
   const std::size_t before = gather.gathered();
   std::vector<Surface> surfaces;

@@ -62,11 +62,15 @@ struct IndirectRefinementOptions {
   double floorFraction = 0.05;  // of the surface's mean vertex value
   double minEdge = 1.0 / 32;    // m (solveIndirect: elementSize / 32)
   int maxRounds = 5;
-  std::size_t maxPoints = 0;  // 0: 12 per element
+  std::size_t maxPoints = 0;  // 0: 18 per element
   // At most about this many factors (points x elements with light) in
   // all: a point costs one factor per element, so a scene of many
   // elements affords fewer points. The vertices are always gathered.
-  double maxFactors = 8e7;
+  // (12 per element and 8e7 until session 7: with a 1% tolerance the
+  // office's legs' tops starved, 6% low; 18 and 1.2e8 gave 0.67% against
+  // 0.77% RMS of the reflected light, the floor's worst point 1.9% against
+  // 6.9%, at 1.4x the gather's time.)
+  double maxFactors = 1.2e8;
 };
 
 struct RefinedIndirect {

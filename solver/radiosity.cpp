@@ -48,7 +48,7 @@ constexpr int kGatherSubdivisions = 4;
 
 // The pieces' own gather (RadiosityOptions::gatherPieceIndirect) runs while
 // it costs at most this share of the refinement's factor budget (office:
-// 9,152 pieces x 2,288 elements, 0.26 of 8e7).
+// 9,152 points x 2,288 elements, 0.17 of 1.2e8).
 constexpr double kPieceFactorShare = 0.3;
 
 Rgb& operator+=(Rgb& a, const Rgb& b) {

@@ -434,16 +434,18 @@ int runSolve(std::span<const std::string> args) {
   }
   // The tolerance is on the total the user sees: where reflected light can
   // arrive, half of it goes to the direct light's reconstruction and shadow
-  // field, the rest to the reflected light's (its refinement's own, 2% by
-  // default, at most that). Office at 5%: 0.97% -> 0.91% RMS, max of the
-  // direct part alone 7.0% -> 4.3%, for the same time (the shadow meshes
-  // dominate); the Cornell box 2.4 s -> 7.6 s (its floor's shadow field).
+  // field, the rest to the reflected light's, whose refinement checks its
+  // misses at a fifth of the tolerance (the misses are found at edge
+  // midpoints: a boundary layer between them, a desk leg's foot on the
+  // floor, is larger; 1% at 5%, was 2%). Office at 5%: direct split 0.97%
+  // -> 0.91% RMS, the direct part's max 7.0% -> 4.3%, for the same time
+  // (the shadow meshes dominate); the Cornell box 2.4 s -> 7.6 s (its
+  // floor's shadow field).
   const bool reflects = interreflection && reflectedLightCanArrive(scene, receivers);
   DirectOptions direct = options;
   if (reflects && options.method == DirectOptions::kStructured) {
     direct.tolerance = options.tolerance / 2;
-    radiosity.refinement.tolerance =
-        std::min(radiosity.refinement.tolerance, options.tolerance / 2);
+    radiosity.refinement.tolerance = options.tolerance / 5;
   }
   const std::vector<Emitter> emitters = scene.emitters();
   const std::vector<Rgb> radiances = scene.emitterRadiances();
