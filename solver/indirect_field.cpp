@@ -230,17 +230,42 @@ Rgb IndirectField::channelsAt(const Vec3d& point) const {
   }
   if (bestInside >= -1e-9) return interpolate(best, p, false);
 
-  // Outside every element of the bucket: the nearest element over all.
+  // Outside every element of the bucket: the nearest element over all (the
+  // lowest index among equals), searched in rings of buckets around p's
+  // until no bucket further out can hold a nearer one (a scan of every
+  // triangle took 38% of the Cornell box's solve: its floor's 129k written
+  // cells read the field next to the blocks' feet).
   double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < triangles_.size(); ++k) {
+  auto consider = [&](std::size_t k) {
     const auto& t = triangles_[k];
+    double d = std::numeric_limits<double>::infinity();
     for (int e = 0; e < 3; ++e) {
       const Vec2d& a = points_[static_cast<std::size_t>(t[e])];
       const Vec2d& b = points_[static_cast<std::size_t>(t[(e + 1) % 3])];
       const double s = nearestOnSegment(a, b, p);
       const double dx = a.x + s * (b.x - a.x) - p.x, dy = a.y + s * (b.y - a.y) - p.y;
-      if (dx * dx + dy * dy < nearest) nearest = dx * dx + dy * dy, best = k;
+      d = std::min(d, dx * dx + dy * dy);
     }
+    if (d < nearest || (d == nearest && k < best)) nearest = d, best = k;
+  };
+  for (int r = 0;; ++r) {
+    const int u0 = u - r, u1 = u + r, v0 = v - r, v1 = v + r;
+    for (int j = std::max(v0, 0); j <= std::min(v1, cellsV_ - 1); ++j)
+      for (int i = std::max(u0, 0); i <= std::min(u1, cellsU_ - 1); ++i) {
+        if (i != u0 && i != u1 && j != v0 && j != v1) continue;  // inside: an earlier ring
+        for (std::size_t k :
+             buckets_[static_cast<std::size_t>(j) * static_cast<std::size_t>(cellsU_) +
+                      static_cast<std::size_t>(i)])
+          consider(k);
+      }
+    // Every triangle not seen yet lies beyond the ring's rectangle, on a
+    // side that is not the grid's edge: at least this far from p.
+    double reach = std::numeric_limits<double>::infinity();
+    if (u0 > 0) reach = std::min(reach, p.x - (lowerCorner_.x + u0 * cellSize_.x));
+    if (u1 < cellsU_ - 1) reach = std::min(reach, lowerCorner_.x + (u1 + 1) * cellSize_.x - p.x);
+    if (v0 > 0) reach = std::min(reach, p.y - (lowerCorner_.y + v0 * cellSize_.y));
+    if (v1 < cellsV_ - 1) reach = std::min(reach, lowerCorner_.y + (v1 + 1) * cellSize_.y - p.y);
+    if (reach == std::numeric_limits<double>::infinity() || nearest < reach * reach) break;
   }
   return interpolate(best, p, true);
 }

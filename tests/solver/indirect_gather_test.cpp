@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -173,6 +174,144 @@ TEST(IndirectField, LinearOnTheTrianglesGiven) {
 // (the same kernel and visibility: what is left is the interpolation):
 // the classic Gouraud field (one value per element, averaged at the
 // vertices: the strip is two elements) misses by far more.
+// A point outside every triangle (in a hole, or off the surface) takes the
+// value at the nearest point of the nearest triangle: a 20 x 20 lattice of
+// the square [0, 2]^2 with its middle [0.6, 1.4]^2 left out, values of
+// the linear 1 + 2x + 3y, so the expected value is the linear function at
+// the nearest point of the lattice's region (the hole's boundary, or the
+// square's). Points far into the hole and beyond the square need the
+// buckets' rings to reach far.
+TEST(IndirectField, APointOutsideTakesTheNearestTrianglesValue) {
+  const Frame frame = Frame::fromNormal({0, 0, 0}, {0, 0, 1});
+  const int n = 20;
+  const double h = 2.0 / n;
+  std::vector<Vec2d> points;
+  std::vector<Rgb> values;
+  std::vector<std::array<int, 3>> triangles;
+  auto linear = [&](const Vec2d& q) {
+    const Vec3d w = frame.toWorld({q.x, q.y, 0});
+    return 1 + 2 * w.x + 3 * w.y;
+  };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      points.push_back({i * h, j * h});
+      values.push_back(grey(linear(points.back())));
+    }
+  auto node = [&](int i, int j) { return j * (n + 1) + i; };
+  auto inHole = [&](int i, int j) { return i >= 6 && i < 14 && j >= 6 && j < 14; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (inHole(i, j)) continue;
+      triangles.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1)});
+      triangles.push_back({node(i, j), node(i + 1, j + 1), node(i, j + 1)});
+    }
+  const IndirectField field(frame, points, values, triangles, {}, 0);
+  // The nearest point of the region [0, 2]^2 minus the open hole.
+  auto nearestInRegion = [](Vec2d q) {
+    q = {std::clamp(q.x, 0.0, 2.0), std::clamp(q.y, 0.0, 2.0)};
+    if (q.x > 0.6 && q.x < 1.4 && q.y > 0.6 && q.y < 1.4) {
+      const double left = q.x - 0.6, right = 1.4 - q.x, down = q.y - 0.6, up = 1.4 - q.y;
+      const double m = std::min({left, right, down, up});
+      if (m == left)
+        q.x = 0.6;
+      else if (m == right)
+        q.x = 1.4;
+      else if (m == down)
+        q.y = 0.6;
+      else
+        q.y = 1.4;
+    }
+    return q;
+  };
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> coordinate(-1.5, 3.5);
+  int outside = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Vec2d q{coordinate(random), coordinate(random)};
+    const Vec2d r = nearestInRegion(q);
+    if (r.x != q.x || r.y != q.y) ++outside;
+    EXPECT_NEAR(field.at(frame.toWorld({q.x, q.y, 0})), linear(r), 1e-9) << q.x << ", " << q.y;
+  }
+  EXPECT_GT(outside, 200);
+}
+
+// Barycentric coordinates of p in (a, b, c): the oracle's own.
+std::array<double, 3> barycentric(const Vec2d& a, const Vec2d& b, const Vec2d& c, const Vec2d& p) {
+  const double d = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+  const double l1 = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / d;
+  const double l2 = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / d;
+  return {1 - l1 - l2, l1, l2};
+}
+
+// The same against brute force over a scatter of 80 small triangles of
+// their own values, of sizes from 1 to 10 cm in a 2 m square: for a point
+// outside all of them, the nearest (its value at its nearest boundary
+// point), whatever ring of buckets it lies in (the first ring that holds
+// a triangle need not hold the nearest one).
+TEST(IndirectField, ThePointOutsideTakesTheNearestOfAScatter) {
+  const Frame frame = Frame::fromNormal({0, 0, 0}, {0, 0, 1});
+  std::mt19937 random(21);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Vec2d> points;
+  std::vector<Rgb> values;
+  std::vector<std::array<int, 3>> triangles;
+  for (int k = 0; k < 80; ++k) {
+    const Vec2d c{2 * unit(random), 2 * unit(random)};
+    const double size = 0.01 + 0.09 * unit(random);
+    const int first = static_cast<int>(points.size());
+    for (int v = 0; v < 3; ++v) {
+      const double a = 2 * std::numbers::pi * (v + 0.2 * unit(random)) / 3;
+      points.push_back({c.x + size * std::cos(a), c.y + size * std::sin(a)});
+      values.push_back(grey(unit(random)));
+    }
+    triangles.push_back({first, first + 1, first + 2});
+  }
+  const IndirectField field(frame, points, values, triangles, {}, 0);
+  auto distanceTo = [&](const std::array<int, 3>& t, const Vec2d& q, Vec2d& at) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int e = 0; e < 3; ++e) {
+      const Vec2d& a = points[static_cast<std::size_t>(t[e])];
+      const Vec2d& b = points[static_cast<std::size_t>(t[(e + 1) % 3])];
+      const double dx = b.x - a.x, dy = b.y - a.y;
+      const double s =
+          std::clamp(((q.x - a.x) * dx + (q.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      const Vec2d r{a.x + s * dx, a.y + s * dy};
+      const double d = std::hypot(r.x - q.x, r.y - q.y);
+      if (d < best) best = d, at = r;
+    }
+    return best;
+  };
+  int compared = 0;
+  for (int k = 0; k < 500; ++k) {
+    const Vec2d q{-0.5 + 3 * unit(random), -0.5 + 3 * unit(random)};
+    std::size_t nearest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    Vec2d at;
+    bool inside = false;
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      Vec2d r;
+      const double d = distanceTo(triangles[t], q, r);
+      const auto& tri = triangles[t];
+      const auto l = barycentric(points[static_cast<std::size_t>(tri[0])],
+                                 points[static_cast<std::size_t>(tri[1])],
+                                 points[static_cast<std::size_t>(tri[2])], q);
+      inside = inside || std::min({l[0], l[1], l[2]}) > -1e-6;
+      if (d < best) best = d, nearest = t, at = r;
+    }
+    if (inside) continue;
+    const auto& tri = triangles[nearest];
+    const auto l = barycentric(points[static_cast<std::size_t>(tri[0])],
+                               points[static_cast<std::size_t>(tri[1])],
+                               points[static_cast<std::size_t>(tri[2])], at);
+    const double want = l[0] * values[static_cast<std::size_t>(tri[0])].r +
+                        l[1] * values[static_cast<std::size_t>(tri[1])].r +
+                        l[2] * values[static_cast<std::size_t>(tri[2])].r;
+    EXPECT_NEAR(field.channelsAt(frame.toWorld({q.x, q.y, 0})).r, want, 1e-6) << q.x << ", " << q.y;
+    ++compared;
+  }
+  EXPECT_GT(compared, 450);
+}
+
 TEST(IndirectRefinement, FollowsTheGatheredLightWhereGouraudDoesNot) {
   auto scene = test::furnishedCorner();
   scene.push_back({quad({1.2, 1.5, 0}, {0.05, 0, 0}, {0, 0, 0.7}), {}, grey(0.5), {}});
