@@ -6,6 +6,7 @@
 
 #include "app/occlusion.h"
 #include "core/polygon.h"
+#include "solver/enclosure.h"
 
 namespace isolux {
 
@@ -26,29 +27,14 @@ double defaultElementSize(const Scene& scene) {
 }
 
 bool reflectedLightCanArrive(const Scene& scene, std::span<const Receiver> receivers) {
-  const std::vector<RadiositySurface> surfaces = radiositySurfaces(scene, receivers);
-  struct SurfacePlane {
-    Vec3d point, normal;
-  };
-  double scale = 0;
-  std::vector<SurfacePlane> planes;
-  for (const RadiositySurface& s : surfaces) {
-    planes.push_back({s.outer[0], normalize(newellNormal(s.outer))});
-    for (const Vec3d& v : s.outer)
-      scale = std::max(scale, maxAbsComponent(v));
+  std::vector<PlanarSurface> planar;
+  std::vector<char> reflects, receives;
+  for (const RadiositySurface& s : radiositySurfaces(scene, receivers)) {
+    reflects.push_back(maxChannel(s.reflectance) > 0 ? 1 : 0);
+    receives.push_back(planar.size() < receivers.size() ? 1 : 0);
+    planar.push_back(PlanarSurface::polygon(s.outer));
   }
-  const double margin = 1e-9 * std::max(scale, 1.0);
-  auto inFront = [&](std::size_t of, std::size_t plane) {
-    const SurfacePlane& p = planes[plane];
-    return std::any_of(surfaces[of].outer.begin(), surfaces[of].outer.end(),
-                       [&](const Vec3d& v) { return dot(p.normal, v - p.point) > margin; });
-  };
-  for (std::size_t i = 0; i < surfaces.size(); ++i) {
-    if (!(maxChannel(surfaces[i].reflectance) > 0)) continue;
-    for (std::size_t j = 0; j < receivers.size(); ++j)
-      if (j != i && inFront(j, i) && inFront(i, j)) return true;
-  }
-  return false;
+  return anyFacingPair(planar, reflects, receives);
 }
 
 IndirectSolution solveInterreflection(const Scene& scene, std::span<const Receiver> receivers,

@@ -26,9 +26,10 @@ IndirectSolution solveInterreflection(const Scene& scene, std::span<const Receiv
                                       const SolveShadows* shadows, const RadiosityOptions& options);
 
 // Whether reflected light can reach some receiver: a reflecting surface
-// (receiver or emitter) and another receiver, each with a vertex in front
-// of the other's plane. A floor under a lamp and nothing else: no (what it
-// reflects leaves), so the direct light may keep the whole tolerance.
+// (receiver or emitter) and another receiver face each other
+// (solver/enclosure.h anyFacingPair). A floor under a lamp and nothing
+// else: no (what it reflects leaves), so the direct light may keep the
+// whole tolerance.
 bool reflectedLightCanArrive(const Scene& scene, std::span<const Receiver> receivers);
 
 // The element size `isolux solve` uses without --element-size, m: the edge

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/error.h"
 #include "core/polygon.h"
@@ -61,6 +62,19 @@ double lowestDistance(const PlanarSurface& s, const PlaneOf& plane) {
   return lowest;
 }
 
+// The largest signed distance of any point of `s` to the plane.
+double highestDistance(const PlanarSurface& s, const PlaneOf& plane) {
+  if (s.vertices.empty()) {
+    const double c = dot(plane.normal, s.normal);
+    const double sine = std::sqrt(std::max(0.0, 1 - c * c));
+    return dot(plane.normal, s.center - plane.point) + s.radius * sine;
+  }
+  double highest = -std::numeric_limits<double>::infinity();
+  for (const Vec3d& v : s.vertices)
+    highest = std::max(highest, dot(plane.normal, v - plane.point));
+  return highest;
+}
+
 // The diagonal of the bounding box of every surface (discs by their
 // centre plus or minus the radius on every axis).
 double sceneDiagonal(std::span<const PlanarSurface> surfaces) {
@@ -98,6 +112,25 @@ std::optional<PossibleBlocker> possibleBlocker(std::span<const PlanarSurface> su
 
 bool mutuallyUnoccluded(std::span<const PlanarSurface> surfaces) {
   return !possibleBlocker(surfaces);
+}
+
+bool anyFacingPair(std::span<const PlanarSurface> surfaces, std::span<const char> from,
+                   std::span<const char> to) {
+  ISOLUX_CHECK_EQ(from.size(), surfaces.size());
+  ISOLUX_CHECK_EQ(to.size(), surfaces.size());
+  const double tolerance = 1e-9 * sceneDiagonal(surfaces);
+  std::vector<PlaneOf> planes;
+  planes.reserve(surfaces.size());
+  for (const PlanarSurface& s : surfaces)
+    planes.push_back(planeOf(s));
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    if (!from[i]) continue;
+    for (std::size_t j = 0; j < surfaces.size(); ++j)
+      if (j != i && to[j] && highestDistance(surfaces[j], planes[i]) > tolerance &&
+          highestDistance(surfaces[i], planes[j]) > tolerance)
+        return true;
+  }
+  return false;
 }
 
 }  // namespace isolux

@@ -60,4 +60,11 @@ std::optional<PossibleBlocker> possibleBlocker(std::span<const PlanarSurface> su
 // two others (see above).
 bool mutuallyUnoccluded(std::span<const PlanarSurface> surfaces);
 
+// Whether light can pass from some surface i with from[i] to another
+// surface j with to[j]: the two face each other, each with a point strictly
+// in front of the other's plane (by more than 1e-9 of the scene's
+// diagonal). A floor under a lamp and nothing else facing it: no.
+bool anyFacingPair(std::span<const PlanarSurface> surfaces, std::span<const char> from,
+                   std::span<const char> to);
+
 }  // namespace isolux

@@ -245,6 +245,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
     Rgb dB;                                      // the unshot radiosity shot, W/m^2
     bool fromEmitter = false;
     std::vector<double>* factors = nullptr;  // the shooter's kept factors, or null
+    bool kept = false;                       // factors filled by an earlier shot
   };
   std::size_t cachedBytes = 0;
   std::vector<ChunkSums> sums(chunks);
@@ -325,22 +326,21 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
                         return a.first > b.first || (a.first == b.first && a.second < b.second);
                       });
     pass.clear();
-    std::vector<char> kept;  // per shot: its factors were kept before this pass
     for (std::size_t k = 0; k < take; ++k) {
       if (k > 0 && !(candidates[k].first >= 0.5 * candidates[0].first)) break;
       Shooter& shooter = shooters[candidates[k].second];
-      kept.push_back(shooter.factors.empty() ? 0 : 1);
+      const bool kept = !shooter.factors.empty();
       if (shooter.factors.empty() && cachedBytes + n * sizeof(double) <= options.factorCacheBytes) {
         shooter.factors.assign(n, 0.0);
         cachedBytes += n * sizeof(double);
       }
       pass.push_back({nullptr, shooter.unshot, shooter.element < 0,
-                      shooter.factors.empty() ? nullptr : &shooter.factors});
+                      shooter.factors.empty() ? nullptr : &shooter.factors, kept});
       shooter.unshot = {};
     }
     out.shots += static_cast<long long>(pass.size());
     tbb::parallel_for(std::size_t(0), pass.size(), [&](std::size_t k) {
-      if (kept[k]) return;
+      if (pass[k].kept) return;
       const Shooter& shooter = shooters[candidates[k].second];
       pass[k].visibility = visibility->shot(shooter.polygon, shooter.surface, mesh);
     });

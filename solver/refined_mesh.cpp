@@ -61,8 +61,8 @@ RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
         bool misses = false;
         const int na = std::max(3, static_cast<int>(std::ceil(w / spacing)));
         const int nb = std::max(3, static_cast<int>(std::ceil(h / spacing)));
-        for (int ka = 1; ka <= na; ++ka)
-          for (int kb = 1; kb <= nb; ++kb) {
+        for (int ka = 1; ka <= na && !misses; ++ka)
+          for (int kb = 1; kb <= nb && !misses; ++kb) {
             const double a = ka / (na + 1.0), b = kb / (nb + 1.0);
             double wa[3], wb[3];
             shape(n, a, wa);
@@ -72,8 +72,9 @@ RefinedGrid refineGrid(const FaceReconstruction& field, const AddedField& added,
               for (int q = 0; q < n; ++q)
                 interpolant += wa[p] * wb[q] * node[p][q];
             const double ga = g(a, b);
-            const double direct = field(s0 + a * (s1 - s0), t0 + b * (t1 - t0));
-            misses = misses || std::abs(ga - interpolant) > tolerance.at(direct, ga);
+            misses = tolerance.missed(std::abs(ga - interpolant), ga, [&] {
+              return field(s0 + a * (s1 - s0), t0 + b * (t1 - t0));
+            });
           }
         if (!misses) continue;
         if (canS) cutS[i] = 1;
@@ -241,10 +242,11 @@ TriangleMesh refineTriangles(const TriangleMesh& in, const AddedField& added,
         const double ga = inside(a), gb = inside(b), gc = inside(c);
         // Whether g at piece coordinates w misses `interpolant` there.
         auto misses = [&](const Bary& w, double g, double interpolant) {
-          Bary l{};
+          Bary l{};  // w in the original cell's coordinates
           for (int k = 0; k < 3; ++k)
             l[k] = w[0] * p.at[0][k] + w[1] * p.at[1][k] + w[2] * p.at[2][k];
-          return std::abs(g - interpolant) > tolerance.at(shape(in.irradiance, l), g);
+          return tolerance.missed(std::abs(g - interpolant), g,
+                                  [&] { return shape(in.irradiance, l); });
         };
         if (cell.nodeCount == 3) {
           cut = misses({0.5, 0.5, 0}, inside(0.5 * (a + b)), 0.5 * (ga + gb)) ||

@@ -51,8 +51,11 @@ using AddedField = std::function<double(const Vec3d&)>;
 struct AddedTolerance {
   double absolute = 0;
   double relative = 0;
-  double at(double direct, double g) const {
-    return std::max(absolute, relative * std::abs(direct + g));
+  // Whether `miss` (of g there) is beyond it; `direct()` gives the direct
+  // field there, asked only when the absolute part does not settle it.
+  template <class Direct>
+  bool missed(double miss, double g, const Direct& direct) const {
+    return miss > absolute && miss > relative * std::abs(direct() + g);
   }
 };
 

@@ -54,6 +54,28 @@ TEST(Enclosure, ALampOverAFloor) {
   EXPECT_TRUE(mutuallyUnoccluded(s));
 }
 
+// Light passes only between surfaces that face each other: a lamp over a
+// floor does (lamp to floor), the floor back to the lamp's front too, but
+// a reflecting floor alone has nothing to send to, and two surfaces back
+// to back, or one behind the other's plane, do not.
+TEST(Enclosure, FacingPairs) {
+  const std::vector<PlanarSurface> s = {
+      PlanarSurface::polygon(horizontal(-0.5, 0.5, -0.5, 0.5, 2.5, false)),  // lamp, facing down
+      PlanarSurface::polygon(horizontal(-2, 2, -2, 2, 0, true)),             // floor, facing up
+      PlanarSurface::polygon(horizontal(-2, 2, -2, 2, -1, false))};  // under the floor, facing down
+  auto facing = [&](std::vector<char> from, std::vector<char> to) {
+    return anyFacingPair(s, from, to);
+  };
+  EXPECT_TRUE(facing({1, 0, 0}, {0, 1, 0}));
+  EXPECT_TRUE(facing({0, 1, 0}, {1, 0, 0}));
+  EXPECT_FALSE(facing({0, 1, 0}, {0, 1, 0}));  // itself
+  EXPECT_FALSE(facing({0, 1, 0}, {0, 0, 1}));  // back to back
+  EXPECT_FALSE(facing({1, 0, 0}, {0, 0, 1}));  // in front of the lamp, but the lamp behind it
+  // A disc lamp facing down over the floor.
+  const std::vector<PlanarSurface> d = {PlanarSurface::disc({0, 0, 2}, {0, 0, -1}, 0.3), s[1]};
+  EXPECT_TRUE(anyFacingPair(d, std::vector<char>{1, 0}, std::vector<char>{0, 1}));
+}
+
 TEST(Enclosure, APanelBetweenTheLampAndTheFloor) {
   const std::vector<PlanarSurface> s = {
       PlanarSurface::polygon(horizontal(-0.5, 0.5, -0.5, 0.5, 2.5, false)),  // lamp
