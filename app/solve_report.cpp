@@ -51,6 +51,8 @@ Json interreflectionFigures(const IndirectSolution& s, double elementSize) {
                                                 : Json{{"points", s.gather.points},
                                                        {"triangles", s.gather.triangles},
                                                        {"rounds", s.gather.rounds},
+                                                       {"near_points", s.gather.nearPoints},
+                                                       {"near_rounds", s.gather.nearRounds},
                                                        {"converged", s.gather.converged},
                                                        {"seconds", s.gather.seconds}}},
           {"balance",

@@ -8,7 +8,9 @@
 //   build/release/bench/isolux_bench_indirect_accuracy SCENE.json REFERENCE.csv
 //       [--element-size M] [--worst N] [--threads N] [--factors F]
 //       [--per-element P] [--tolerance T] [--gather-rays K (-1: exact)]
-//       [--steps K] [--near X] [--rounds R] [--piece-indirect 0|1] [--min-edge M]
+//       [--steps K] [--indirect-steps K] [--near X] [--rounds R] [--piece-indirect 0|1]
+//       [--min-edge M] [--near-depth D (0: no second pass)] [--near-ratio R]
+//       [--near-closeness C]
 //       [--there-rays K (the worst points' own gather; -1: exact)]
 //
 // Relative errors are over max(E_ref, 1% of the mean E_ref) of the total
@@ -96,6 +98,10 @@ int run(int argc, char** argv) {
     if (name == "--there-rays") thereRays = static_cast<int>(value);
     if (name == "--steps") options.gatherSteps = static_cast<int>(value);
     if (name == "--near") options.gatherNear = value;
+    if (name == "--near-depth") options.nearField.depth = static_cast<int>(value);
+    if (name == "--near-ratio") options.nearField.ratio = value;
+    if (name == "--near-closeness") options.nearField.closeness = value;
+    if (name == "--indirect-steps") options.gatherIndirectSteps = static_cast<int>(value);
     if (name == "--piece-indirect") options.gatherPieceIndirect = value != 0;
     if (name == "--rounds") options.refinement.maxRounds = static_cast<int>(value);
     if (name == "--min-edge") options.refinement.minEdge = value;

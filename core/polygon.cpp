@@ -48,6 +48,31 @@ double polygonDiameter(std::span<const Vec3d> vertices) {
   return std::sqrt(d2);
 }
 
+namespace {
+
+double distanceToSegment(const Vec3d& p, const Vec3d& a, const Vec3d& b) {
+  const Vec3d ab = b - a;
+  const double l2 = lengthSquared(ab);
+  const double t = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return length(p - (a + t * ab));
+}
+
+}  // namespace
+
+double distanceToTriangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+  // Inside the prism over the triangle: the distance to its plane; else the
+  // closest point is on an edge.
+  const Vec3d n = cross(b - a, c - a);
+  const double n2 = lengthSquared(n);
+  if (n2 > 0) {
+    const bool inside = dot(cross(b - a, p - a), n) >= 0 && dot(cross(c - b, p - b), n) >= 0 &&
+                        dot(cross(a - c, p - c), n) >= 0;
+    if (inside) return std::abs(dot(p - a, n)) / std::sqrt(n2);
+  }
+  return std::min(
+      {distanceToSegment(p, a, b), distanceToSegment(p, b, c), distanceToSegment(p, c, a)});
+}
+
 bool isConvex(std::span<const Vec3d> vertices) {
   const Vec3d normal = newellNormal(vertices);
   const std::size_t count = vertices.size();

@@ -26,6 +26,10 @@ Vec3d polygonCentroid(std::span<const Vec3d> vertices);
 // The largest distance between two vertices.
 double polygonDiameter(std::span<const Vec3d> vertices);
 
+// The distance from p to the closest point of the (filled) triangle abc;
+// a degenerate triangle is its longest edge.
+double distanceToTriangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c);
+
 // True when every interior angle turns the same way (seen along the normal).
 bool isConvex(std::span<const Vec3d> vertices);
 

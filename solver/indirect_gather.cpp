@@ -5,6 +5,7 @@
 #include <tbb/partitioner.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <numbers>
@@ -12,9 +13,61 @@
 
 #include "core/cancellation.h"
 #include "core/error.h"
+#include "core/polygon.h"
+#include "sampling/irradiance.h"
 #include "solver/ray_visibility.h"
 
 namespace isolux {
+
+namespace {
+
+// Quadrant i of triangle t's midpoint subdivision, oriented as t.
+SubPatch quadrant(const SubPatch& t, std::uint64_t i) {
+  const Vec3d ab = 0.5 * (t[0] + t[1]), bc = 0.5 * (t[1] + t[2]), ca = 0.5 * (t[2] + t[0]);
+  switch (i) {
+    case 0:
+      return {t[0], ab, ca};
+    case 1:
+      return {ab, t[1], bc};
+    case 2:
+      return {ca, bc, t[2]};
+    default:
+      return {ab, bc, ca};
+  }
+}
+
+double longestEdge(const SubPatch& t) {
+  return std::sqrt(std::max(
+      {lengthSquared(t[1] - t[0]), lengthSquared(t[2] - t[1]), lengthSquared(t[0] - t[2])}));
+}
+
+// A sub-triangle of a piece: the piece's index (element x steps^2 + piece),
+// how many halvings, and the quadrant taken at each (2 bits, the first
+// lowest).
+constexpr int kLevelBits = 4, kPathBits = 24;
+std::uint64_t subKey(std::uint64_t piece, std::uint64_t level, std::uint64_t path) {
+  return piece << (kLevelBits + kPathBits) | level << kPathBits | path;
+}
+std::uint64_t levelOf(std::uint64_t key) {
+  return (key >> kPathBits) & ((1u << kLevelBits) - 1);
+}
+SubPatch subTriangle(SubPatch t, std::uint64_t key) {
+  for (std::uint64_t l = 0; l < levelOf(key); ++l)
+    t = quadrant(t, (key >> (2 * l)) & 3u);
+  return t;
+}
+// The middle quadrant has its parent's centroid: the key of the coarsest
+// sub-triangle with the same centroid, so that each centroid is asked once.
+std::uint64_t centroidKey(std::uint64_t key) {
+  while (levelOf(key) > 0) {
+    const std::uint64_t last = 2 * (levelOf(key) - 1);
+    if (((key >> last) & 3u) != 3u) break;
+    key = (key & ~(std::uint64_t(3) << last)) - (std::uint64_t(1) << kPathBits);
+  }
+  return key;
+}
+
+}  // namespace
 
 IndirectGather::IndirectGather(const ElementMesh& mesh, std::span<const Rgb> reflected,
                                const ElementVisibility& visibility, GatherChildren children)
@@ -44,6 +97,179 @@ IndirectGather::IndirectGather(const ElementMesh& mesh, std::span<const Rgb> ref
     if (maxChannel(reflected_[j]) > 0) shooters_.push_back(j);
 }
 
+// Every shooter's shot, prepared for every surface, once for all calls
+// (the refinement asks six times: 0.65 s of set-up each on the office).
+void IndirectGather::prepare() const {
+  std::call_once(prepared_, [&] {
+    shots_.resize(shooters_.size());
+    tbb::parallel_for(std::size_t(0), shooters_.size(), [&](std::size_t k) {
+      const RadiosityElement& e = mesh_.elements[shooters_[k]];
+      const auto c = mesh_.corners(e);
+      shots_[k] =
+          visibility_.shot(PolygonEmitter{{c[0], c[1], c[2]}, e.normal, 1.0}, e.surface, mesh_);
+    });
+  });
+}
+
+std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
+                                                std::span<const int> surfaces,
+                                                const FineRadiosity& fine,
+                                                const NearField& near) const {
+  ISOLUX_CHECK_EQ(points.size(), surfaces.size());
+  ISOLUX_CHECK(near.depth >= 0 && 2 * near.depth <= kPathBits);
+  std::vector<Rgb> out(points.size());
+  if (children_.steps <= 0 || points.empty()) return out;
+  prepare();
+  const auto per = static_cast<std::size_t>(children_.steps * children_.steps);
+
+  // Per point, its close pieces (in shooter and piece order) and each one's
+  // sub-triangles with their kernels at the point.
+  struct Close {
+    std::size_t point, shooter, piece;  // piece: element x per + q
+    double kernel;                      // G of the whole piece, unoccluded
+    std::size_t firstLeaf, leaves;
+    double visible = 0;  // V
+  };
+  struct Leaf {
+    std::uint64_t key;
+    double kernel;
+  };
+  // The shooters of each surface (a run of shooters_: the elements are in
+  // surface order), their box and largest reach, to pass over far surfaces.
+  struct Run {
+    std::size_t begin = 0, end = 0;
+    Vec3d lower{1e300, 1e300, 1e300}, upper{-1e300, -1e300, -1e300};
+    double reach = 0;  // m^2
+  };
+  std::vector<Run> runs(mesh_.surfaceCount());
+  for (std::size_t k = 0; k < shooters_.size(); ++k) {
+    const RadiosityElement& e = mesh_.elements[shooters_[k]];
+    Run& run = runs[static_cast<std::size_t>(e.surface)];
+    if (run.end == 0) run.begin = k;
+    run.end = k + 1;
+    run.reach = std::max(run.reach, reach_[shooters_[k]]);
+    for (const Vec3d& c : mesh_.corners(e)) {
+      run.lower = {std::min(run.lower.x, c.x), std::min(run.lower.y, c.y),
+                   std::min(run.lower.z, c.z)};
+      run.upper = {std::max(run.upper.x, c.x), std::max(run.upper.y, c.y),
+                   std::max(run.upper.z, c.z)};
+    }
+  }
+  std::vector<std::vector<Close>> closeAt(points.size());
+  std::vector<std::vector<Leaf>> leavesAt(points.size());
+  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t v) {
+    const Vec3d& x = points[v];
+    const Vec3d& n = mesh_.normals[static_cast<std::size_t>(surfaces[v])];
+    std::vector<std::pair<SubPatch, std::uint64_t>> stack;
+    for (const Run& run : runs) {
+      const Vec3d outside{std::max({run.lower.x - x.x, 0.0, x.x - run.upper.x}),
+                          std::max({run.lower.y - x.y, 0.0, x.y - run.upper.y}),
+                          std::max({run.lower.z - x.z, 0.0, x.z - run.upper.z})};
+      if (run.end == run.begin || lengthSquared(outside) >= run.reach) continue;
+      for (std::size_t k = run.begin; k < run.end; ++k) {
+        const std::size_t j = shooters_[k];
+        const RadiosityElement& e = mesh_.elements[j];
+        if (e.surface == surfaces[v] || lengthSquared(x - e.centroid) >= reach_[j]) continue;
+        // Its pieces are its shape at 1 / steps: none is close when the
+        // element is not.
+        const auto c = mesh_.corners(e);
+        if (distanceToTriangle(x, c[0], c[1], c[2]) >=
+            near.closeness * longestEdge(c) / children_.steps)
+          continue;
+        const std::vector<SubPatch> pieces =
+            subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, children_.steps);
+        for (std::size_t q = 0; q < per; ++q) {
+          const SubPatch& t = pieces[q];
+          if (distanceToTriangle(x, t[0], t[1], t[2]) >= near.closeness * longestEdge(t)) continue;
+          const double g = polygonFactor(t, e.normal, x, n);
+          if (!(g > near.smallest * std::numbers::pi)) continue;
+          Close close{v, k, j * per + q, g, leavesAt[v].size(), 0};
+          stack.assign(1, {t, subKey(close.piece, 0, 0)});
+          while (!stack.empty()) {
+            const auto [sub, key] = stack.back();
+            stack.pop_back();
+            const std::uint64_t level = levelOf(key);
+            if (level == static_cast<std::uint64_t>(near.depth) ||
+                longestEdge(sub) <= near.ratio * distanceToTriangle(x, sub[0], sub[1], sub[2])) {
+              leavesAt[v].push_back({centroidKey(key), polygonFactor(sub, e.normal, x, n)});
+              continue;
+            }
+            for (std::uint64_t i = 4; i-- > 0;)
+              stack.push_back({quadrant(sub, i), key + (i << (2 * level)) + (1ull << kPathBits)});
+          }
+          close.leaves = leavesAt[v].size() - close.firstLeaf;
+          closeAt[v].push_back(close);
+        }
+      }
+    }
+  });
+
+  // Every sub-triangle once, its radiosity from `fine`.
+  std::vector<std::uint64_t> keys;
+  for (const std::vector<Leaf>& leaves : leavesAt)
+    for (const Leaf& l : leaves)
+      keys.push_back(l.key);
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<Vec3d> centroids(keys.size());
+  std::vector<int> on(keys.size());
+  tbb::parallel_for(std::size_t(0), keys.size(), [&](std::size_t i) {
+    const std::size_t piece = keys[i] >> (kLevelBits + kPathBits);
+    const RadiosityElement& e = mesh_.elements[piece / per];
+    const auto c = mesh_.corners(e);
+    const SubPatch t = subTriangle(
+        subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, children_.steps)[piece % per], keys[i]);
+    centroids[i] = (t[0] + t[1] + t[2]) / 3.0;
+    on[i] = e.surface;
+  });
+  const std::vector<Rgb> radiosity = keys.empty() ? std::vector<Rgb>{} : fine(centroids, on);
+  ISOLUX_CHECK_EQ(radiosity.size(), keys.size());
+
+  // Each close piece's visible fraction at its points: its shot once.
+  std::vector<Close*> byPiece;
+  for (std::vector<Close>& close : closeAt)
+    for (Close& c : close)
+      byPiece.push_back(&c);
+  std::stable_sort(byPiece.begin(), byPiece.end(),
+                   [](const Close* a, const Close* b) { return a->piece < b->piece; });
+  std::vector<std::size_t> groups;  // where each piece's run starts
+  for (std::size_t i = 0; i < byPiece.size(); ++i)
+    if (i == 0 || byPiece[i]->piece != byPiece[i - 1]->piece) groups.push_back(i);
+  groups.push_back(byPiece.size());
+  tbb::parallel_for(std::size_t(0), groups.size() - 1, [&](std::size_t g) {
+    const Close& first = *byPiece[groups[g]];
+    const RadiosityElement& e = mesh_.elements[first.piece / per];
+    const auto c = mesh_.corners(e);
+    const SubPatch t =
+        subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, children_.steps)[first.piece % per];
+    const PolygonEmitter piece{{t[0], t[1], t[2]}, e.normal, 1.0};
+    std::unique_ptr<ShotVisibility> shot = shots_[first.shooter]->part(piece);
+    if (!shot) shot = visibility_.shot(piece, e.surface, mesh_);
+    for (std::size_t i = groups[g]; i < groups[g + 1]; ++i) {
+      Close& close = *byPiece[i];
+      const int surface = surfaces[close.point];
+      const ReceivingPoint receiver{points[close.point],
+                                    mesh_.normals[static_cast<std::size_t>(surface)], surface,
+                                    points.subspan(close.point, 1)};
+      close.visible = std::clamp(shot->factorAt(receiver) / close.kernel, 0.0, 1.0);
+    }
+  });
+
+  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t v) {
+    for (const Close& close : closeAt[v]) {
+      if (!(close.visible > 0)) continue;
+      Rgb sum = children_.reflected[close.piece] * (-close.kernel);
+      for (std::size_t l = close.firstLeaf; l < close.firstLeaf + close.leaves; ++l) {
+        const Leaf& leaf = leavesAt[v][l];
+        const auto at = std::lower_bound(keys.begin(), keys.end(), leaf.key) - keys.begin();
+        sum = sum + radiosity[static_cast<std::size_t>(at)] * leaf.kernel;
+      }
+      out[v] = out[v] + sum * (close.visible / std::numbers::pi);
+    }
+  });
+  return out;
+}
+
 std::vector<Rgb> IndirectGather::at(std::span<const Vec3d> points,
                                     std::span<const int> surfaces) const {
   ISOLUX_CHECK_EQ(points.size(), surfaces.size());
@@ -59,17 +285,7 @@ std::vector<Rgb> IndirectGather::at(std::span<const Vec3d> points,
   std::vector<char> receivers(mesh_.surfaceCount(), 0);
   for (int s : surfaces)
     receivers[static_cast<std::size_t>(s)] = 1;
-  // Every shooter's shot, prepared for every surface, once for all calls
-  // (the refinement asks six times: 0.65 s of set-up each on the office).
-  std::call_once(prepared_, [&] {
-    shots_.resize(shooters_.size());
-    tbb::parallel_for(std::size_t(0), shooters_.size(), [&](std::size_t k) {
-      const RadiosityElement& e = mesh_.elements[shooters_[k]];
-      const auto c = mesh_.corners(e);
-      shots_[k] =
-          visibility_.shot(PolygonEmitter{{c[0], c[1], c[2]}, e.normal, 1.0}, e.surface, mesh_);
-    });
-  });
+  prepare();
   std::vector<std::unique_ptr<ShotVisibility>> subBatch;
   const std::size_t per =
       children_.steps > 0 ? static_cast<std::size_t>(children_.steps * children_.steps) : 0;

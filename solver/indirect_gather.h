@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -45,6 +46,33 @@ struct GatherChildren {
   double near = 1.5;
 };
 
+// The near field's second pass (IndirectGather::nearCorrection, item "near
+// field, second pass" in docs/radiosity.md). A point a few centimetres from
+// another surface (a wall under the ceiling) takes about half its light
+// from that surface's strip a few times its distance wide: 86% of the
+// ceiling's share, 2.5 cm under it, from the first 18 cm (one piece). A
+// piece's one radiosity, from its centroid, misses how the strip changes
+// across it: by a room's concave edge both sides darken towards the edge
+// (the wall's band above the panels' plane has no direct light, and the
+// ceiling by the wall sees mostly that band), and the piece is too bright
+// for the points closest to it (the office's window wall 2.5 cm under the
+// ceiling +6.7%). Close to a point, a piece is integrated instead over
+// sub-triangles halved until each is smaller than `ratio` x its distance
+// from the point (at most `depth` halvings), each of the radiosity at its
+// centroid from the first pass's fields.
+struct NearField {
+  double closeness = 1.0;  // pieces closer than this x their longest edge
+  double ratio = 2.0;
+  int depth = 3;
+  // Pieces of a smaller form factor from the point are left as they are.
+  double smallest = 0.005;
+};
+
+// The radiosity (W/m^2 per channel) at points of the surfaces, e.g. rho
+// (E_dir + E_ind) with E_ind from the first pass's fields.
+using FineRadiosity =
+    std::function<std::vector<Rgb>(std::span<const Vec3d> points, std::span<const int> surfaces)>;
+
 class IndirectGather {
  public:
   // `reflected`: per element of `mesh`, its reflected radiosity B_j (W/m^2
@@ -64,6 +92,18 @@ class IndirectGather {
   // from two threads at once.
   std::vector<Rgb> at(std::span<const Vec3d> points, std::span<const int> surfaces) const;
 
+  // What E_ind at each point gains when the pieces of other surfaces
+  // close to it (NearField) are integrated finely, each sub-triangle of
+  // the radiosity `fine` gives at its centroid, instead of as one of its
+  // piece's radiosity: per close piece q of shooter j, V_q (sum over its
+  // sub-triangles t of B_t G_t - B_q G_q) / pi, with G the exact kernel
+  // unoccluded (it adds up over the sub-triangles: B_t = B_q gives 0) and
+  // V_q = the piece's visible factor over its unoccluded one at the point
+  // (the piece's shadow rays). Zero without children. `fine` is called once,
+  // with each sub-triangle once. Deterministic; not counted in gathered().
+  std::vector<Rgb> nearCorrection(std::span<const Vec3d> points, std::span<const int> surfaces,
+                                  const FineRadiosity& fine, const NearField& near = {}) const;
+
   std::size_t gathered() const { return gathered_; }
   // The elements with light: the factors each point costs.
   std::size_t shooters() const { return shooters_.size(); }
@@ -79,6 +119,7 @@ class IndirectGather {
   mutable std::size_t gathered_ = 0;
   // Per shooter, its shot (prepared for every surface at the first call).
   mutable std::vector<std::unique_ptr<ShotVisibility>> shots_;
+  void prepare() const;
   mutable std::once_flag prepared_;
 };
 

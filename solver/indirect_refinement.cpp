@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <utility>
 
@@ -12,6 +13,14 @@
 namespace isolux {
 
 namespace {
+
+// The near field's rounds (FieldCorrection): at most this share of the
+// points on top of the first pass's.
+constexpr double kNearShare = 0.1;
+
+Rgb nonNegative(const Rgb& v) {
+  return {std::max(v.r, 0.0), std::max(v.g, 0.0), std::max(v.b, 0.0)};
+}
 
 // How far towards its triangles' centroids a boundary node is gathered.
 constexpr double kInset = 0.05;
@@ -47,6 +56,8 @@ struct Surface {
   // Per triangle, the largest miss found at its centroid (an element) or at
   // its nodes made in the last round (W/m^2, luminance).
   std::vector<double> misses;
+  // The nodes gathered, and where.
+  std::vector<std::pair<std::size_t, Vec3d>> gathered;
 
   const Vec2d& point(int v) const { return points[static_cast<std::size_t>(v)]; }
   Vec2d centroid(const std::array<int, 3>& t) const {
@@ -333,8 +344,13 @@ void flagAroundMisses(Surface& s, std::size_t firstNew, double tolerance) {
     }
 }
 
+// The values at points of the surfaces: the gather's, or with the near
+// field's second pass added.
+using Evaluate =
+    std::function<std::vector<Rgb>(std::span<const Vec3d> points, std::span<const int> surfaces)>;
+
 // Gathers every request, all surfaces at once, and stores the values.
-void gatherAll(std::vector<Surface>& surfaces, const IndirectGather& gather) {
+void gatherAll(std::vector<Surface>& surfaces, const Evaluate& gather) {
   std::vector<Request> requests;
   for (Surface& s : surfaces)
     addRequests(s, requests);
@@ -344,49 +360,22 @@ void gatherAll(std::vector<Surface>& surfaces, const IndirectGather& gather) {
     points.push_back(r.point);
     on.push_back(static_cast<int>(r.surface));
   }
-  const std::vector<Rgb> values = gather.at(points, on);
+  const std::vector<Rgb> values = gather(points, on);
   for (std::size_t i = 0; i < requests.size(); ++i) {
     Surface& s = surfaces[requests[i].surface];
     s.values[requests[i].node] = values[i];
     s.valueKnown[requests[i].node] = 1;
+    s.gathered.push_back({requests[i].node, requests[i].point});
   }
 }
 
-}  // namespace
-
-RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const Rgb> elementValues,
-                                      std::span<const Rgb> elementDirect,
-                                      const IndirectGather& gather,
-                                      const IndirectRefinementOptions& options) {
-  ISOLUX_CHECK_EQ(elementValues.size(), mesh.elements.size());
-  ISOLUX_CHECK_EQ(elementDirect.size(), mesh.elements.size());
-  ISOLUX_CHECK(options.minEdge > 0 && options.tolerance > 0);
-  RefinedIndirect out;
-  const std::size_t byFactors = static_cast<std::size_t>(
-      options.maxFactors / static_cast<double>(std::max<std::size_t>(gather.shooters(), 1)));
-  const std::size_t maxPoints =
-      std::min(options.maxPoints > 0 ? options.maxPoints
-                                     : 18 * std::max<std::size_t>(mesh.elements.size(), 1),
-               byFactors);
-  const std::size_t before = gather.gathered();
-  std::vector<Surface> surfaces;
-  for (std::size_t s = 0; s < mesh.surfaceCount(); ++s)
-    surfaces.push_back(startSurface(mesh, s, elementValues, elementDirect));
-  gatherAll(surfaces, gather);
-  for (Surface& s : surfaces) {
-    // The floor, from the vertices' mean; the elements' checks.
-    double sum = 0;
-    for (const Rgb& v : s.values)
-      sum += luminance(v);
-    s.floor =
-        s.values.empty() ? 0 : options.floorFraction * sum / static_cast<double>(s.values.size());
-    const std::size_t first = mesh.firstElement[s.index];
-    flagElements(s, elementValues.subspan(first, s.triangles.size()),
-                 elementDirect.subspan(first, s.triangles.size()), options.tolerance);
-  }
-
-  for (int round = 0; round < options.maxRounds && gather.gathered() - before < maxPoints;
-       ++round) {
+// Up to maxRounds rounds of cuts and gathers (`evaluate`), while used()
+// (the points gathered so far) is under maxPoints; the rounds run.
+int refineRounds(std::vector<Surface>& surfaces, const Evaluate& evaluate,
+                 const IndirectRefinementOptions& options, int maxRounds,
+                 const std::function<std::size_t()>& used, std::size_t maxPoints) {
+  int rounds = 0;
+  for (int round = 0; round < maxRounds && used() < maxPoints; ++round) {
     // Within the budget, by miss over allowance times longest edge (then
     // the largest): a jump that no triangle can follow (a panel's edge)
     // must not take the points that coarser misses elsewhere need, nor may
@@ -407,7 +396,7 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
         if (cuttable(surfaces[i], k, options))
           flags.push_back(
               {surfaces[i].longestEdge(surfaces[i].triangles[k]), surfaces[i].severity[k], i, k});
-    const std::size_t affordable = (maxPoints - (gather.gathered() - before)) / 2;
+    const std::size_t affordable = (maxPoints - used()) / 2;
     if (flags.size() > affordable) {
       std::sort(flags.begin(), flags.end(), [](const Flag& a, const Flag& b) {
         const double wa = a.severity * a.size, wb = b.severity * b.size;
@@ -426,24 +415,124 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
       cut = refineOnce(s, options) || cut;
     }
     if (!cut) break;
-    gatherAll(surfaces, gather);
+    gatherAll(surfaces, evaluate);
     for (std::size_t i = 0; i < surfaces.size(); ++i)
       flagAroundMisses(surfaces[i], firstNew[i], options.tolerance);
-    out.rounds = round + 1;
+    rounds = round + 1;
+  }
+  return rounds;
+}
+
+}  // namespace
+
+RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const Rgb> elementValues,
+                                      std::span<const Rgb> elementDirect,
+                                      const IndirectGather& gather,
+                                      const IndirectRefinementOptions& options,
+                                      const FieldCorrection& correction) {
+  ISOLUX_CHECK_EQ(elementValues.size(), mesh.elements.size());
+  ISOLUX_CHECK_EQ(elementDirect.size(), mesh.elements.size());
+  ISOLUX_CHECK(options.minEdge > 0 && options.tolerance > 0);
+  RefinedIndirect out;
+  const std::size_t byFactors = static_cast<std::size_t>(
+      options.maxFactors / static_cast<double>(std::max<std::size_t>(gather.shooters(), 1)));
+  const std::size_t maxPoints =
+      std::min(options.maxPoints > 0 ? options.maxPoints
+                                     : 18 * std::max<std::size_t>(mesh.elements.size(), 1),
+               byFactors);
+  const std::size_t before = gather.gathered();
+  std::vector<Surface> surfaces;
+  for (std::size_t s = 0; s < mesh.surfaceCount(); ++s)
+    surfaces.push_back(startSurface(mesh, s, elementValues, elementDirect));
+  const Evaluate gathered = [&](std::span<const Vec3d> points, std::span<const int> on) {
+    return gather.at(points, on);
+  };
+  gatherAll(surfaces, gathered);
+  for (Surface& s : surfaces) {
+    // The floor, from the vertices' mean; the elements' checks.
+    double sum = 0;
+    for (const Rgb& v : s.values)
+      sum += luminance(v);
+    s.floor =
+        s.values.empty() ? 0 : options.floorFraction * sum / static_cast<double>(s.values.size());
+    const std::size_t first = mesh.firstElement[s.index];
+    flagElements(s, elementValues.subspan(first, s.triangles.size()),
+                 elementDirect.subspan(first, s.triangles.size()), options.tolerance);
+  }
+
+  const auto used = [&] { return gather.gathered() - before; };
+  out.rounds = refineRounds(surfaces, gathered, options, options.maxRounds, used, maxPoints);
+
+  const auto fieldsOf = [&] {
+    std::vector<IndirectField> built;
+    for (const Surface& s : surfaces) {
+      const double estimate =
+          s.misses.empty() ? 0 : *std::max_element(s.misses.begin(), s.misses.end());
+      const auto noFeet = std::vector<std::vector<Vec3d>>{};
+      built.emplace_back(s.frame, s.points, s.values, s.triangles,
+                         s.index < mesh.darkFeet.size() ? mesh.darkFeet[s.index] : noFeet,
+                         estimate);
+    }
+    return built;
+  };
+  if (correction) {
+    // The second pass at every node so far, with the first pass's fields;
+    // then where the correction is not linear across a triangle (by more
+    // than the tolerance, as a miss), more rounds with it, on a budget of
+    // their own (kNearShare of the points).
+    const std::vector<IndirectField> first = fieldsOf();
+    std::vector<Vec3d> points;
+    std::vector<int> on;
+    for (const Surface& s : surfaces)
+      for (const auto& [node, at] : s.gathered) {
+        points.push_back(at);
+        on.push_back(static_cast<int>(s.index));
+      }
+    const std::vector<Rgb> added = correction(points, on, first);
+    ISOLUX_CHECK_EQ(added.size(), points.size());
+    std::size_t i = 0;
+    for (Surface& s : surfaces) {
+      std::vector<double> change(s.points.size(), 0.0);
+      for (const auto& [node, at] : s.gathered) {
+        change[node] = luminance(added[i]);
+        s.values[node] = nonNegative(s.values[node] + added[i++]);
+      }
+      s.flagged.assign(s.triangles.size(), 0);
+      s.severity.assign(s.triangles.size(), 0.0);
+      for (std::size_t k = 0; k < s.triangles.size(); ++k) {
+        double mean = 0;
+        for (int v : s.triangles[k])
+          mean += change[static_cast<std::size_t>(v)] / 3;
+        for (int v : s.triangles[k]) {
+          const auto n = static_cast<std::size_t>(v);
+          const double allowed =
+              options.tolerance * std::max(luminance(s.values[n]) + s.direct[n], s.floor);
+          const double miss = std::abs(change[n] - mean);
+          const double severity = allowed > 0 ? miss / allowed : (miss > 0 ? 1e300 : 0);
+          s.severity[k] = std::max(s.severity[k], severity);
+        }
+        s.flagged[k] = s.severity[k] > 1 ? 1 : 0;
+      }
+    }
+    // A new node: the first pass's field there (refined to the tolerance
+    // where the gather is not linear: no new gather) and the correction.
+    const Evaluate corrected = [&](std::span<const Vec3d> at, std::span<const int> where) {
+      out.nearPoints += at.size();
+      std::vector<Rgb> v = correction(at, where, first);
+      for (std::size_t k = 0; k < v.size(); ++k)
+        v[k] = nonNegative(first[static_cast<std::size_t>(where[k])].channelsAt(at[k]) + v[k]);
+      return v;
+    };
+    out.nearRounds = refineRounds(
+        surfaces, corrected, options, options.maxRounds, [&] { return out.nearPoints; },
+        static_cast<std::size_t>(kNearShare * static_cast<double>(maxPoints)));
   }
   for (const Surface& s : surfaces)
     for (std::size_t k = 0; k < s.triangles.size() && out.converged; ++k)
       out.converged = !cuttable(s, k, options);
-
-  for (Surface& s : surfaces) {
-    const double estimate =
-        s.misses.empty() ? 0 : *std::max_element(s.misses.begin(), s.misses.end());
+  out.fields = fieldsOf();
+  for (const Surface& s : surfaces)
     out.triangles += s.triangles.size();
-    const auto noFeet = std::vector<std::vector<Vec3d>>{};
-    out.fields.emplace_back(
-        s.frame, std::move(s.points), std::move(s.values), std::move(s.triangles),
-        s.index < mesh.darkFeet.size() ? mesh.darkFeet[s.index] : noFeet, estimate);
-  }
   out.points = gather.gathered() - before;
   return out;
 }

@@ -47,6 +47,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -78,8 +79,18 @@ struct RefinedIndirect {
   std::size_t points = 0;             // gathered
   std::size_t triangles = 0;          // in all the fields
   int rounds = 0;                     // refinement rounds run (0: the elements' vertices only)
+  int nearRounds = 0;                 // and with the FieldCorrection,
+  std::size_t nearPoints = 0;         // its new nodes (not gathered)
   bool converged = true;              // no triangle left to cut but at minEdge
 };
+
+// A second pass over the final fields' nodes: what to add to the value
+// gathered at each (points[i] on surface surfaces[i]), given the first
+// pass's fields of every surface (solveIndirect: the near field,
+// IndirectGather::nearCorrection). A node's value is kept at least 0.
+using FieldCorrection =
+    std::function<std::vector<Rgb>(std::span<const Vec3d> points, std::span<const int> surfaces,
+                                   std::span<const IndirectField> fields)>;
 
 // The fields of every surface of `mesh`. `elementValues` and
 // `elementDirect`: E_ind and E_dir at each element's centroid from the
@@ -87,6 +98,7 @@ struct RefinedIndirect {
 RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const Rgb> elementValues,
                                       std::span<const Rgb> elementDirect,
                                       const IndirectGather& gather,
-                                      const IndirectRefinementOptions& options);
+                                      const IndirectRefinementOptions& options,
+                                      const FieldCorrection& correction = {});
 
 }  // namespace isolux

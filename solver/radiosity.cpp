@@ -119,6 +119,33 @@ double worstRatio(const Rgb& unshot, const Rgb& injected) {
 // order): their centroids and the direct irradiance there, from `direct`
 // when given, else from the emitters' own polygons (shooters [0,
 // emitters)) through the visibility.
+// E_dir at points of the surfaces: the given direct light, or the emitters'
+// shots (the first `emitters` shooters).
+std::vector<Rgb> directAt(std::span<const RadiositySurface> surfaces, const ElementMesh& mesh,
+                          std::span<const Shooter> shooters, std::size_t emitters,
+                          const ElementVisibility& visibility, const DirectIrradiance* direct,
+                          std::span<const Vec3d> points, std::span<const int> on) {
+  std::vector<Rgb> out(points.size());
+  if (direct) {
+    tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t q) {
+      out[q] = (*direct)(static_cast<std::size_t>(on[q]), points[q]);
+    });
+    return out;
+  }
+  for (std::size_t k = 0; k < emitters; ++k) {
+    const Shooter& emitter = shooters[k];
+    const Rgb exitance = surfaces[static_cast<std::size_t>(emitter.surface)].radiance * kPi;
+    const auto shot = visibility.shot(emitter.polygon, emitter.surface, mesh);
+    tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t q) {
+      const ReceivingPoint receiver{points[q], mesh.normals[static_cast<std::size_t>(on[q])], on[q],
+                                    points.subspan(q, 1)};
+      const double f = shot->factorAt(receiver) / kPi;
+      if (f > 0) out[q] += exitance * f;
+    });
+  }
+  return out;
+}
+
 struct Pieces {
   std::vector<Vec3d> centroids;
   std::vector<int> surfaces;
@@ -140,25 +167,8 @@ Pieces piecesOf(std::span<const RadiositySurface> surfaces, const ElementMesh& m
       out.surfaces[i * per + q] = mesh.elements[i].surface;
     }
   });
-  out.direct.resize(n * per);
-  if (direct) {
-    tbb::parallel_for(std::size_t(0), n * per, [&](std::size_t q) {
-      out.direct[q] = (*direct)(static_cast<std::size_t>(out.surfaces[q]), out.centroids[q]);
-    });
-    return out;
-  }
-  for (std::size_t k = 0; k < emitters; ++k) {
-    const Shooter& emitter = shooters[k];
-    const Rgb exitance = surfaces[static_cast<std::size_t>(emitter.surface)].radiance * kPi;
-    const auto shot = visibility.shot(emitter.polygon, emitter.surface, mesh);
-    tbb::parallel_for(std::size_t(0), n * per, [&](std::size_t q) {
-      const ReceivingPoint receiver{out.centroids[q],
-                                    mesh.normals[static_cast<std::size_t>(out.surfaces[q])],
-                                    out.surfaces[q], std::span<const Vec3d>(&out.centroids[q], 1)};
-      const double f = shot->factorAt(receiver) / kPi;
-      if (f > 0) out.direct[q] += exitance * f;
-    });
-  }
+  out.direct =
+      directAt(surfaces, mesh, shooters, emitters, visibility, direct, out.centroids, out.surfaces);
   return out;
 }
 
@@ -438,14 +448,35 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
     const IndirectGather gather(mesh, reflected, *gatherVisibility, std::move(children));
     IndirectRefinementOptions refinement = options.refinement;
     if (!(refinement.minEdge > 0)) refinement.minEdge = options.elementSize / 32;
+    // The near field's second pass (NearField, solver/indirect_gather.h):
+    // the pieces close to a node, finely, with E_ind from the first pass's
+    // fields and E_dir at each sub-triangle.
+    FieldCorrection nearField;
+    if (options.nearField.depth > 0 && options.gatherSteps > 0) {
+      nearField = [&](std::span<const Vec3d> points, std::span<const int> on,
+                      std::span<const IndirectField> fields) {
+        const FineRadiosity fine = [&](std::span<const Vec3d> at, std::span<const int> where) {
+          std::vector<Rgb> b = directAt(surfaces, mesh, shooters, firstElementShooter, *visibility,
+                                        direct, at, where);
+          tbb::parallel_for(std::size_t(0), b.size(), [&](std::size_t i) {
+            const auto s = static_cast<std::size_t>(where[i]);
+            b[i] = surfaces[s].reflectance * (b[i] + fields[s].channelsAt(at[i]));
+          });
+          return b;
+        };
+        return gather.nearCorrection(points, on, fine, options.nearField);
+      };
+    }
     RefinedIndirect refined =
-        refinedIndirectFields(mesh, out.indirect, out.direct, gather, refinement);
+        refinedIndirectFields(mesh, out.indirect, out.direct, gather, refinement, nearField);
     out.fields = std::move(refined.fields);
     out.gather = {
         refined.points,
         piecePoints,
         refined.triangles,
         refined.rounds,
+        refined.nearPoints,
+        refined.nearRounds,
         refined.converged,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - gatherStart).count()};
   } else {

@@ -85,6 +85,9 @@ struct RadiosityOptions {
   // cost more than 0.3 x refinement.maxFactors (a scene of many elements).
   bool gatherPieceIndirect = true;
   int gatherIndirectSteps = 2;
+  // The near field's second pass over the refined fields' nodes
+  // (NearField, solver/indirect_gather.h); depth 0: none.
+  NearField nearField;
   // Each shooter's factors to every element are kept from its first shot
   // for its later ones, up to this many bytes in all (8 per element per
   // shooter: the office's 2,300 shooters 42 MB; the corridor's 8,872
@@ -143,9 +146,13 @@ struct IndirectSolution {
   // The final gather (all 0 without it): the refinement's points, and
   // those gathered for the pieces' E_ind (RadiosityOptions::
   // gatherPieceIndirect: gatherSteps^2 per element, before the refinement).
+  // The near field's second pass (RadiosityOptions::nearField): its
+  // rounds and their nodes (evaluated, not gathered).
   struct Gather {
     std::size_t points = 0, pieces = 0, triangles = 0;
     int rounds = 0;
+    std::size_t nearPoints = 0;
+    int nearRounds = 0;
     bool converged = false;
     double seconds = 0;
   } gather;

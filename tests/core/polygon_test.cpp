@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace isolux {
 namespace {
@@ -79,6 +81,34 @@ TEST(Polygon, PlanarityToleranceIsRelativeToSize) {
     EXPECT_TRUE(checkPolygon(ok)) << s;
     EXPECT_EQ(checkPolygon(bad).defect, PolygonDefect::kNonPlanar) << s;
   }
+}
+
+// Against a dense sampling of the triangle (barycentric lattice of spacing
+// h): the true distance is at most the sampled one and at least it less h.
+TEST(Polygon, DistanceToTriangleAgainstSampling) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  constexpr int kSteps = 400;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3d a{u(random), u(random), u(random)}, b{u(random), u(random), u(random)},
+        c{u(random), u(random), u(random)};
+    const Vec3d p{2 * u(random), 2 * u(random), 2 * u(random)};
+    double sampled = 1e300;
+    for (int i = 0; i <= kSteps; ++i)
+      for (int j = 0; i + j <= kSteps; ++j) {
+        const double s = double(i) / kSteps, t = double(j) / kSteps;
+        sampled = std::min(sampled, length(p - (a + s * (b - a) + t * (c - a))));
+      }
+    const double h = std::max({length(b - a), length(c - a), length(c - b)}) / kSteps;
+    const double d = distanceToTriangle(p, a, b, c);
+    EXPECT_LE(d, sampled + 1e-12) << trial;
+    EXPECT_GE(d, sampled - h) << trial;
+  }
+  // On the plane inside: 0; above the interior: the height; a degenerate
+  // triangle: its segment.
+  EXPECT_DOUBLE_EQ(distanceToTriangle({0.2, 0.2, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}), 0.0);
+  EXPECT_DOUBLE_EQ(distanceToTriangle({0.2, 0.2, -3}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}), 3.0);
+  EXPECT_DOUBLE_EQ(distanceToTriangle({0.5, 2, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}), 2.0);
 }
 
 }  // namespace

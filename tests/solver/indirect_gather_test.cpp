@@ -457,5 +457,63 @@ TEST(IndirectRefinement, StopsAtItsBudget) {
       << capped.gather.rounds << " rounds";
 }
 
+// The second pass (FieldCorrection, the near field's in solveIndirect):
+// what it adds at the nodes goes into the fields; a uniform addition is
+// linear and cuts nothing more, a peak narrower than the elements is
+// followed by rounds of its own, on nodes it evaluates (not gathered).
+TEST(IndirectRefinement, ACorrectionIsAddedAndFollowedWhereItIsNotLinear) {
+  const auto scene = test::furnishedCorner();
+  RadiosityOptions options;
+  options.elementSize = 0.5;
+  options.gatherSteps = 0;
+  const IndirectSolution solved = solveIndirect(scene, options);
+  const std::vector<Rgb> reflected = reflectedOf(scene, solved);
+  const auto visibility = chooseVisibility(scene, 2);
+  const IndirectGather gather(solved.mesh, reflected, *visibility);
+  IndirectRefinementOptions refinement = options.refinement;
+  refinement.minEdge = options.elementSize / 32;
+  const RefinedIndirect plain =
+      refinedIndirectFields(solved.mesh, solved.indirect, solved.direct, gather, refinement);
+  const Rgb uniform{1, 2, 3};
+  const FieldCorrection addUniform = [&](std::span<const Vec3d> points, std::span<const int>,
+                                         std::span<const IndirectField> fields) {
+    EXPECT_EQ(fields.size(), solved.mesh.surfaceCount());
+    return std::vector<Rgb>(points.size(), uniform);
+  };
+  const RefinedIndirect shifted = refinedIndirectFields(solved.mesh, solved.indirect, solved.direct,
+                                                        gather, refinement, addUniform);
+  EXPECT_EQ(shifted.nearRounds, 0);
+  EXPECT_EQ(shifted.nearPoints, 0u);
+  EXPECT_EQ(shifted.triangles, plain.triangles);
+  // A cone 0.2 m wide on the floor, off the elements' vertices.
+  const Vec3d peak{1.13, 0.87, 0};
+  auto cone = [&](const Vec3d& p) { return 50 * std::max(0.0, 1 - length(p - peak) / 0.2); };
+  const FieldCorrection addCone = [&](std::span<const Vec3d> points, std::span<const int> on,
+                                      std::span<const IndirectField>) {
+    std::vector<Rgb> out;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      out.push_back(grey(on[i] == 0 ? cone(points[i]) : 0.0));
+    return out;
+  };
+  const RefinedIndirect coned = refinedIndirectFields(solved.mesh, solved.indirect, solved.direct,
+                                                      gather, refinement, addCone);
+  EXPECT_GT(coned.nearRounds, 0);
+  EXPECT_GT(coned.nearPoints, 0u);
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> unit(0.02, 0.98);
+  for (int k = 0; k < 200; ++k) {
+    const std::size_t s = static_cast<std::size_t>(k % 3);
+    const Vec3d p = onQuad(scene[s].outer, unit(random), unit(random));
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(channel(shifted.fields[s].channelsAt(p), c),
+                  channel(plain.fields[s].channelsAt(p) + uniform, c), 1e-9)
+          << k;
+  }
+  // Measured: 47.3 of 50 at the peak; without the rounds (no budget) 29.8,
+  // the linear interpolant of the nodes around it.
+  const double added = coned.fields[0].at(peak) - plain.fields[0].at(peak);
+  EXPECT_GT(added, 40) << added;
+}
+
 }  // namespace
 }  // namespace isolux
