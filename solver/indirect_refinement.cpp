@@ -462,6 +462,13 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
 
   const auto used = [&] { return gather.gathered() - before; };
   out.rounds = refineRounds(surfaces, gathered, options, options.maxRounds, used, maxPoints);
+  const auto settled = [&] {
+    for (const Surface& s : surfaces)
+      for (std::size_t k = 0; k < s.triangles.size(); ++k)
+        if (cuttable(s, k, options)) return false;
+    return true;
+  };
+  out.converged = settled();
 
   const auto fieldsOf = [&] {
     std::vector<IndirectField> built;
@@ -526,10 +533,8 @@ RefinedIndirect refinedIndirectFields(const ElementMesh& mesh, std::span<const R
     out.nearRounds = refineRounds(
         surfaces, corrected, options, options.maxRounds, [&] { return out.nearPoints; },
         static_cast<std::size_t>(kNearShare * static_cast<double>(maxPoints)));
+    out.converged = out.converged && settled();
   }
-  for (const Surface& s : surfaces)
-    for (std::size_t k = 0; k < s.triangles.size() && out.converged; ++k)
-      out.converged = !cuttable(s, k, options);
   out.fields = fieldsOf();
   for (const Surface& s : surfaces)
     out.triangles += s.triangles.size();

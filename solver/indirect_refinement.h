@@ -81,7 +81,7 @@ struct RefinedIndirect {
   int rounds = 0;                     // refinement rounds run (0: the elements' vertices only)
   int nearRounds = 0;                 // and with the FieldCorrection,
   std::size_t nearPoints = 0;         // its new nodes (not gathered)
-  bool converged = true;              // no triangle left to cut but at minEdge
+  bool converged = true;              // no triangle left to cut but at minEdge (either pass)
 };
 
 // A second pass over the final fields' nodes: what to add to the value
