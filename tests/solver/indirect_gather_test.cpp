@@ -485,6 +485,15 @@ TEST(IndirectRefinement, ACorrectionIsAddedAndFollowedWhereItIsNotLinear) {
   EXPECT_EQ(shifted.nearRounds, 0);
   EXPECT_EQ(shifted.nearPoints, 0u);
   EXPECT_EQ(shifted.triangles, plain.triangles);
+  // Stopped by its budget the first pass has not converged, whatever the
+  // second finds (regression: the second pass's flags replaced the first's).
+  IndirectRefinementOptions capped = refinement;
+  capped.maxPoints = plain.points / 3;
+  ASSERT_FALSE(
+      refinedIndirectFields(solved.mesh, solved.indirect, solved.direct, gather, capped).converged);
+  EXPECT_FALSE(
+      refinedIndirectFields(solved.mesh, solved.indirect, solved.direct, gather, capped, addUniform)
+          .converged);
   // A cone 0.2 m wide on the floor, off the elements' vertices.
   const Vec3d peak{1.13, 0.87, 0};
   auto cone = [&](const Vec3d& p) { return 50 * std::max(0.0, 1 - length(p - peak) / 0.2); };
