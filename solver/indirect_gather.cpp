@@ -36,11 +36,6 @@ SubPatch quadrant(const SubPatch& t, std::uint64_t i) {
   }
 }
 
-double longestEdge(const SubPatch& t) {
-  return std::sqrt(std::max(
-      {lengthSquared(t[1] - t[0]), lengthSquared(t[2] - t[1]), lengthSquared(t[0] - t[2])}));
-}
-
 // A sub-triangle of a piece: the piece's index (element x steps^2 + piece),
 // how many halvings, and the quadrant taken at each (2 bits, the first
 // lowest).
@@ -84,11 +79,7 @@ IndirectGather::IndirectGather(const ElementMesh& mesh, std::span<const Rgb> ref
       for (std::size_t c = 0; c < per; ++c)
         sum = sum + children_.reflected[j * per + c];
       means_[j] = sum * (1.0 / static_cast<double>(per));
-      const auto corners = mesh.corners(mesh.elements[j]);
-      double longest = 0;
-      for (int e = 0; e < 3; ++e)
-        longest = std::max(longest, length(corners[static_cast<std::size_t>((e + 1) % 3)] -
-                                           corners[static_cast<std::size_t>(e)]));
+      const double longest = polygonDiameter(mesh.corners(mesh.elements[j]));
       reach_[j] = children_.near * longest * children_.near * longest;
     }
     reflected_ = means_;
@@ -174,13 +165,14 @@ std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
         // element is not.
         const auto c = mesh_.corners(e);
         if (distanceToTriangle(x, c[0], c[1], c[2]) >=
-            near.closeness * longestEdge(c) / children_.steps)
+            near.closeness * polygonDiameter(c) / children_.steps)
           continue;
         const std::vector<SubPatch> pieces =
             subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, children_.steps);
         for (std::size_t q = 0; q < per; ++q) {
           const SubPatch& t = pieces[q];
-          if (distanceToTriangle(x, t[0], t[1], t[2]) >= near.closeness * longestEdge(t)) continue;
+          if (distanceToTriangle(x, t[0], t[1], t[2]) >= near.closeness * polygonDiameter(t))
+            continue;
           const double g = polygonFactor(t, e.normal, x, n);
           if (!(g > near.smallest * std::numbers::pi)) continue;
           Close close{v, k, j * per + q, g, leavesAt[v].size(), 0};
@@ -190,7 +182,8 @@ std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
             stack.pop_back();
             const std::uint64_t level = levelOf(key);
             if (level == static_cast<std::uint64_t>(near.depth) ||
-                longestEdge(sub) <= near.ratio * distanceToTriangle(x, sub[0], sub[1], sub[2])) {
+                polygonDiameter(sub) <=
+                    near.ratio * distanceToTriangle(x, sub[0], sub[1], sub[2])) {
               leavesAt[v].push_back({centroidKey(key), polygonFactor(sub, e.normal, x, n)});
               continue;
             }

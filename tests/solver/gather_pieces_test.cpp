@@ -33,6 +33,34 @@ double longestEdge(const std::vector<Vec3d>& t) {
   return std::max({length(t[1] - t[0]), length(t[2] - t[1]), length(t[0] - t[2])});
 }
 
+// Radiosity f(p) on surface 0 of `mesh` (the floor), 0 elsewhere: per
+// element at its centroid, and per piece (steps x steps) at its centroid.
+struct FloorRadiosity {
+  std::vector<Rgb> centroids;
+  GatherChildren pieces;
+};
+template <typename F>
+FloorRadiosity floorRadiosity(const ElementMesh& mesh, int steps, double near, F f) {
+  FloorRadiosity out{{}, {.steps = steps, .reflected = {}, .near = near}};
+  for (const RadiosityElement& e : mesh.elements) {
+    out.centroids.push_back(grey(e.surface == 0 ? f(e.centroid) : 0.0));
+    for (const SubPatch& p : subPatches(cornersOf(mesh, e), steps))
+      out.pieces.reflected.push_back(grey(e.surface == 0 ? f((p[0] + p[1] + p[2]) / 3.0) : 0.0));
+  }
+  return out;
+}
+
+// The truth: f integrated over the floor's elements on 64 x 64
+// sub-triangles each, seen from p with normal n.
+template <typename F>
+double floorTruth(const ElementMesh& mesh, F f, const Vec3d& p, const Vec3d& n) {
+  double sum = 0;
+  for (const RadiosityElement& e : mesh.elementsOf(0))
+    for (const SubPatch& t : subPatches(cornersOf(mesh, e), 64))
+      sum += f((t[0] + t[1] + t[2]) / 3.0) * polygonFactor(t, e.normal, p, n) / kPi;
+  return sum;
+}
+
 // Points over a closed box's surfaces, some a few centimetres from the
 // elements of the other surfaces (the near field), some far.
 struct Points {
@@ -132,26 +160,15 @@ TEST(GatherPieces, FollowAStepAcrossAnElement) {
   const ElementMesh mesh = buildElementMesh(scene, 1.5);
   ASSERT_EQ(mesh.elementsOf(0).size(), 2u);
   auto step = [](const Vec3d& p) { return p.x < 0.5 ? 1.0 : 0.0; };
-  const int steps = 3;
-  std::vector<Rgb> centroidValues;
-  GatherChildren pieces{.steps = steps, .reflected = {}, .near = 2.0};
-  for (const RadiosityElement& e : mesh.elements) {
-    centroidValues.push_back(grey(e.surface == 0 ? step(e.centroid) : 0.0));
-    for (const SubPatch& p : subPatches(cornersOf(mesh, e), steps))
-      pieces.reflected.push_back(grey(e.surface == 0 ? step((p[0] + p[1] + p[2]) / 3.0) : 0.0));
-  }
+  const FloorRadiosity floor = floorRadiosity(mesh, 3, 2.0, step);
   const UnoccludedVisibility visibility;
-  const IndirectGather plain(mesh, centroidValues, visibility);
-  const IndirectGather split(mesh, centroidValues, visibility, pieces);
+  const IndirectGather plain(mesh, floor.centroids, visibility);
+  const IndirectGather split(mesh, floor.centroids, visibility, floor.pieces);
   double finerSquares = 0, uniformSquares = 0;
   for (double x = 0.1; x < 1; x += 0.1)
     for (double y = 0.15; y < 1; y += 0.35) {
       const Vec3d p{x, y, 0.25};
-      double truth = 0;
-      for (const RadiosityElement& e : mesh.elementsOf(0))
-        for (const SubPatch& t : subPatches(cornersOf(mesh, e), 64))
-          truth +=
-              step((t[0] + t[1] + t[2]) / 3.0) * polygonFactor(t, e.normal, p, {0, 0, -1}) / kPi;
+      const double truth = floorTruth(mesh, step, p, {0, 0, -1});
       const Vec3d at[] = {p};
       const int on[] = {1};
       const double uniform = plain.at(at, on)[0].r, finer = split.at(at, on)[0].r;
@@ -275,16 +292,9 @@ TEST(NearField, FollowsARampToAConcaveEdge) {
   ASSERT_EQ(mesh.elementsOf(0).size(), 2u);
   ASSERT_GT(mesh.normals[1].x, 0.5);  // the wall faces the floor
   auto ramp = [](const Vec3d& p) { return 0.2 + 0.8 * std::min(p.x / 0.3, 1.0); };
-  const int steps = 4;
-  std::vector<Rgb> centroidValues;
-  GatherChildren pieces{.steps = steps, .reflected = {}, .near = 1.5};
-  for (const RadiosityElement& e : mesh.elements) {
-    centroidValues.push_back(grey(e.surface == 0 ? ramp(e.centroid) : 0.0));
-    for (const SubPatch& p : subPatches(cornersOf(mesh, e), steps))
-      pieces.reflected.push_back(grey(e.surface == 0 ? ramp((p[0] + p[1] + p[2]) / 3.0) : 0.0));
-  }
+  const FloorRadiosity floor = floorRadiosity(mesh, 4, 1.5, ramp);
   const UnoccludedVisibility visibility;
-  const IndirectGather gather(mesh, centroidValues, visibility, pieces);
+  const IndirectGather gather(mesh, floor.centroids, visibility, floor.pieces);
   std::vector<Vec3d> at;
   for (double z : {0.005, 0.01, 0.02, 0.04, 0.1})
     for (double y : {0.3, 0.5, 0.7})
@@ -304,11 +314,7 @@ TEST(NearField, FollowsARampToAConcaveEdge) {
   const std::vector<Rgb> added = gather.nearCorrection(at, on, fine);
   double worstBefore = 0, worstAfter = 0;
   for (std::size_t i = 0; i < at.size(); ++i) {
-    double truth = 0;
-    for (const RadiosityElement& e : mesh.elementsOf(0))
-      for (const SubPatch& t : subPatches(cornersOf(mesh, e), 64))
-        truth +=
-            ramp((t[0] + t[1] + t[2]) / 3.0) * polygonFactor(t, e.normal, at[i], {1, 0, 0}) / kPi;
+    const double truth = floorTruth(mesh, ramp, at[i], {1, 0, 0});
     worstBefore = std::max(worstBefore, std::abs(gathered[i].r - truth) / truth);
     worstAfter = std::max(worstAfter, std::abs(gathered[i].r + added[i].r - truth) / truth);
   }
