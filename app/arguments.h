@@ -11,14 +11,9 @@
 #include <string_view>
 #include <vector>
 
-namespace isolux {
+#include "core/error.h"
 
-// Bad usage (unknown option, missing value): main prints it and exits 2.
-// The message starts with the command's name, as in "irradiance: ...".
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace isolux {
 
 struct OptionSpec {
   std::string_view name;  // without the leading "--"

@@ -2,11 +2,7 @@
 #include "app/output.h"
 
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
-#include <system_error>
-
-#include "core/error.h"
 
 namespace isolux {
 
@@ -22,14 +18,6 @@ void CommandOutput::write(std::string_view text) {
   }
   if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
     throw std::runtime_error("cannot write to standard output");
-}
-
-void makeOutputDirectory(const std::string& dir) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(dir, ec)) return;
-  if (std::filesystem::exists(dir, ec)) throw InputError(dir, "", "exists and is not a directory");
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir, "", "cannot create the directory: " + ec.message());
 }
 
 }  // namespace isolux

@@ -25,8 +25,4 @@ class CommandOutput {
   std::optional<AtomicFile> file_;
 };
 
-// DIR, created if needed (with its parents); an existing non-directory, or
-// a directory that cannot be created, is an InputError naming DIR.
-void makeOutputDirectory(const std::string& dir);
-
 }  // namespace isolux

@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "app/arguments.h"
-#include "app/option_values.h"
 #include "core/error.h"
+#include "io/option_values.h"
 
 namespace isolux {
 

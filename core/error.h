@@ -5,6 +5,8 @@
 //  - InputError: a user's input is wrong. Carries the file and the place
 //    (line and column, a surface name, a field) so that the one line printed
 //    by `isolux` tells the user where to look. Caught once, in main.
+//  - UsageError: the options of a command (or of a library call that takes
+//    the same options) are wrong.
 #pragma once
 
 #include <sstream>
@@ -34,6 +36,14 @@ class InputError : public std::runtime_error {
     return out + what;
   }
   std::string file_, where_;
+};
+
+// Bad usage (an unknown option, a missing or impossible value): `isolux`
+// prints it and exits 2. The message starts with the command's name, as in
+// "irradiance: ...".
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 [[noreturn]] void checkFailed(const char* file, int line, const std::string& message);

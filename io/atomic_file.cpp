@@ -114,4 +114,12 @@ void checkNotAnInput(const std::string& output, std::span<const std::string> inp
   }
 }
 
+void makeOutputDirectory(const std::string& dir) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec)) return;
+  if (std::filesystem::exists(dir, ec)) throw InputError(dir, "", "exists and is not a directory");
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "", "cannot create the directory: " + ec.message());
+}
+
 }  // namespace isolux

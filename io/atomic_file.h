@@ -49,4 +49,8 @@ void writeFileAtomically(const std::string& destination, std::string_view conten
 // a run never overwrites its own input.
 void checkNotAnInput(const std::string& output, std::span<const std::string> inputs);
 
+// DIR, created if needed (with its parents); an existing non-directory, or
+// a directory that cannot be created, is an InputError naming DIR.
+void makeOutputDirectory(const std::string& dir);
+
 }  // namespace isolux

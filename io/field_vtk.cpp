@@ -27,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -431,13 +432,9 @@ vtkDataArray* requireArray(vtkFieldData* data, const char* name, vtkIdType tuple
   return a;
 }
 
-}  // namespace
-
-void writeFieldVtu(const std::string& path, const std::vector<FieldSurface>& surfaces,
-                   std::string_view irradianceUnit) {
-  // The temporary first: a path that cannot be written fails before any work.
-  AtomicFile file(path);
-  const vtkSmartPointer<vtkUnstructuredGrid> grid = buildGrid(surfaces, irradianceUnit);
+// `grid` into `file`'s temporary (binary, appended, zlib-compressed), then
+// committed into place.
+void writeGrid(vtkUnstructuredGrid* grid, AtomicFile& file) {
   const VtkMessages messages;
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetFileName(file.temporaryPath().c_str());
@@ -447,14 +444,14 @@ void writeFieldVtu(const std::string& path, const std::vector<FieldSurface>& sur
   writer->SetCompressorTypeToZLib();
   writer->SetHeaderTypeToUInt64();
   if (writer->Write() != 1 || writer->GetErrorCode() != 0)
-    throw InputError(path, "", withReason("cannot be written", messages));
+    throw InputError(file.destination(), "", withReason("cannot be written", messages));
   // VTK wrote through its own stream to the temporary's path (the same
   // file); commit flushes it to disk and renames it into place.
   file.commit();
 }
 
-FieldFile readFieldVtu(const std::string& path) {
-  const vtkSmartPointer<vtkUnstructuredGrid> grid = readGrid(path);
+// The grid's contents as plain arrays; `path` names it in messages.
+FieldFile fieldFileOf(vtkUnstructuredGrid* grid, const std::string& path) {
   const vtkIdType points = grid->GetNumberOfPoints(), cells = grid->GetNumberOfCells();
   vtkDataArray* irradiance =
       requireArray(grid->GetPointData(), "irradiance", points, path, "point");
@@ -536,15 +533,31 @@ FieldFile readFieldVtu(const std::string& path) {
   return out;
 }
 
+}  // namespace
+
+void writeFieldVtu(const std::string& path, const std::vector<FieldSurface>& surfaces,
+                   std::string_view irradianceUnit) {
+  // The temporary first: a path that cannot be written fails before any work.
+  AtomicFile file(path);
+  writeGrid(buildGrid(surfaces, irradianceUnit), file);
+}
+
+FieldFile readFieldVtu(const std::string& path) {
+  return fieldFileOf(readGrid(path), path);
+}
+
 namespace {
 
 // The values of a point array (`components` per point) at each point, as
 // probeFieldVtu documents; NaN off the field.
-std::vector<double> probeArray(const std::string& path, std::span<const Vec3d> points,
-                               std::span<const Vec3d> normals, const char* arrayName,
-                               int components) {
+// `path` names the grid in messages; `cells`, if given, receives each
+// point's cell (-1 off the field).
+std::vector<double> probeArray(vtkUnstructuredGrid* grid, const std::string& path,
+                               std::span<const Vec3d> points, std::span<const Vec3d> normals,
+                               const char* arrayName, int components,
+                               std::vector<long long>* cells = nullptr) {
   ISOLUX_CHECK(normals.empty() || normals.size() == points.size());
-  const vtkSmartPointer<vtkUnstructuredGrid> grid = readGrid(path);
+  if (cells) cells->assign(points.size(), -1);
   vtkDataArray* array = grid->GetPointData()->GetArray(arrayName);
   if (!array || array->GetNumberOfComponents() != components ||
       array->GetNumberOfTuples() != grid->GetNumberOfPoints()) {
@@ -606,6 +619,7 @@ std::vector<double> probeArray(const std::string& path, std::span<const Vec3d> p
       const double d = std::hypot(x[0] - at[0], x[1] - at[1], x[2] - at[2]);
       if (d > tolerance || d >= nearest) continue;
       nearest = d;
+      if (cells) (*cells)[i] = candidates->GetId(k);
       for (int c = 0; c < components; ++c) {
         double value = 0;
         for (int n = 0; n < static_cast<int>(cell->GetNumberOfPoints()); ++n)
@@ -617,20 +631,61 @@ std::vector<double> probeArray(const std::string& path, std::span<const Vec3d> p
   return out;
 }
 
+std::vector<Rgb> asRgb(const std::vector<double>& flat) {
+  std::vector<Rgb> out(flat.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
+  return out;
+}
+
 }  // namespace
 
 std::vector<double> probeFieldVtu(const std::string& path, std::span<const Vec3d> points,
                                   std::span<const Vec3d> normals) {
-  return probeArray(path, points, normals, "irradiance", 1);
+  return probeArray(readGrid(path), path, points, normals, "irradiance", 1);
 }
 
 std::vector<Rgb> probeFieldVtuRgb(const std::string& path, std::span<const Vec3d> points,
                                   std::span<const Vec3d> normals) {
-  const std::vector<double> flat = probeArray(path, points, normals, "irradiance_rgb", 3);
-  std::vector<Rgb> out(points.size());
-  for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
-  return out;
+  return asRgb(probeArray(readGrid(path), path, points, normals, "irradiance_rgb", 3));
+}
+
+struct FieldGrid::Impl {
+  vtkSmartPointer<vtkUnstructuredGrid> grid;
+  // VTK caches the grid's bounds and cell links on first use: one probe at
+  // a time.
+  std::mutex mutex;
+};
+
+FieldGrid::FieldGrid(const std::vector<FieldSurface>& surfaces, std::string_view irradianceUnit)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->grid = buildGrid(surfaces, irradianceUnit);
+}
+
+FieldGrid::~FieldGrid() = default;
+FieldGrid::FieldGrid(FieldGrid&&) noexcept = default;
+FieldGrid& FieldGrid::operator=(FieldGrid&&) noexcept = default;
+
+void FieldGrid::write(const std::string& path) const {
+  AtomicFile file(path);
+  writeGrid(impl_->grid, file);
+}
+
+FieldFile FieldGrid::contents() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return fieldFileOf(impl_->grid, "the field");
+}
+
+std::vector<double> FieldGrid::probe(std::span<const Vec3d> points, std::span<const Vec3d> normals,
+                                     std::vector<long long>* cells) const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return probeArray(impl_->grid, "the field", points, normals, "irradiance", 1, cells);
+}
+
+std::vector<Rgb> FieldGrid::probeRgb(std::span<const Vec3d> points,
+                                     std::span<const Vec3d> normals) const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return asRgb(probeArray(impl_->grid, "the field", points, normals, "irradiance_rgb", 3));
 }
 
 }  // namespace isolux

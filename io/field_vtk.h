@@ -11,6 +11,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -111,5 +112,34 @@ std::vector<double> probeFieldVtu(const std::string& path, std::span<const Vec3d
 // Throws also for a file without it.
 std::vector<Rgb> probeFieldVtuRgb(const std::string& path, std::span<const Vec3d> points,
                                   std::span<const Vec3d> normals = {});
+
+// A field file's grid in memory, exactly what writeFieldVtu writes: for a
+// solved field that is probed without a file (the library's Field,
+// api/), and may then be written. Building it is the writer's work (the
+// refinement for reflected light included). Thread-safe.
+class FieldGrid {
+ public:
+  FieldGrid(const std::vector<FieldSurface>& surfaces, std::string_view irradianceUnit = "W/m^2");
+  ~FieldGrid();
+  FieldGrid(FieldGrid&&) noexcept;
+  FieldGrid& operator=(FieldGrid&&) noexcept;
+
+  // The same bytes as writeFieldVtu(path, surfaces, irradianceUnit), as
+  // atomically.
+  void write(const std::string& path) const;
+  // What readFieldVtu would read back from it.
+  FieldFile contents() const;
+  // As probeFieldVtu and probeFieldVtuRgb on the written file, bit for bit;
+  // `cells`, if given, receives the index of each point's cell (into
+  // contents().cells; -1 where the point is on no cell).
+  std::vector<double> probe(std::span<const Vec3d> points, std::span<const Vec3d> normals = {},
+                            std::vector<long long>* cells = nullptr) const;
+  std::vector<Rgb> probeRgb(std::span<const Vec3d> points,
+                            std::span<const Vec3d> normals = {}) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace isolux

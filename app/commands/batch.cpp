@@ -27,7 +27,6 @@
 #include "app/batch_summary.h"
 #include "app/child_process.h"
 #include "app/commands/commands.h"
-#include "app/option_values.h"
 #include "app/output.h"
 #include "app/progress.h"
 #include "core/cancellation.h"
@@ -35,6 +34,7 @@
 #include "io/animation.h"
 #include "io/atomic_file.h"
 #include "io/manifest.h"
+#include "io/option_values.h"
 #include "io/read_file.h"
 
 namespace isolux {

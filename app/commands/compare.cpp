@@ -15,12 +15,12 @@
 
 #include "app/arguments.h"
 #include "app/commands/commands.h"
-#include "app/option_values.h"
 #include "app/output.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/field_lookup.h"
 #include "io/field_vtk.h"
+#include "io/option_values.h"
 #include "io/reference_csv.h"
 
 namespace isolux {

@@ -8,13 +8,13 @@
 
 #include "app/arguments.h"
 #include "app/commands/commands.h"
-#include "app/option_values.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/element_mesh.h"
 #include "io/element_vtp.h"
 #include "io/field_lookup.h"
 #include "io/field_vtk.h"
+#include "io/option_values.h"
 #include "io/ply.h"
 
 namespace isolux {

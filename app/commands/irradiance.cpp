@@ -13,11 +13,11 @@
 
 #include "app/arguments.h"
 #include "app/commands/commands.h"
-#include "app/option_values.h"
 #include "app/output.h"
 #include "app/path_trace_cli.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/option_values.h"
 #include "io/points.h"
 #include "io/scene.h"
 #include "pipeline/occlusion.h"

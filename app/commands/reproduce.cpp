@@ -19,13 +19,13 @@
 
 #include "app/arguments.h"
 #include "app/commands/commands.h"
-#include "app/option_values.h"
 #include "app/output.h"
 #include "app/reproduce_animation.h"
 #include "app/reproduce_images.h"
 #include "app/reproduce_tables.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/option_values.h"
 #include "io/scene.h"
 
 namespace isolux {

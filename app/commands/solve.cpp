@@ -18,27 +18,24 @@
 #include <vector>
 
 #include "app/arguments.h"
-#include "app/calculation_output.h"
-#include "app/calculation_plan.h"
 #include "app/commands/commands.h"
 #include "app/luminaires_pending.h"
-#include "app/option_values.h"
-#include "app/output.h"
 #include "app/progress.h"
-#include "app/solve_report.h"
 #include "core/cancellation.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
-#include "io/discontinuities_vtp.h"
 #include "io/field_vtk.h"
+#include "io/option_values.h"
 #include "io/receivers.h"
 #include "io/scene.h"
-#include "pipeline/calculation.h"
 #include "pipeline/element_solve.h"
 #include "pipeline/occlusion.h"
 #include "pipeline/render_view.h"
 #include "pipeline/scene_solve.h"
 #include "pipeline/shadows.h"
+#include "pipeline/solve_files.h"
+#include "pipeline/solve_report.h"
+#include "pipeline/solve_request.h"
 #include "solver/direct.h"
 
 namespace isolux {
@@ -156,66 +153,8 @@ constexpr OptionSpec kOptions[] = {{"out", true},
                                    {"clusters", true},
                                    {"zones", true}};
 
-constexpr long long kMaxBudget = 1000000;  // samples per face
-
 [[noreturn]] void usage(const std::string& problem) {
   throw UsageError("solve: " + problem);
-}
-
-// The method and its parameters: the options, else the scene's settings.
-// Each option is refused where it has no meaning rather than silently
-// ignored; a setting that does not apply to the method chosen on the
-// command line is left unused.
-DirectOptions parseOptions(const Arguments& arguments, const SceneSettings& settings) {
-  DirectOptions options;
-  std::optional<std::string> method = arguments.value("method");
-  if (!method) method = settings.method;
-  if (!method || *method == "structured") {
-    options.method = DirectOptions::kStructured;
-  } else if (*method == "uniform-linear") {
-    options.method = DirectOptions::kUniformLinear;
-  } else if (*method == "uniform-quadratic") {
-    options.method = DirectOptions::kUniformQuadratic;
-  } else {
-    usage("--method: expected structured, uniform-linear, uniform-quadratic or elements, got '" +
-          *method + "'");
-  }
-  const std::optional<std::string> tolerance = arguments.value("tolerance");
-  const std::optional<std::string> budget = arguments.value("budget");
-  if (options.method == DirectOptions::kStructured) {
-    if (budget) {
-      usage(
-          "--budget applies only to the uniform methods: the structured method chooses its own "
-          "samples (report.json counts them)");
-    }
-    if (tolerance) {
-      options.tolerance = numberOption("solve", "tolerance", *tolerance);
-      if (!(options.tolerance > 0 && options.tolerance < 1))
-        usage("--tolerance: must be in (0, 1) (0.05 is 5%), got " + *tolerance);
-    } else if (settings.tolerance) {
-      options.tolerance = *settings.tolerance;
-    }
-    return options;
-  }
-  if (tolerance) {
-    usage(
-        "--tolerance applies only to the structured method: the uniform methods take a fixed "
-        "--budget and claim no error bound");
-  }
-  const std::string name = methodName(options.method);
-  if (!budget && !settings.budget)
-    usage("--method " + name + " needs --budget N (or settings.budget), the samples per face");
-  const long long n = budget ? integerOption("solve", "budget", *budget) : *settings.budget;
-  const long long least = options.method == DirectOptions::kUniformLinear ? 4 : 9;
-  if (n < least) {
-    usage("--budget: " + name + " needs at least " + std::to_string(least) +
-          " samples per face (one cell), got " + std::to_string(n));
-  }
-  if (n > kMaxBudget)
-    usage("--budget: at most " + std::to_string(kMaxBudget) + " samples per face, got " +
-          std::to_string(n));
-  options.budget = static_cast<int>(n);
-  return options;
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -249,8 +188,8 @@ std::optional<std::string> takeRender(std::span<const std::string> args,
   return render;
 }
 
-// The output files of one solve.
-struct SolveFiles {
+// The output files of an element solve.
+struct ElementFiles {
   std::string dir, field, report;
   const std::optional<std::string>& render;
   const ViewFiles& view;
@@ -259,7 +198,7 @@ struct SolveFiles {
 // `--method elements`: the uniform element-meshing baseline
 // (pipeline/element_solve.h), everything read and checked but the output
 // directory; `phases.read` so far.
-int solveWithElements(const Arguments& arguments, const Scene& scene, const SolveFiles& files,
+int solveWithElements(const Arguments& arguments, const Scene& scene, const ElementFiles& files,
                       Verbosity verbosity, std::optional<int> threads, Phases phases,
                       std::chrono::steady_clock::time_point readStart) {
   if (!scene.calculationSurfaces.empty())
@@ -378,12 +317,9 @@ int runSolve(std::span<const std::string> args) {
   const Verbosity verbosity = verbosityOf(arguments, "solve");
   enableCancellation();
   const std::string& scenePath = arguments.positional[0];
-  const std::string fieldPath = (std::filesystem::path(*outDir) / "field.vtu").string();
-  const std::string reportPath = (std::filesystem::path(*outDir) / "report.json").string();
-  const std::string calculationJsonPath =
-      (std::filesystem::path(*outDir) / "calculation.json").string();
-  const std::string calculationCsvPath =
-      (std::filesystem::path(*outDir) / "calculation.csv").string();
+  const SolvePaths paths(*outDir);
+  const std::string& fieldPath = paths.field;
+  const std::string& reportPath = paths.report;
 
   // Read and validate everything before touching the output directory.
   Phases phases;
@@ -399,7 +335,7 @@ int runSolve(std::span<const std::string> args) {
     modelFiles.push_back(object.file);
   checkNotAnInput(fieldPath, modelFiles);
   checkNotAnInput(reportPath, modelFiles);
-  for (const std::string& path : {calculationJsonPath, calculationCsvPath}) {
+  for (const std::string& path : {paths.calculationJson, paths.calculationCsv}) {
     checkNotAnInput(path, sceneInputs);
     checkNotAnInput(path, modelFiles);
   }
@@ -415,89 +351,45 @@ int runSolve(std::span<const std::string> args) {
       checkNotAnInput(path, ours);
     }
   }
-  std::optional<int> threads = scene.settings.threads;
-  if (const auto value = arguments.value("threads")) {
-    const long long n = integerOption("solve", "threads", *value);
-    if (n < 1 || n > 1024) usage("--threads: must be from 1 to 1024, got " + *value);
-    threads = static_cast<int>(n);
-  }
+  const std::optional<int> threads = solveThreads(arguments.value("threads"), scene);
   if (arguments.value("method") == std::optional<std::string>("elements")) {
     return solveWithElements(arguments, scene, {*outDir, fieldPath, reportPath, render, view},
                              verbosity, threads, phases, start);
   }
   if (arguments.value("element-visibility"))
     usage("--element-visibility applies only to --method elements");
-  SceneSolveOptions options;
-  options.direct = parseOptions(arguments, scene.settings);
-  // Visibility when something may block light and the user did not say
-  // otherwise.
-  options.visibility = !arguments.flag("unoccluded");
-  if (options.visibility && options.direct.method != DirectOptions::kStructured &&
-      !isConvexEnclosure(scene)) {
-    usage("--method " + std::string(methodName(options.direct.method)) +
-          ": the uniform baselines solve unshadowed scenes only (the scene is not a convex "
-          "enclosure); pass --unoccluded to assert nothing blocks the light");
-  }
-  // Interreflection unless turned off; solveIndirect skips it when every
-  // reflectance is zero.
-  options.interreflection = !arguments.flag("no-interreflection");
-  if (!options.interreflection && arguments.flag("interreflection"))
+  SolveRequest request;
+  request.method = arguments.value("method");
+  request.tolerance = arguments.value("tolerance");
+  request.budget = arguments.value("budget");
+  request.threads = arguments.value("threads");
+  request.elementSize = arguments.value("element-size");
+  request.unshot = arguments.value("unshot");
+  request.clusters = arguments.value("clusters");
+  request.events = arguments.value("events");
+  request.zones = arguments.value("zones");
+  request.unoccluded = arguments.flag("unoccluded");
+  request.interreflection = !arguments.flag("no-interreflection");
+  if (!request.interreflection && arguments.flag("interreflection"))
     usage("--interreflection and --no-interreflection contradict each other");
-  if (const auto value = arguments.value("element-size")) {
-    if (!options.interreflection) usage("--element-size does not apply with --no-interreflection");
-    options.elementSize = numberOption("solve", "element-size", *value);
-    if (!(*options.elementSize >= 1e-3 && *options.elementSize <= 1e3))
-      usage("--element-size: must be from 0.001 to 1000 m, got " + *value);
-  }
-  if (const auto value = arguments.value("unshot")) {
-    if (!options.interreflection) usage("--unshot does not apply with --no-interreflection");
-    options.unshot = numberOption("solve", "unshot", *value);
-    if (!(options.unshot > 0 && options.unshot < 1))
-      usage("--unshot: must be in (0, 1), got " + *value);
-  }
-  if (const auto value = arguments.value("clusters")) {
-    if (!options.interreflection) usage("--clusters does not apply with --no-interreflection");
-    options.clusters.opening = numberOption("solve", "clusters", *value);
-    if (!(options.clusters.opening >= 0 && options.clusters.opening <= 0.5))
-      usage("--clusters: must be from 0 to 0.5, got " + *value);
-  }
-  if (const auto value = arguments.value("events")) {
-    if (*value == "all") {
-      options.events.interiorEvents = true;
-    } else if (*value != "extremal") {
-      usage("--events: expected all or extremal, got '" + *value + "'");
-    }
-  }
-  if (const auto value = arguments.value("zones")) {
-    if (*value != "auto" && *value != "one")
-      usage("--zones: expected auto or one, got '" + *value + "'");
-    options.zones = *value == "auto";
-  }
+  SolvePlan plan = solvePlan(request, scene);
+  SceneSolveOptions& options = plan.options;
   // Receivers are checked (a disc that does not emit cannot receive), and
   // the calculation surfaces' grids made, before anything is written. The
   // calculation surfaces are solved as receivers that block nothing, after
   // the scene's own.
-  std::vector<Receiver> receivers = receiversOf(scene);
-  const std::size_t sceneReceivers = receivers.size();
-  const std::vector<CalculationGrid> grids = calculationGrids(scene);
-  for (Receiver& r : calculationReceivers(scene))
-    receivers.push_back(std::move(r));
+  SolveReceivers receivers = solveReceivers(scene);
   phases.read = secondsSince(start);
   printPhase(verbosity, "isolux solve", "read", phases.read);
 
   // The report's temporary first, so that an unwritable directory fails
   // before the computation.
-  makeOutputDirectory(*outDir);
-  AtomicFile report(reportPath);
-  std::optional<AtomicFile> calculationJsonFile, calculationCsvFile;
-  if (!grids.empty()) {
-    calculationJsonFile.emplace(calculationJsonPath);
-    calculationCsvFile.emplace(calculationCsvPath);
-  }
+  SolveFiles files(*outDir, !receivers.grids.empty());
 
   start = std::chrono::steady_clock::now();
   std::optional<tbb::global_control> threadLimit;
-  if (threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *threads);
+  if (plan.threads)
+    threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *plan.threads);
   // One bar per stage, each opened as the stage starts.
   std::optional<Progress> progress;
   std::string stage;
@@ -513,7 +405,7 @@ int runSolve(std::span<const std::string> args) {
     }
     progress->update(done);
   };
-  const SceneSolution solution = solveScene(scene, std::move(receivers), options);
+  const SceneSolution solution = solveScene(scene, receivers.receivers, options);
   progress.reset();
   for (const SolvedZone& z : solution.solved)
     if (z.indirect) printPhase(verbosity, "isolux solve", "interreflection", z.indirect->seconds);
@@ -522,101 +414,24 @@ int runSolve(std::span<const std::string> args) {
   throwIfCancelled();  // a request during the last surfaces: still nothing written
 
   start = std::chrono::steady_clock::now();
-  const std::vector<SurfaceSolution>& solved = solution.direct;
-  const std::optional<SolveShadows>& shadows = solution.shadows;
-  std::vector<FieldSurface> surfaces;
-  surfaces.reserve(sceneReceivers);
-  // The scene's own receivers: the calculation surfaces are in
-  // calculation.json and .csv only.
-  for (std::size_t k = 0; k < sceneReceivers; ++k) {
-    const Receiver& r = solution.receivers[k];
-    const TriangleMesh* triangles = shadows && shadows->meshes[k] ? &*shadows->meshes[k] : nullptr;
-    std::function<Rgb(const Vec3d&)> reflected;
-    if (const IndirectField* field = solution.reflected[k])
-      reflected = [field](const Vec3d& p) { return field->channelsAt(p); };
-    surfaces.push_back({r.id, r.name, luminance(r.reflectance), r.outer, solved[k].field,
-                        &solved[k].channels, r.reflectance, r.holes, triangles, reflected});
-  }
-  writeFieldVtu(fieldPath, surfaces, irradianceUnit(scene.units));
-  // The events of this solve, or none: a file left by an earlier solve of
-  // another scene in this directory would not belong to this field.
-  const std::string linesPath = (std::filesystem::path(*outDir) / "discontinuities.vtp").string();
-  std::vector<DiscontinuityLine> lines;
-  if (shadows)
-    for (const DiscontinuityLine& line : shadows->lines)
-      if (line.surface < static_cast<int>(scene.surfaces.size())) lines.push_back(line);
-  if (!lines.empty()) {
-    writeDiscontinuitiesVtp(linesPath, lines);
-  } else {
-    std::error_code ignored;
-    std::filesystem::remove(linesPath, ignored);
-  }
-  // The calculation surfaces, or none: files of an earlier solve would not
-  // belong to this one.
-  std::vector<CalculationResult> calculation;
-  std::vector<std::string> plans;
-  if (!grids.empty()) {
-    calculation = calculationResults(scene, solution, sceneReceivers, grids,
-                                     options.direct.method == DirectOptions::kStructured);
-    for (std::size_t c = 0; c < calculation.size(); ++c) {
-      plans.push_back("calculation-" + std::to_string(c) + ".png");
-      const PlanSize size = planSize(calculation[c].grid);
-      const std::vector<double> raster =
-          receiverRaster(solution, sceneReceivers + c, calculation[c].grid.frame,
-                         scene.calculationSurfaces[c].polygon, size.width, size.height);
-      writeCalculationPlan((std::filesystem::path(*outDir) / plans.back()).string(), calculation[c],
-                           scene.calculationSurfaces[c].polygon, raster,
-                           irradianceUnit(scene.units));
-    }
-    calculationJsonFile->write(
-        calculationJson(calculation, irradianceUnit(scene.units), plans).dump(2) + "\n");
-    calculationCsvFile->write(calculationCsv(calculation));
-  } else {
-    std::error_code ignored;
-    std::filesystem::remove(calculationJsonPath, ignored);
-    std::filesystem::remove(calculationCsvPath, ignored);
-  }
-  // Plans of an earlier solve that this one did not write (it may have
-  // fewer calculation surfaces, or none).
-  {
-    std::error_code ignored;
-    std::vector<std::filesystem::path> stale;
-    for (const auto& entry : std::filesystem::directory_iterator(*outDir, ignored)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("calculation-", 0) == 0 && name.size() > 16 &&
-          name.compare(name.size() - 4, 4, ".png") == 0 &&
-          std::find(plans.begin(), plans.end(), name) == plans.end())
-        stale.push_back(entry.path());
-    }
-    for (const std::filesystem::path& path : stale)
-      std::filesystem::remove(path, ignored);
-  }
+  const bool structured = options.direct.method == DirectOptions::kStructured;
+  files.writeFields(scene, solution, receivers, structured);
   phases.write = secondsSince(start);
   printPhase(verbosity, "isolux solve", "write", phases.write);
 
-  Json json = reportJson(scene, options.direct, solution.receivers, solved, solution.emitters,
-                         phases, shadows ? &*shadows : nullptr);
-  json["direct_tolerance"] = options.direct.method == DirectOptions::kStructured
-                                 ? Json(solution.directTolerance)
-                                 : Json(nullptr);
-  json["interreflection"] = interreflectionJson(solution, options.interreflection);
-  json["zones"] = zonesJson(solution);
-  json["peak_memory_bytes"] = peakMemoryBytes();
-  report.write(json.dump(2) + "\n");
-  report.commit();
+  const Json json = sceneReportJson(scene, options, solution, phases);
+  files.commit(json.dump(2) + "\n");
   std::printf(
       "isolux solve: %zu surface%s, %llu cells, %llu evaluations in %.3g s; wrote %s and %s\n",
-      solved.size(), solved.size() == 1 ? "" : "s",
+      solution.direct.size(), solution.direct.size() == 1 ? "" : "s",
       json["totals"]["cells"].get<unsigned long long>(),
       json["totals"]["evaluations"]["value"].get<unsigned long long>() +
           json["totals"]["evaluations"]["derivative"].get<unsigned long long>(),
       phases.solve, fieldPath.c_str(), reportPath.c_str());
-  if (!grids.empty()) {
-    calculationJsonFile->commit();
-    calculationCsvFile->commit();
-    std::printf("isolux solve: %zu calculation surface%s; wrote %s and %s\n", grids.size(),
-                grids.size() == 1 ? "" : "s", calculationJsonPath.c_str(),
-                calculationCsvPath.c_str());
+  if (!receivers.grids.empty()) {
+    std::printf("isolux solve: %zu calculation surface%s; wrote %s and %s\n",
+                receivers.grids.size(), receivers.grids.size() == 1 ? "" : "s",
+                files.paths().calculationJson.c_str(), files.paths().calculationCsv.c_str());
   }
   if (render) {
     const ViewSummary rendered = renderFieldFile(scene, fieldPath, *scene.camera, view);

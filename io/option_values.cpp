@@ -1,5 +1,5 @@
-// Strict option values (app/option_values.h).
-#include "app/option_values.h"
+// Strict option values (io/option_values.h).
+#include "io/option_values.h"
 
 #include <charconv>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "app/arguments.h"
+#include "core/error.h"
 
 namespace isolux {
 

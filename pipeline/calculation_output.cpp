@@ -1,4 +1,4 @@
-#include "app/calculation_output.h"
+#include "pipeline/calculation_output.h"
 
 #include <cmath>
 #include <cstdio>

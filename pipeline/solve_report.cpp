@@ -1,4 +1,4 @@
-#include "app/solve_report.h"
+#include "pipeline/solve_report.h"
 
 #include <sys/resource.h>
 
@@ -323,6 +323,19 @@ Json elementReportJson(const Scene& scene, const ElementSolveOptions& options,
   out["warnings"] = scene.warnings;
   out["dropped_faces"] = scene.droppedFaces;
   return out;
+}
+
+Json sceneReportJson(const Scene& scene, const SceneSolveOptions& options,
+                     const SceneSolution& solution, const Phases& phases) {
+  const bool structured = options.direct.method == DirectOptions::kStructured;
+  Json json =
+      reportJson(scene, options.direct, solution.receivers, solution.direct, solution.emitters,
+                 phases, solution.shadows ? &*solution.shadows : nullptr);
+  json["direct_tolerance"] = structured ? Json(solution.directTolerance) : Json(nullptr);
+  json["interreflection"] = interreflectionJson(solution, options.interreflection);
+  json["zones"] = zonesJson(solution);
+  json["peak_memory_bytes"] = peakMemoryBytes();
+  return json;
 }
 
 }  // namespace isolux

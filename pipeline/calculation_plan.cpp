@@ -1,4 +1,4 @@
-#include "app/calculation_plan.h"
+#include "pipeline/calculation_plan.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
 // The report.json of `isolux solve` (docs/outputs.md): the structured and
 // uniform methods' report, the element baseline's, the interreflection
-// figures, and the process's peak memory. Split out of app/commands/solve.cpp.
+// figures, and the process's peak memory; the same for `isolux solve` and the
+// library's Field (api/).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -45,6 +46,12 @@ Json zonesJson(const SceneSolution& solution);
 Json reportJson(const Scene& scene, const DirectOptions& options,
                 const std::vector<Receiver>& receivers, const std::vector<SurfaceSolution>& solved,
                 std::size_t emitters, const Phases& phases, const SolveShadows* shadows);
+
+// The whole report.json of a scene solve (structured and uniform methods):
+// reportJson's keys, the tolerance's split, the interreflection, the zones
+// and the process's peak memory so far.
+Json sceneReportJson(const Scene& scene, const SceneSolveOptions& options,
+                     const SceneSolution& solution, const Phases& phases);
 
 // The element baseline's report: the structured report's keys where they
 // have a meaning, null where not.

@@ -1,0 +1,43 @@
+// A solve's options as given, before any check: each value as its text,
+// wherever it came from (an `isolux solve` option, a keyword of the Python
+// module, a field of the library's SolveOptions), validated in one place
+// into the SceneSolveOptions the solve takes. Messages are UsageErrors
+// "solve: --OPTION: ...", the same whoever asked.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "io/scene.h"
+#include "pipeline/scene_solve.h"
+
+namespace isolux {
+
+struct SolveRequest {
+  // nullopt: not given (the scene's "settings", else the default).
+  std::optional<std::string> method;  // structured, uniform-linear, uniform-quadratic
+  std::optional<std::string> tolerance, budget, threads;
+  std::optional<std::string> elementSize, unshot, clusters;
+  std::optional<std::string> events;  // all, extremal
+  std::optional<std::string> zones;   // auto, one
+  bool unoccluded = false;            // the user's word that nothing blocks light
+  bool interreflection = true;
+};
+
+struct SolvePlan {
+  SceneSolveOptions options;
+  std::optional<int> threads;  // none: every core
+};
+
+// Throws UsageError for a value that is not one, out of its range, or an
+// option that has no meaning with the others (--budget with the structured
+// method, --element-size without interreflection, a uniform method on a
+// scene where something may block light, ...). The element baseline
+// (--method elements) is not a SceneSolveOptions method: refused here.
+SolvePlan solvePlan(const SolveRequest& request, const Scene& scene);
+
+// --threads (1 to 1024), else the scene's settings.threads; none: every
+// core. For the element baseline too.
+std::optional<int> solveThreads(const std::optional<std::string>& threads, const Scene& scene);
+
+}  // namespace isolux
