@@ -39,6 +39,14 @@ if(ISOLUX_FUZZ)
   set(ISOLUX_BUILD_BENCHMARKS OFF)
 endif()
 
+# Position-independent code throughout: the internal static libraries are
+# linked into the shared libisolux (api/) as well as into the executable.
+# Without semantic interposition, which isolux never uses, -fPIC costs
+# nothing over the -fPIE that Debian's compiler uses by default.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+include(GNUInstallDirs)
+
 # Warnings are errors in isolux's own code only; third-party headers are
 # included as SYSTEM by their imported targets. The warning gate is the g++
 # build: clang's fuzz build keeps the warnings but not the errors.
@@ -63,7 +71,9 @@ if(ISOLUX_FUZZ)
   return()
 endif()
 add_subdirectory(pipeline)
+add_subdirectory(api)
 add_subdirectory(app)
+include(cmake/install.cmake)
 
 if(ISOLUX_BUILD_TESTS)
   enable_testing()

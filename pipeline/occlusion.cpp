@@ -1,6 +1,8 @@
 // The occlusion rule (app/occlusion.h).
 #include "pipeline/occlusion.h"
 
+#include "sampling/irradiance.h"
+
 #include <cmath>
 
 #include "core/error.h"
@@ -88,6 +90,25 @@ bool isConvexEnclosure(const Scene& scene, std::span<const Receiver> receivers) 
   for (const Receiver& r : receivers)
     if (!r.blocks) nonBlocking.push_back(PlanarSurface::polygon(r.outer));
   return mutuallyUnoccluded(surfaces, nonBlocking);
+}
+
+std::vector<double> sceneIrradiance(const Scene& scene, std::span<const Vec3d> positions,
+                                    std::span<const Vec3d> normals, bool unoccluded) {
+  ISOLUX_CHECK_EQ(positions.size(), normals.size());
+  if (!unoccluded) {
+    std::vector<int> emitterSurfaces;
+    const DirectLight light = directLightOf(scene, &emitterSurfaces);
+    return withSceneErrors(scene, emitterSurfaces,
+                           [&] { return light.irradiance(positions, normals); });
+  }
+  std::vector<double> total(positions.size(), 0.0), one(positions.size());
+  EvaluationCounter counter;
+  for (const Emitter& emitter : scene.emitters()) {
+    irradianceBatch(emitter, positions, normals, one, counter);
+    for (std::size_t i = 0; i < total.size(); ++i)
+      total[i] += one[i];
+  }
+  return total;
 }
 
 }  // namespace isolux

@@ -21,6 +21,15 @@ namespace isolux {
 // `emitterSurfaces` receives the scene index of each emitter.
 DirectLight directLightOf(const Scene& scene, std::vector<int>* emitterSurfaces = nullptr);
 
+// The direct irradiance at each point (unit front normals), summed over the
+// scene's emitters in their order, as `isolux irradiance` computes it:
+// each emitter's exact closed form with `unoccluded` (the user's word that
+// nothing blocks light), else each point seeing exactly the visible part
+// of each emitter (directLightOf; InputErrors as withSceneErrors below).
+// The scene's luminaires are not included.
+std::vector<double> sceneIrradiance(const Scene& scene, std::span<const Vec3d> positions,
+                                    std::span<const Vec3d> normals, bool unoccluded);
+
 // The Monte Carlo reference over the scene (solver/monte_carlo.h): every
 // emitter sampled (discs exactly), every surface a blocker, emitters
 // included. A disc, which shadow rays cannot hit as such, blocks light as a

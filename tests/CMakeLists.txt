@@ -50,3 +50,12 @@ file(GLOB MESHING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mes
 if(MESHING_TEST_SOURCES)
   isolux_test_binary(meshing_tests SOURCES ${MESHING_TEST_SOURCES} LIBS isolux_meshing)
 endif()
+
+# The public facade through libisolux and include/isolux/ only, against the
+# command line.
+file(GLOB API_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
+isolux_test_binary(api_tests SOURCES ${API_TEST_SOURCES} LIBS isolux_api)
+add_dependencies(api_tests isolux)
+target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(api_tests PRIVATE ISOLUX_EXECUTABLE="$<TARGET_FILE:isolux>"
+                                             ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

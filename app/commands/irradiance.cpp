@@ -166,19 +166,6 @@ std::string formatReferenceCsv(const ReceiverPoints& points,
   return out;
 }
 
-// E(x_i, n_i) summed over the emitters, in emitter order.
-std::vector<double> directIrradiance(const std::vector<Emitter>& emitters,
-                                     const ReceiverPoints& points) {
-  std::vector<double> total(points.size(), 0.0), one(points.size());
-  EvaluationCounter counter;
-  for (const Emitter& emitter : emitters) {
-    irradianceBatch(emitter, points.positions, points.normals, one, counter);
-    for (std::size_t i = 0; i < total.size(); ++i)
-      total[i] += one[i];
-  }
-  return total;
-}
-
 // The unoccluded light of the scene's luminaires, added to `total`, each
 // within `tolerance` (sampling/luminaire.h); a point where a luminaire's
 // bound does not converge is refused, naming both.
@@ -265,16 +252,9 @@ int runIrradiance(std::span<const std::string> args) {
         points, tracer.irradiance(points.positions, points.normals, reference.pathTrace)));
     return 0;
   }
-  std::vector<double> values;
-  if (arguments.flag("unoccluded")) {
-    values = directIrradiance(scene.emitters(), points);
-    addLuminaires(scene, points, *pointsPath, tolerance, floor, values);
-  } else {
-    std::vector<int> emitterSurfaces;
-    const DirectLight light = directLightOf(scene, &emitterSurfaces);
-    values = withSceneErrors(scene, emitterSurfaces,
-                             [&] { return light.irradiance(points.positions, points.normals); });
-  }
+  const bool unoccluded = arguments.flag("unoccluded");
+  std::vector<double> values = sceneIrradiance(scene, points.positions, points.normals, unoccluded);
+  if (unoccluded) addLuminaires(scene, points, *pointsPath, tolerance, floor, values);
   output.write(formatIrradianceCsv(points, values));
   return 0;
 }
