@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ISOLUX_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ISOLUX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ISOLUX_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 # libFuzzer targets for the input readers (fuzz/, scripts/fuzz.sh). Needs
 # clang; builds only the libraries and the targets, all instrumented.
 option(ISOLUX_FUZZ "Build the libFuzzer targets (clang only)" OFF)
@@ -61,6 +62,9 @@ endfunction()
 # Each folder is one static library; dependencies only point downwards:
 # core <- sampling <- meshing <- solver, with io, pipeline (the scene-level
 # solve) and app on top.
+if(ISOLUX_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(core)
 add_subdirectory(sampling)
 add_subdirectory(meshing)
@@ -73,10 +77,12 @@ endif()
 add_subdirectory(pipeline)
 add_subdirectory(api)
 add_subdirectory(app)
+if(ISOLUX_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 include(cmake/install.cmake)
 
 if(ISOLUX_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(ISOLUX_BUILD_BENCHMARKS)

@@ -11,7 +11,9 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/cancellation.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "meshing/discontinuity_mesh_impl.h"
 
 namespace isolux {
@@ -148,6 +150,7 @@ void DiscontinuityMesh::Impl::labelTriangles() {
   spreadLabels(cdt, queue);
   for (Cdt::Finite_faces_iterator f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().face != -2) continue;
+    throwIfCancelled();  // each location walks the arrangement: seconds on a large receiver
     f->info().face = locateLabel(f);
     queue.push_back(f);
     spreadLabels(cdt, queue);
@@ -212,7 +215,9 @@ DiscontinuityMesh::DiscontinuityMesh(const ReceiverPlane& receiver,
     ++m.counts.segments;
   }
   CGAL::insert(m.arrangement, all.begin(), all.end());
+  throwIfCancelled();
   m.location = std::make_unique<PointLocation>(m.arrangement);
+  throwIfCancelled();
 
   // The triangulation constrained by every edge of the arrangement.
   // Inserted all at once: the vertices spatially sorted first (CGAL's
@@ -229,6 +234,7 @@ DiscontinuityMesh::DiscontinuityMesh(const ReceiverPlane& receiver,
       edges.emplace_back(indexOf.at(&*e->source()), indexOf.at(&*e->target()));
     m.cdt.insert_constraints(points.begin(), points.end(), edges.begin(), edges.end());
   }
+  throwIfCancelled();
   for (Cdt::Finite_faces_iterator f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end();
        ++f)
     f->info().face = -2;
@@ -318,10 +324,12 @@ void DiscontinuityMesh::classify(const EmitterRegions& regions) {
   // (CGAL's lazy exact numbers are not safe to share); an exception is
   // rethrown for the lowest emitter that raised one.
   std::vector<std::exception_ptr> failures(static_cast<std::size_t>(std::max(m.emitters, 0)));
-  tbb::parallel_for(0, m.emitters, [&](int e) {
+  parallelFor(0, m.emitters, [&](int e) {
     try {
-      for (MeshFace& face : m.faces)
+      for (MeshFace& face : m.faces) {
+        throwIfCancelled();
         face.regions[static_cast<std::size_t>(e)] = regions.at(e, face.interior);
+      }
     } catch (...) {
       failures[static_cast<std::size_t>(e)] = std::current_exception();
     }
@@ -344,7 +352,7 @@ EmitterRegions::EmitterRegions(
   std::vector<std::optional<DiscontinuityMesh>> meshes(
       static_cast<std::size_t>(std::max(emitters, 0)));
   std::vector<std::exception_ptr> failures(meshes.size());
-  tbb::parallel_for(0, emitters, [&](int e) {
+  parallelFor(0, emitters, [&](int e) {
     try {
       std::vector<DiscontinuitySegment> extremal;
       for (const DiscontinuitySegment& s : segments)

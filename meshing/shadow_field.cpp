@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/cancellation.h"
+#include "core/parallel.h"
 #include "meshing/discontinuity_mesh_impl.h"
 #include "meshing/segment_grid.h"
 
@@ -304,18 +305,17 @@ ShadowField reconstructShadowField(DiscontinuityMesh& mesh,
               {face, checkAt(p, i), centroid, false, &slots[static_cast<std::size_t>(i)]});
       }
     }
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, requests.size(), 16),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        throwIfCancelled();  // a large receiver's rounds take seconds
-                        for (std::size_t k = range.begin(); k != range.end(); ++k) {
-                          const Request& r = requests[k];
-                          const Vec2d q = r.node ? inward(r.point, r.centroid, r.face)
-                                          : contacts.empty()
-                                              ? r.point
-                                              : offContacts(r.point, r.centroid, r.face);
-                          *r.slot = value(r.face, q);
-                        }
-                      });
+    parallelFor(tbb::blocked_range<std::size_t>(0, requests.size(), 16),
+                [&](const tbb::blocked_range<std::size_t>& range) {
+                  throwIfCancelled();  // a large receiver's rounds take seconds
+                  for (std::size_t k = range.begin(); k != range.end(); ++k) {
+                    const Request& r = requests[k];
+                    const Vec2d q = r.node             ? inward(r.point, r.centroid, r.face)
+                                    : contacts.empty() ? r.point
+                                                       : offContacts(r.point, r.centroid, r.face);
+                    *r.slot = value(r.face, q);
+                  }
+                });
     field.evaluations += requests.size();
     for (const Request& r : requests)
       emax = std::max(emax, std::abs(*r.slot));

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/polygon.h"
 #include "pipeline/occlusion.h"
 #include "sampling/irradiance.h"
@@ -54,7 +55,7 @@ std::vector<double> receiverIlluminance(const SceneSolution& solution, std::size
   const FaceReconstruction& field = solution.direct[k].field;
   const IndirectField* reflected = solution.reflected[k];
   std::vector<double> out(points.size());
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), points.size(), [&](std::size_t i) {
     const Vec3d& p = points[i];
     double e = mesh ? meshValue(*mesh, p) : field.at(p);
     if (reflected) e += reflected->at(p);
@@ -72,7 +73,7 @@ std::vector<double> receiverRaster(const SceneSolution& solution, std::size_t k,
     return std::pair<double, double>{(x + 0.5) / width, 1 - (y + 0.5) / height};
   };
   std::vector<char> inside(n, 0);
-  tbb::parallel_for(0, height, [&](int y) {
+  parallelFor(0, height, [&](int y) {
     for (int x = 0; x < width; ++x) {
       const auto [s, t] = st(x, y);
       inside[static_cast<std::size_t>(y) * width + x] = insidePolygon(frame, polygon, s, t);
@@ -117,7 +118,7 @@ std::vector<double> receiverRaster(const SceneSolution& solution, std::size_t k,
         }
     }
   }
-  tbb::parallel_for(0, height, [&](int y) {
+  parallelFor(0, height, [&](int y) {
     for (int x = 0; x < width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * width + x;
       if (!inside[i]) continue;

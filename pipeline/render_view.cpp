@@ -1,5 +1,6 @@
 #include "pipeline/render_view.h"
 
+#include "core/parallel.h"
 #include "io/receivers.h"
 #include "solver/monte_carlo.h"
 
@@ -94,7 +95,7 @@ RenderedView renderView(const Scene& scene, const ViewGeometry& geometry, const 
 
   // Tiles of rows: rays for the tile, Embree's hits, then shading.
   const int tiles = (camera.height + kTileRows - 1) / kTileRows;
-  tbb::parallel_for(0, tiles, [&](int tile) {
+  parallelFor(0, tiles, [&](int tile) {
     const int row0 = tile * kTileRows, rows = std::min(kTileRows, camera.height - row0);
     std::vector<Ray> batch;
     batch.reserve(static_cast<std::size_t>(rows) * camera.width);

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/cancellation.h"
+#include "core/parallel.h"
 #include "pipeline/occlusion.h"
 
 namespace isolux {
@@ -22,7 +23,7 @@ SolveShadows solveShadows(const Scene& scene, std::span<const Receiver> receiver
   options.tolerance = tolerance;
   options.events = events;
   withSceneErrors(scene, emitterSurfaces, [&] {
-    tbb::parallel_for(std::size_t(0), receivers.size(), [&](std::size_t k) {
+    parallelFor(std::size_t(0), receivers.size(), [&](std::size_t k) {
       throwIfCancelled();
       const Receiver& r = receivers[k];
       std::vector<int> ids(r.faces.begin(), r.faces.end());

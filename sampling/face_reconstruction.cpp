@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/polygon.h"
 #include "sampling/irradiance.h"
 
@@ -119,11 +120,11 @@ double FaceReconstruction::at(const Vec3d& p) const {
 
 void FaceReconstruction::at(std::span<const Vec3d> points, std::span<double> out) const {
   ISOLUX_CHECK_EQ(points.size(), out.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 4096),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t i = range.begin(); i != range.end(); ++i)
-                        out[i] = at(points[i]);
-                    });
+  parallelFor(tbb::blocked_range<std::size_t>(0, points.size(), 4096),
+              [&](const tbb::blocked_range<std::size_t>& range) {
+                for (std::size_t i = range.begin(); i != range.end(); ++i)
+                  out[i] = at(points[i]);
+              });
 }
 
 std::vector<Vec3d> FaceReconstruction::nodePoints() const {

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/polygon.h"
 #include "core/target.h"
 #include "sampling/irradiance_kernel.h"
@@ -143,10 +144,10 @@ void irradianceBatch(const Emitter& emitter, std::span<const Vec3d> points,
                      EvaluationCounter& counter) {
   ISOLUX_CHECK(normals.size() == points.size() || normals.size() == 1);
   ISOLUX_CHECK(out.size() == points.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1024),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      evaluateRange(emitter, points, normals, out, range.begin(), range.end());
-                    });
+  parallelFor(tbb::blocked_range<std::size_t>(0, points.size(), 1024),
+              [&](const tbb::blocked_range<std::size_t>& range) {
+                evaluateRange(emitter, points, normals, out, range.begin(), range.end());
+              });
   counter.add({points.size(), 0});
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "sampling/inverse_square_factor.h"
 #include "sampling/irradiance.h"
 #include "sampling/luminaire_ranges.h"
@@ -361,11 +362,11 @@ void luminaireIrradianceBatch(const LuminaireEmitter& luminaire, std::span<const
                               std::span<LuminaireIrradiance> out) {
   ISOLUX_CHECK_EQ(points.size(), normals.size());
   ISOLUX_CHECK_EQ(points.size(), out.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t i = range.begin(); i < range.end(); ++i)
-                        out[i] = luminaireIrradiance(luminaire, points[i], normals[i], settings);
-                    });
+  parallelFor(tbb::blocked_range<std::size_t>(0, points.size(), 16),
+              [&](const tbb::blocked_range<std::size_t>& range) {
+                for (std::size_t i = range.begin(); i < range.end(); ++i)
+                  out[i] = luminaireIrradiance(luminaire, points[i], normals[i], settings);
+              });
 }
 
 }  // namespace isolux

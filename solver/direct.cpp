@@ -12,6 +12,7 @@
 
 #include "core/cancellation.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/polygon.h"
 #include "sampling/irradiance.h"
 
@@ -140,7 +141,7 @@ Parts solveParts(std::span<const Emitter> emitters, const SurfaceInput& receiver
   }
   out.parts.resize(out.groups.size());
   const std::optional<Vec3d> kink = kinkDirection(emitters, receiver.vertices, split);
-  tbb::parallel_for(std::size_t{0}, out.groups.size(), [&](std::size_t g) {
+  parallelFor(std::size_t{0}, out.groups.size(), [&](std::size_t g) {
     LineOptions line;
     line.tolerance = split.dominantTolerance;
     const bool merged = !split.merged.empty() && g + 1 == out.groups.size();
@@ -273,7 +274,7 @@ std::vector<SurfaceSolution> solveDirect(std::span<const Emitter> emitters,
   std::atomic<std::size_t> done{0};
   // One task per surface; each reconstruction batches its own grid (TBB
   // nests the two levels).
-  tbb::parallel_for(
+  parallelFor(
       tbb::blocked_range<std::size_t>(0, receivers.size(), 1),
       [&](const tbb::blocked_range<std::size_t>& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/geometry.h"
+#include "core/parallel.h"
 #include "sampling/irradiance.h"
 
 namespace isolux {
@@ -71,7 +72,7 @@ double DirectLight::irradiance(const Vec3d& x, const Vec3d& n) const {
 std::vector<double> DirectLight::irradiance(std::span<const Vec3d> points,
                                             std::span<const Vec3d> normals) const {
   std::vector<double> out(points.size());
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), points.size(), [&](std::size_t i) {
     out[i] = irradiance(points[i], normals.size() == 1 ? normals[0] : normals[i]);
   });
   return out;

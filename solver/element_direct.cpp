@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "meshing/backprojection.h"
 #include "sampling/irradiance.h"
 #include "solver/direct.h"
@@ -128,7 +129,7 @@ ElementDirectResult elementDirect(std::span<const RadiositySurface> surfaces,
   // possibly shadowed.
   ElementDirectResult out;
   std::vector<Pair> pairs(surfaceCount * emitters.size(), Pair::kCulled);
-  tbb::parallel_for(std::size_t(0), surfaceCount, [&](std::size_t s) {
+  parallelFor(std::size_t(0), surfaceCount, [&](std::size_t s) {
     for (std::size_t e = 0; e < emitters.size(); ++e) {
       Pair& pair = pairs[s * emitters.size() + e];
       if (!canLight(emitters[e], surfaces[s].outer)) continue;
@@ -160,7 +161,7 @@ ElementDirectResult elementDirect(std::span<const RadiositySurface> surfaces,
   out.vertexIrradiance.assign(mesh.vertices.size(), Rgb{});
   std::vector<std::atomic<std::uint64_t>> evaluations(surfaceCount);
   std::atomic<std::uint64_t> rays{0}, backprojections{0};
-  tbb::parallel_for(std::size_t(0), mesh.vertices.size(), [&](std::size_t v) {
+  parallelFor(std::size_t(0), mesh.vertices.size(), [&](std::size_t v) {
     const int surface = surfaceOf[v];
     if (surface < 0) return;  // a corner of dropped zero-area triangles only
     const auto s = static_cast<std::size_t>(surface);

@@ -15,6 +15,7 @@
 
 #include "core/cancellation.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/polygon.h"
 #include "sampling/irradiance.h"
 #include "solver/ray_visibility.h"
@@ -218,7 +219,7 @@ void IndirectGather::clusterCut(std::span<const Vec3d> points, std::span<const i
                                 std::span<Rgb> out,
                                 std::vector<std::vector<std::uint32_t>>& leaves) const {
   std::atomic<std::size_t> factors = 0, taken = 0;
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t v) {
+  parallelFor(std::size_t(0), points.size(), [&](std::size_t v) {
     throwIfCancelled();
     const Vec3d& x = points[v];
     const Vec3d& n = mesh_.normals[static_cast<std::size_t>(surfaces[v])];
@@ -295,7 +296,7 @@ void IndirectGather::clusterCut(std::span<const Vec3d> points, std::span<const i
 void IndirectGather::prepare() const {
   std::call_once(prepared_, [&] {
     shots_.resize(shooters_.size());
-    tbb::parallel_for(std::size_t(0), shooters_.size(), [&](std::size_t k) {
+    parallelFor(std::size_t(0), shooters_.size(), [&](std::size_t k) {
       const RadiosityElement& e = mesh_.elements[shooters_[k]];
       const auto c = mesh_.corners(e);
       shots_[k] =
@@ -350,7 +351,7 @@ std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
   }
   std::vector<std::vector<Close>> closeAt(points.size());
   std::vector<std::vector<Leaf>> leavesAt(points.size());
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t v) {
+  parallelFor(std::size_t(0), points.size(), [&](std::size_t v) {
     throwIfCancelled();
     const Vec3d& x = points[v];
     const Vec3d& n = mesh_.normals[static_cast<std::size_t>(surfaces[v])];
@@ -409,7 +410,7 @@ std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   std::vector<Vec3d> centroids(keys.size());
   std::vector<int> on(keys.size());
-  tbb::parallel_for(std::size_t(0), keys.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), keys.size(), [&](std::size_t i) {
     const std::size_t piece = keys[i] >> (kLevelBits + kPathBits);
     const RadiosityElement& e = mesh_.elements[piece / per];
     const auto c = mesh_.corners(e);
@@ -432,7 +433,7 @@ std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
   for (std::size_t i = 0; i < byPiece.size(); ++i)
     if (i == 0 || byPiece[i]->piece != byPiece[i - 1]->piece) groups.push_back(i);
   groups.push_back(byPiece.size());
-  tbb::parallel_for(std::size_t(0), groups.size() - 1, [&](std::size_t g) {
+  parallelFor(std::size_t(0), groups.size() - 1, [&](std::size_t g) {
     const Close& first = *byPiece[groups[g]];
     const RadiosityElement& e = mesh_.elements[first.piece / per];
     const auto c = mesh_.corners(e);
@@ -451,7 +452,7 @@ std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
     }
   });
 
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t v) {
+  parallelFor(std::size_t(0), points.size(), [&](std::size_t v) {
     throwIfCancelled();
     for (const Close& close : closeAt[v]) {
       if (!(close.visible > 0)) continue;
@@ -525,7 +526,7 @@ void IndirectGather::gatherBlock(std::span<const Vec3d> points, std::span<const 
     subBatch.clear();
     subBatch.resize(size * per);
     if (per > 0) {
-      tbb::parallel_for(std::size_t(0), size, [&](std::size_t k) {
+      parallelFor(std::size_t(0), size, [&](std::size_t k) {
         const std::size_t j = shooters_[first + k];
         const Vec3d& centre = mesh_.elements[j].centroid;
         if (std::none_of(points.begin(), points.end(),
@@ -543,7 +544,7 @@ void IndirectGather::gatherBlock(std::span<const Vec3d> points, std::span<const 
         }
       });
     }
-    tbb::parallel_for(
+    parallelFor(
         tbb::blocked_range<std::size_t>(0, chunks, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
           std::size_t evaluated = 0;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/triangulate.h"
 #include "solver/shadow_segment.h"
 
@@ -173,7 +174,7 @@ std::vector<MonteCarloEstimate> MonteCarloDirect::irradiance(
     const MonteCarloSettings& settings) const {
   ISOLUX_CHECK(normals.size() == points.size() || normals.size() == 1);
   std::vector<MonteCarloEstimate> out(points.size());
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), points.size(), [&](std::size_t i) {
     const Vec3d& n = normals.size() == 1 ? normals[0] : normals[i];
     double e = 0, variance = 0;
     for (std::size_t k = 0; k < samplers_.size(); ++k) {

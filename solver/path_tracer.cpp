@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "solver/shadow_segment.h"
 
 namespace isolux {
@@ -227,10 +228,10 @@ std::vector<PathEstimate> PathTracer::irradiance(std::span<const Vec3d> points,
   // are merged in chunk order.
   const std::uint64_t chunks = (settings.samples + kChunk - 1) / kChunk;
   std::vector<PathEstimate> out(points.size());
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), points.size(), [&](std::size_t i) {
     const Vec3d& n = normals.size() == 1 ? normals[0] : normals[i];
     std::vector<Moments> parts(chunks);
-    tbb::parallel_for(std::uint64_t(0), chunks, [&](std::uint64_t c) {
+    parallelFor(std::uint64_t(0), chunks, [&](std::uint64_t c) {
       const std::uint64_t first = c * kChunk;
       parts[c] =
           traceChunk(points[i], n, i, first, std::min(kChunk, settings.samples - first), settings);

@@ -11,6 +11,7 @@
 
 #include "core/cancellation.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/polygon.h"
 #include "core/triangulate.h"
 #include "solver/indirect_gather.h"
@@ -127,7 +128,7 @@ std::vector<Rgb> directAt(std::span<const RadiositySurface> surfaces, const Elem
                           std::span<const Vec3d> points, std::span<const int> on) {
   std::vector<Rgb> out(points.size());
   if (direct) {
-    tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t q) {
+    parallelFor(std::size_t(0), points.size(), [&](std::size_t q) {
       throwIfCancelled();  // exact direct light: tens of thousands of points
       out[q] = (*direct)(static_cast<std::size_t>(on[q]), points[q]);
     });
@@ -137,7 +138,7 @@ std::vector<Rgb> directAt(std::span<const RadiositySurface> surfaces, const Elem
     const Shooter& emitter = shooters[k];
     const Rgb exitance = surfaces[static_cast<std::size_t>(emitter.surface)].radiance * kPi;
     const auto shot = visibility.shot(emitter.polygon, emitter.surface, mesh);
-    tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t q) {
+    parallelFor(std::size_t(0), points.size(), [&](std::size_t q) {
       const ReceivingPoint receiver{points[q], mesh.normals[static_cast<std::size_t>(on[q])], on[q],
                                     points.subspan(q, 1)};
       const double f = shot->factorAt(receiver) / kPi;
@@ -160,7 +161,7 @@ Pieces piecesOf(std::span<const RadiositySurface> surfaces, const ElementMesh& m
   Pieces out;
   out.centroids.resize(n * per);
   out.surfaces.resize(n * per);
-  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+  parallelFor(std::size_t(0), n, [&](std::size_t i) {
     const auto c = mesh.corners(mesh.elements[i]);
     const std::vector<SubPatch> patches = subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, steps);
     for (std::size_t q = 0; q < per; ++q) {
@@ -226,7 +227,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
 
   // The first bounce of a given direct light.
   if (direct) {
-    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    parallelFor(std::size_t(0), n, [&](std::size_t i) {
       out.direct[i] =
           (*direct)(static_cast<std::size_t>(mesh.elements[i].surface), mesh.elements[i].centroid);
     });
@@ -299,7 +300,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
   auto shootAndScan = [&](std::span<const Shot> pass) {
     // One task per chunk: a pass is short, so tasks must be ready for the
     // second thread at once.
-    tbb::parallel_for(
+    parallelFor(
         tbb::blocked_range<std::size_t>(0, chunks, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
           for (std::size_t c = range.begin(); c < range.end(); ++c)
@@ -355,7 +356,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
       shooter.unshot = {};
     }
     out.shots += static_cast<long long>(pass.size());
-    tbb::parallel_for(std::size_t(0), pass.size(), [&](std::size_t k) {
+    parallelFor(std::size_t(0), pass.size(), [&](std::size_t k) {
       if (pass[k].kept) return;
       const Shooter& shooter = shooters[candidates[k].second];
       pass[k].visibility = visibility->shot(shooter.polygon, shooter.surface, mesh);
@@ -427,7 +428,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
           factors <= kPieceFactorShare * options.refinement.maxFactors) {
         std::vector<Vec3d> points(reflecting.size() * perCoarse);
         std::vector<int> on(points.size());
-        tbb::parallel_for(std::size_t(0), reflecting.size(), [&](std::size_t k) {
+        parallelFor(std::size_t(0), reflecting.size(), [&](std::size_t k) {
           const std::size_t i = reflecting[k];
           const auto c = mesh.corners(mesh.elements[i]);
           const std::vector<SubPatch> coarse =
@@ -441,7 +442,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
         piecePoints = first.gathered();
         pieceFactors = first.factors();
         pieceClusters = first.clustersTaken();
-        tbb::parallel_for(std::size_t(0), reflecting.size(), [&](std::size_t k) {
+        parallelFor(std::size_t(0), reflecting.size(), [&](std::size_t k) {
           const std::size_t i = reflecting[k];
           for (std::size_t q = i * per; q < (i + 1) * per; ++q) {
             std::size_t nearest = k * perCoarse;
@@ -478,7 +479,7 @@ IndirectSolution solveIndirect(std::span<const RadiositySurface> surfaces,
         const FineRadiosity fine = [&](std::span<const Vec3d> at, std::span<const int> where) {
           std::vector<Rgb> b = directAt(surfaces, mesh, shooters, firstElementShooter, *visibility,
                                         direct, at, where);
-          tbb::parallel_for(std::size_t(0), b.size(), [&](std::size_t i) {
+          parallelFor(std::size_t(0), b.size(), [&](std::size_t i) {
             const auto s = static_cast<std::size_t>(where[i]);
             b[i] = surfaces[s].reflectance * (b[i] + fields[s].channelsAt(at[i]));
           });

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace isolux {
 
@@ -17,8 +18,8 @@ std::vector<double> formFactorMatrix(const ElementMesh& mesh, const ElementVisib
     const auto c = mesh.corners(e);
     const PolygonEmitter polygon{{c[0], c[1], c[2]}, e.normal, 1.0};
     const auto shot = visibility.shot(polygon, e.surface, mesh);
-    tbb::parallel_for(std::size_t(0), n,
-                      [&](std::size_t i) { f[i * n + j] = shot->factor(i) / std::numbers::pi; });
+    parallelFor(std::size_t(0), n,
+                [&](std::size_t i) { f[i * n + j] = shot->factor(i) / std::numbers::pi; });
   }
   return f;
 }

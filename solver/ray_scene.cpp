@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/polygon.h"
 #include "core/triangulate.h"
 
@@ -217,21 +218,21 @@ void RayScene::intersect(std::span<const Ray> rays, std::span<RayHit> hits,
                          std::span<const int> ignore, bool coherent) const {
   ISOLUX_CHECK_EQ(rays.size(), hits.size());
   State& s = *state_;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), kBlock),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      IgnoreContext context;
-                      s.initContext(context, ignore, coherent);
-                      RTCRayHit block[kBlock];
-                      for (std::size_t b = range.begin(); b < range.end(); b += kBlock) {
-                        const std::size_t m = std::min(kBlock, range.end() - b);
-                        for (std::size_t k = 0; k < m; ++k)
-                          toEmbree(rays[b + k], block[k]);
-                        rtcIntersect1M(s.scene, &context.base, block, static_cast<unsigned>(m),
-                                       sizeof(RTCRayHit));
-                        for (std::size_t k = 0; k < m; ++k)
-                          hits[b + k] = s.hitOf(rays[b + k], block[k]);
-                      }
-                    });
+  parallelFor(tbb::blocked_range<std::size_t>(0, rays.size(), kBlock),
+              [&](const tbb::blocked_range<std::size_t>& range) {
+                IgnoreContext context;
+                s.initContext(context, ignore, coherent);
+                RTCRayHit block[kBlock];
+                for (std::size_t b = range.begin(); b < range.end(); b += kBlock) {
+                  const std::size_t m = std::min(kBlock, range.end() - b);
+                  for (std::size_t k = 0; k < m; ++k)
+                    toEmbree(rays[b + k], block[k]);
+                  rtcIntersect1M(s.scene, &context.base, block, static_cast<unsigned>(m),
+                                 sizeof(RTCRayHit));
+                  for (std::size_t k = 0; k < m; ++k)
+                    hits[b + k] = s.hitOf(rays[b + k], block[k]);
+                }
+              });
   s.check("rtcIntersect1M");
 }
 
@@ -262,7 +263,7 @@ void RayScene::occluded(std::span<const ShadowRay> segments, std::span<std::uint
   if (segments.size() <= kBlock) {
     trace(all);
   } else {
-    tbb::parallel_for(all, trace);
+    parallelFor(all, trace);
   }
   s.check("rtcOccluded1M");
 }

@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include "core/parallel.h"
 #include "sampling/irradiance.h"
 #include "sampling/line_sampling.h"
 #include "solver/direct.h"
@@ -199,15 +200,15 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   // mesh is done.
   std::optional<EmitterRegions> regions;
   std::exception_ptr regionsFailed;
-  tbb::parallel_invoke(
-      [&] { out.mesh.emplace(plane, out.segments, static_cast<int>(emitterCount)); },
-      [&] {
-        try {
-          regions.emplace(plane, out.segments, static_cast<int>(emitterCount), visibility);
-        } catch (...) {
-          regionsFailed = std::current_exception();
-        }
-      });
+  parallelInvoke([&] { out.mesh.emplace(plane, out.segments, static_cast<int>(emitterCount)); },
+                 [&] {
+                   try {
+                     regions.emplace(plane, out.segments, static_cast<int>(emitterCount),
+                                     visibility);
+                   } catch (...) {
+                     regionsFailed = std::current_exception();
+                   }
+                 });
   if (regionsFailed) std::rethrow_exception(regionsFailed);
   out.seconds.mesh = lap(clock);
   DiscontinuityMesh& mesh = *out.mesh;
@@ -220,7 +221,7 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   // boundary where another group hides it: then only singleGroup decides.
   out.hidden.assign(mesh.faces().size() * emitterCount, 0);
   if (!options.events.visibleOnly) {
-    tbb::parallel_for(std::size_t{0}, mesh.faces().size(), [&](std::size_t i) {
+    parallelFor(std::size_t{0}, mesh.faces().size(), [&](std::size_t i) {
       thread_local std::vector<int> members;
       const MeshFace& f = mesh.faces()[i];
       const Vec3d p = plane.toWorld(f.interior);

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/parallel.h"
 #include "core/triangulate.h"
 #include "meshing/shaft.h"
 
@@ -55,7 +56,7 @@ ShotOccluders::ShotOccluders(const PolygonEmitter& shooter, int shooterSurface,
       shooterBounds_(Bounds::of(shooter.vertices)),
       occluders_(occluders),
       near_(mesh.surfaceCount()) {
-  tbb::parallel_for(std::size_t(0), mesh.surfaceCount(), [&](std::size_t s) {
+  parallelFor(std::size_t(0), mesh.surfaceCount(), [&](std::size_t s) {
     if (static_cast<int>(s) == shooterSurface || mesh.elementsOf(s).empty()) return;
     if (!receivers.empty() && !receivers[s]) return;
     const Shaft shaft(shooter.vertices, outlines[s]);

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 
 #include "tests/app/background_process.h"
 #include "tests/app/cli_fixture.h"
@@ -121,6 +123,25 @@ TEST_F(InterruptCli, CtrlCStopsASolveCleanlyAndKeepsTheEarlierResult) {
   EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu report.json");
   EXPECT_EQ(read("out/field.vtu"), field);
   EXPECT_EQ(read("out/report.json"), report);
+}
+
+// A regression: Ctrl-C while the office's shadowed receivers are meshed
+// (nested parallel loops, which TBB cancels silently along with the
+// receivers' loop) crashed with a segmentation fault instead of stopping.
+TEST_F(InterruptCli, CtrlCWhileShadowsAreMeshedStopsCleanly) {
+  BackgroundIsolux solve(dir, {"solve", ISOLUX_SOURCE_DIR "/data/scenes/office/office.json",
+                               "--out", "out", "--threads", "2", "--no-interreflection"});
+  ASSERT_TRUE(BackgroundIsolux::waitFor([&] {
+    return solve.err().find("shadowed surfaces") != std::string::npos;
+  })) << solve.err();
+  // Into the first receivers' meshes.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  solve.signal(SIGINT);
+  const int status = solve.wait();
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << solve.err();
+  solve.removeCaptures();
+  EXPECT_FALSE(exists("out/field.vtu"));
 }
 
 }  // namespace
