@@ -304,40 +304,102 @@ void IndirectGather::prepare() const {
   });
 }
 
-std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
-                                                std::span<const int> surfaces,
-                                                const FineRadiosity& fine,
-                                                const NearField& near) const {
-  ISOLUX_CHECK_EQ(points.size(), surfaces.size());
-  ISOLUX_CHECK(near.depth >= 0 && 2 * near.depth <= kPathBits);
-  std::vector<Rgb> out(points.size());
-  if (children_.steps <= 0 || points.empty()) return out;
-  prepare();
-  const auto per = static_cast<std::size_t>(children_.steps * children_.steps);
+namespace {
 
-  // Per point, its close pieces (in shooter and piece order) and each one's
-  // sub-triangles with their kernels at the point.
-  struct Close {
-    std::size_t point, shooter, piece;  // piece: element x per + q
-    double kernel;                      // G of the whole piece, unoccluded
-    std::size_t firstLeaf, leaves;
-    double visible = 0;  // V
-  };
-  struct Leaf {
-    std::uint64_t key;
-    double kernel;
-  };
-  // The shooters of each surface (a run of shooters_: the elements are in
-  // surface order), their box and largest reach, to pass over far surfaces.
-  struct Run {
-    std::size_t begin = 0, end = 0;
-    Vec3d lower{1e300, 1e300, 1e300}, upper{-1e300, -1e300, -1e300};
-    double reach = 0;  // m^2
-  };
-  std::vector<Run> runs(mesh_.surfaceCount());
+// A piece of another surface close to a point (NearField), with its
+// sub-triangles' kernels at the point (NearLeaf, a run of the point's).
+struct ClosePiece {
+  std::size_t point, shooter, piece;  // piece: element x per + q
+  double kernel;                      // G of the whole piece, unoccluded
+  std::size_t firstLeaf, leaves;
+  double visible = 0;  // V
+};
+struct NearLeaf {
+  std::uint64_t key;
+  double kernel;
+};
+
+// The shooters of each surface (a run of the gather's shooters: the
+// elements are in surface order), their box and largest reach, to pass
+// over far surfaces.
+struct ShooterRun {
+  std::size_t begin = 0, end = 0;
+  Vec3d lower{1e300, 1e300, 1e300}, upper{-1e300, -1e300, -1e300};
+  double reach = 0;  // m^2
+};
+
+// IndirectGather::nearCorrection, stage by stage: each point's close pieces
+// and their sub-triangles (halved until small against their distance),
+// every sub-triangle's radiosity asked once, each close piece's visible
+// fraction from its shot made once, then the sums.
+class NearCorrection {
+ public:
+  NearCorrection(const ElementMesh& mesh, std::span<const std::size_t> shooters,
+                 std::span<const double> reach,
+                 std::span<const std::unique_ptr<ShotVisibility>> shots,
+                 const ElementVisibility& visibility, const GatherChildren& children,
+                 std::span<const Vec3d> points, std::span<const int> surfaces,
+                 const NearField& near)
+      : mesh_(mesh),
+        shooters_(shooters),
+        reach_(reach),
+        shots_(shots),
+        visibility_(visibility),
+        children_(children),
+        points_(points),
+        surfaces_(surfaces),
+        near_(near),
+        per_(static_cast<std::size_t>(children.steps * children.steps)),
+        closeAt_(points.size()),
+        leavesAt_(points.size()) {}
+
+  std::vector<Rgb> run(const FineRadiosity& fine);
+
+ private:
+  std::vector<ShooterRun> shooterRuns() const;
+  void findClosePieces(std::size_t v, std::span<const ShooterRun> runs);
+  void addLeaves(std::size_t v, const SubPatch& piece, const Vec3d& pieceNormal, ClosePiece& close);
+  void findRadiosity(const FineRadiosity& fine);
+  void findVisibleFractions();
+  std::vector<Rgb> sums() const;
+  // Piece `piece` (element x per + q) of its element, in subPatches order.
+  SubPatch pieceTriangle(std::size_t piece) const;
+
+  const ElementMesh& mesh_;
+  std::span<const std::size_t> shooters_;
+  std::span<const double> reach_;
+  std::span<const std::unique_ptr<ShotVisibility>> shots_;
+  const ElementVisibility& visibility_;
+  const GatherChildren& children_;
+  std::span<const Vec3d> points_;
+  std::span<const int> surfaces_;
+  const NearField& near_;
+  const std::size_t per_;  // pieces per element
+  // Per point, its close pieces (in shooter and piece order) and their
+  // sub-triangles.
+  std::vector<std::vector<ClosePiece>> closeAt_;
+  std::vector<std::vector<NearLeaf>> leavesAt_;
+  // Every sub-triangle once (sorted keys), and its radiosity.
+  std::vector<std::uint64_t> keys_;
+  std::vector<Rgb> radiosity_;
+};
+
+std::vector<Rgb> NearCorrection::run(const FineRadiosity& fine) {
+  const std::vector<ShooterRun> runs = shooterRuns();
+  tbb::parallel_for(std::size_t(0), points_.size(), [&](std::size_t v) {
+    throwIfCancelled();
+    findClosePieces(v, runs);
+  });
+  findRadiosity(fine);
+  findVisibleFractions();
+  return sums();
+}
+
+std::vector<ShooterRun> NearCorrection::shooterRuns() const {
+  std::vector<ShooterRun> runs(mesh_.surfaceCount());
   for (std::size_t k = 0; k < shooters_.size(); ++k) {
     const RadiosityElement& e = mesh_.elements[shooters_[k]];
-    Run& run = runs[static_cast<std::size_t>(e.surface)];
+    ShooterRun& run = runs[static_cast<std::size_t>(e.surface)];
     if (run.end == 0) run.begin = k;
     run.end = k + 1;
     run.reach = std::max(run.reach, reach_[shooters_[k]]);
@@ -348,123 +410,162 @@ std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
                    std::max(run.upper.z, c.z)};
     }
   }
-  std::vector<std::vector<Close>> closeAt(points.size());
-  std::vector<std::vector<Leaf>> leavesAt(points.size());
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t v) {
-    throwIfCancelled();
-    const Vec3d& x = points[v];
-    const Vec3d& n = mesh_.normals[static_cast<std::size_t>(surfaces[v])];
-    std::vector<std::pair<SubPatch, std::uint64_t>> stack;
-    for (const Run& run : runs) {
-      const Vec3d outside{std::max({run.lower.x - x.x, 0.0, x.x - run.upper.x}),
-                          std::max({run.lower.y - x.y, 0.0, x.y - run.upper.y}),
-                          std::max({run.lower.z - x.z, 0.0, x.z - run.upper.z})};
-      if (run.end == run.begin || lengthSquared(outside) >= run.reach) continue;
-      for (std::size_t k = run.begin; k < run.end; ++k) {
-        const std::size_t j = shooters_[k];
-        const RadiosityElement& e = mesh_.elements[j];
-        if (e.surface == surfaces[v] || lengthSquared(x - e.centroid) >= reach_[j]) continue;
-        // Its pieces are its shape at 1 / steps: none is close when the
-        // element is not.
-        const auto c = mesh_.corners(e);
-        if (distanceToTriangle(x, c[0], c[1], c[2]) >=
-            near.closeness * polygonDiameter(c) / children_.steps)
+  return runs;
+}
+
+// Point v's close pieces: of elements of other surfaces within their
+// reach, the pieces closer than near.closeness x their size whose kernel
+// is not too small.
+void NearCorrection::findClosePieces(std::size_t v, std::span<const ShooterRun> runs) {
+  const Vec3d& x = points_[v];
+  const Vec3d& n = mesh_.normals[static_cast<std::size_t>(surfaces_[v])];
+  for (const ShooterRun& run : runs) {
+    const Vec3d outside{std::max({run.lower.x - x.x, 0.0, x.x - run.upper.x}),
+                        std::max({run.lower.y - x.y, 0.0, x.y - run.upper.y}),
+                        std::max({run.lower.z - x.z, 0.0, x.z - run.upper.z})};
+    if (run.end == run.begin || lengthSquared(outside) >= run.reach) continue;
+    for (std::size_t k = run.begin; k < run.end; ++k) {
+      const std::size_t j = shooters_[k];
+      const RadiosityElement& e = mesh_.elements[j];
+      if (e.surface == surfaces_[v] || lengthSquared(x - e.centroid) >= reach_[j]) continue;
+      // Its pieces are its shape at 1 / steps: none is close when the
+      // element is not.
+      const auto c = mesh_.corners(e);
+      if (distanceToTriangle(x, c[0], c[1], c[2]) >=
+          near_.closeness * polygonDiameter(c) / children_.steps)
+        continue;
+      const std::vector<SubPatch> pieces =
+          subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, children_.steps);
+      for (std::size_t q = 0; q < per_; ++q) {
+        const SubPatch& t = pieces[q];
+        if (distanceToTriangle(x, t[0], t[1], t[2]) >= near_.closeness * polygonDiameter(t))
           continue;
-        const std::vector<SubPatch> pieces =
-            subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, children_.steps);
-        for (std::size_t q = 0; q < per; ++q) {
-          const SubPatch& t = pieces[q];
-          if (distanceToTriangle(x, t[0], t[1], t[2]) >= near.closeness * polygonDiameter(t))
-            continue;
-          const double g = polygonFactor(t, e.normal, x, n);
-          if (!(g > near.smallest * std::numbers::pi)) continue;
-          Close close{v, k, j * per + q, g, leavesAt[v].size(), 0};
-          stack.assign(1, {t, subKey(close.piece, 0, 0)});
-          while (!stack.empty()) {
-            const auto [sub, key] = stack.back();
-            stack.pop_back();
-            const std::uint64_t level = levelOf(key);
-            if (level == static_cast<std::uint64_t>(near.depth) ||
-                polygonDiameter(sub) <=
-                    near.ratio * distanceToTriangle(x, sub[0], sub[1], sub[2])) {
-              leavesAt[v].push_back({centroidKey(key), polygonFactor(sub, e.normal, x, n)});
-              continue;
-            }
-            for (std::uint64_t i = 4; i-- > 0;)
-              stack.push_back({quadrant(sub, i), key + (i << (2 * level)) + (1ull << kPathBits)});
-          }
-          close.leaves = leavesAt[v].size() - close.firstLeaf;
-          closeAt[v].push_back(close);
-        }
+        const double g = polygonFactor(t, e.normal, x, n);
+        if (!(g > near_.smallest * std::numbers::pi)) continue;
+        ClosePiece close{.point = v,
+                         .shooter = k,
+                         .piece = j * per_ + q,
+                         .kernel = g,
+                         .firstLeaf = leavesAt_[v].size(),
+                         .leaves = 0};
+        addLeaves(v, t, e.normal, close);
+        closeAt_[v].push_back(close);
       }
     }
-  });
+  }
+}
 
-  // Every sub-triangle once, its radiosity from `fine`.
-  std::vector<std::uint64_t> keys;
-  for (const std::vector<Leaf>& leaves : leavesAt)
-    for (const Leaf& l : leaves)
-      keys.push_back(l.key);
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  std::vector<Vec3d> centroids(keys.size());
-  std::vector<int> on(keys.size());
-  tbb::parallel_for(std::size_t(0), keys.size(), [&](std::size_t i) {
-    const std::size_t piece = keys[i] >> (kLevelBits + kPathBits);
-    const RadiosityElement& e = mesh_.elements[piece / per];
-    const auto c = mesh_.corners(e);
-    const SubPatch t = subTriangle(
-        subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, children_.steps)[piece % per], keys[i]);
+// A close piece's sub-triangles: halved until smaller than near.ratio x
+// their distance from the point (at most near.depth times), each with its
+// kernel at the point.
+void NearCorrection::addLeaves(std::size_t v, const SubPatch& piece, const Vec3d& pieceNormal,
+                               ClosePiece& close) {
+  const Vec3d& x = points_[v];
+  const Vec3d& n = mesh_.normals[static_cast<std::size_t>(surfaces_[v])];
+  std::vector<std::pair<SubPatch, std::uint64_t>> stack;
+  stack.assign(1, {piece, subKey(close.piece, 0, 0)});
+  while (!stack.empty()) {
+    const SubPatch sub = stack.back().first;
+    const std::uint64_t key = stack.back().second;
+    stack.pop_back();
+    const std::uint64_t level = levelOf(key);
+    if (level == static_cast<std::uint64_t>(near_.depth) ||
+        polygonDiameter(sub) <= near_.ratio * distanceToTriangle(x, sub[0], sub[1], sub[2])) {
+      leavesAt_[v].push_back({centroidKey(key), polygonFactor(sub, pieceNormal, x, n)});
+      continue;
+    }
+    for (std::uint64_t i = 4; i-- > 0;)
+      stack.push_back({quadrant(sub, i), key + (i << (2 * level)) + (1ull << kPathBits)});
+  }
+  close.leaves = leavesAt_[v].size() - close.firstLeaf;
+}
+
+SubPatch NearCorrection::pieceTriangle(std::size_t piece) const {
+  const auto c = mesh_.corners(mesh_.elements[piece / per_]);
+  return subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, children_.steps)[piece % per_];
+}
+
+// Every sub-triangle once, its radiosity from `fine`.
+void NearCorrection::findRadiosity(const FineRadiosity& fine) {
+  for (const std::vector<NearLeaf>& leaves : leavesAt_)
+    for (const NearLeaf& l : leaves)
+      keys_.push_back(l.key);
+  std::sort(keys_.begin(), keys_.end());
+  keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+  std::vector<Vec3d> centroids(keys_.size());
+  std::vector<int> on(keys_.size());
+  tbb::parallel_for(std::size_t(0), keys_.size(), [&](std::size_t i) {
+    const std::size_t piece = keys_[i] >> (kLevelBits + kPathBits);
+    const SubPatch t = subTriangle(pieceTriangle(piece), keys_[i]);
     centroids[i] = (t[0] + t[1] + t[2]) / 3.0;
-    on[i] = e.surface;
+    on[i] = mesh_.elements[piece / per_].surface;
   });
-  const std::vector<Rgb> radiosity = keys.empty() ? std::vector<Rgb>{} : fine(centroids, on);
-  ISOLUX_CHECK_EQ(radiosity.size(), keys.size());
+  radiosity_ = keys_.empty() ? std::vector<Rgb>{} : fine(centroids, on);
+  ISOLUX_CHECK_EQ(radiosity_.size(), keys_.size());
+}
 
-  // Each close piece's visible fraction at its points: its shot once.
-  std::vector<Close*> byPiece;
-  for (std::vector<Close>& close : closeAt)
-    for (Close& c : close)
+// Each close piece's visible fraction at its points: its shot once.
+void NearCorrection::findVisibleFractions() {
+  std::vector<ClosePiece*> byPiece;
+  for (std::vector<ClosePiece>& close : closeAt_)
+    for (ClosePiece& c : close)
       byPiece.push_back(&c);
   std::stable_sort(byPiece.begin(), byPiece.end(),
-                   [](const Close* a, const Close* b) { return a->piece < b->piece; });
+                   [](const ClosePiece* a, const ClosePiece* b) { return a->piece < b->piece; });
   std::vector<std::size_t> groups;  // where each piece's run starts
   for (std::size_t i = 0; i < byPiece.size(); ++i)
     if (i == 0 || byPiece[i]->piece != byPiece[i - 1]->piece) groups.push_back(i);
   groups.push_back(byPiece.size());
   tbb::parallel_for(std::size_t(0), groups.size() - 1, [&](std::size_t g) {
-    const Close& first = *byPiece[groups[g]];
-    const RadiosityElement& e = mesh_.elements[first.piece / per];
-    const auto c = mesh_.corners(e);
-    const SubPatch t =
-        subPatches(std::vector<Vec3d>{c[0], c[1], c[2]}, children_.steps)[first.piece % per];
+    const ClosePiece& first = *byPiece[groups[g]];
+    const RadiosityElement& e = mesh_.elements[first.piece / per_];
+    const SubPatch t = pieceTriangle(first.piece);
     const PolygonEmitter piece{{t[0], t[1], t[2]}, e.normal, 1.0};
     std::unique_ptr<ShotVisibility> shot = shots_[first.shooter]->part(piece);
     if (!shot) shot = visibility_.shot(piece, e.surface, mesh_);
     for (std::size_t i = groups[g]; i < groups[g + 1]; ++i) {
-      Close& close = *byPiece[i];
-      const int surface = surfaces[close.point];
-      const ReceivingPoint receiver{points[close.point],
+      ClosePiece& close = *byPiece[i];
+      const int surface = surfaces_[close.point];
+      const ReceivingPoint receiver{points_[close.point],
                                     mesh_.normals[static_cast<std::size_t>(surface)], surface,
-                                    points.subspan(close.point, 1)};
+                                    points_.subspan(close.point, 1)};
       close.visible = std::clamp(shot->factorAt(receiver) / close.kernel, 0.0, 1.0);
     }
   });
+}
 
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t v) {
+// Per point, over its visible close pieces, V_q (sum of B_t G_t - B_q G_q) / pi.
+std::vector<Rgb> NearCorrection::sums() const {
+  std::vector<Rgb> out(points_.size());
+  tbb::parallel_for(std::size_t(0), points_.size(), [&](std::size_t v) {
     throwIfCancelled();
-    for (const Close& close : closeAt[v]) {
+    for (const ClosePiece& close : closeAt_[v]) {
       if (!(close.visible > 0)) continue;
       Rgb sum = children_.reflected[close.piece] * (-close.kernel);
       for (std::size_t l = close.firstLeaf; l < close.firstLeaf + close.leaves; ++l) {
-        const Leaf& leaf = leavesAt[v][l];
-        const auto at = std::lower_bound(keys.begin(), keys.end(), leaf.key) - keys.begin();
-        sum = sum + radiosity[static_cast<std::size_t>(at)] * leaf.kernel;
+        const NearLeaf& leaf = leavesAt_[v][l];
+        const auto at = std::lower_bound(keys_.begin(), keys_.end(), leaf.key) - keys_.begin();
+        sum = sum + radiosity_[static_cast<std::size_t>(at)] * leaf.kernel;
       }
       out[v] = out[v] + sum * (close.visible / std::numbers::pi);
     }
   });
   return out;
+}
+
+}  // namespace
+
+std::vector<Rgb> IndirectGather::nearCorrection(std::span<const Vec3d> points,
+                                                std::span<const int> surfaces,
+                                                const FineRadiosity& fine,
+                                                const NearField& near) const {
+  ISOLUX_CHECK_EQ(points.size(), surfaces.size());
+  ISOLUX_CHECK(near.depth >= 0 && 2 * near.depth <= kPathBits);
+  if (children_.steps <= 0 || points.empty()) return std::vector<Rgb>(points.size());
+  prepare();
+  return NearCorrection(mesh_, shooters_, reach_, shots_, visibility_, children_, points, surfaces,
+                        near)
+      .run(fine);
 }
 
 std::vector<Rgb> IndirectGather::at(std::span<const Vec3d> points,
