@@ -198,196 +198,276 @@ std::pair<AddedTolerance, double> indirectRefinement(const FieldSurface& s,
           length(hi - lo) * kRefinementMinEdge};
 }
 
-// The grid of every surface's cells, with the documented arrays (docs/outputs.md).
-vtkSmartPointer<vtkUnstructuredGrid> buildGrid(const std::vector<FieldSurface>& surfaces,
-                                               std::string_view irradianceUnit) {
-  std::vector<FaceMesh> meshes;
-  std::vector<std::array<std::vector<double>, 3>> channelValues(surfaces.size());
-  // Shadowed receivers' triangles, refined for the reflected light.
-  std::vector<std::optional<TriangleMesh>> refined(surfaces.size());
-  meshes.reserve(surfaces.size());
-  vtkIdType pointCount = 0, cellCount = 0;
-  for (std::size_t k = 0; k < surfaces.size(); ++k) {
+// buildGrid, stage by stage: every surface meshed (its structured cells or
+// its shadow triangles, refined for the reflected light), then the grid's
+// points and cells with their arrays (docs/outputs.md), then the field data
+// (the surfaces' table, polygons and the unit).
+class GridBuilder {
+ public:
+  GridBuilder(const std::vector<FieldSurface>& surfaces, std::string_view irradianceUnit)
+      : surfaces_(surfaces),
+        irradianceUnit_(irradianceUnit),
+        channelValues_(surfaces.size()),
+        refined_(surfaces.size()) {}
+
+  vtkSmartPointer<vtkUnstructuredGrid> build();
+
+ private:
+  void meshSurfaces();
+  void meshTriangles(std::size_t k);
+  void meshFace(std::size_t k);
+  void makeArrays();
+  void addTriangles(std::size_t k);
+  void addFaceCells(std::size_t k);
+  void setPoint(vtkIdType id, const Vec3d& p, const Rgb& direct, double directTotal,
+                const Rgb& indirect, const FieldSurface& s, bool coloured);
+  void setCell(vtkIdType cell, int surfaceId, int degreeU, int degreeV, bool inside,
+               double errorBound, vtkTypeInt64 evaluations, int region, int emitter);
+  void addData();
+  void addFieldData();
+
+  const std::vector<FieldSurface>& surfaces_;
+  std::string_view irradianceUnit_;
+  // Per surface: its structured cells (unused for shadow triangles), their
+  // channels' node values, and its shadow triangles refined for the
+  // reflected light (none when unrefined).
+  std::vector<FaceMesh> meshes_;
+  std::vector<std::array<std::vector<double>, 3>> channelValues_;
+  std::vector<std::optional<TriangleMesh>> refined_;
+  vtkIdType pointCount_ = 0, cellCount_ = 0;
+  vtkIdType firstPoint_ = 0, cell_ = 0;  // the next surface's first point and cell
+  bool anyIndirect_ = false;
+
+  vtkSmartPointer<vtkUnstructuredGrid> grid_;
+  vtkSmartPointer<vtkPoints> points_;
+  vtkSmartPointer<vtkDoubleArray> irradiance_, radiosity_, irradianceRgb_, radiosityRgb_,
+      indirectRgb_;
+  vtkSmartPointer<vtkIntArray> surfaceId_, degreeU_, degreeV_, inside_;
+  vtkSmartPointer<vtkDoubleArray> errorBound_;
+  vtkSmartPointer<vtkTypeInt64Array> evaluations_;
+  vtkSmartPointer<vtkIntArray> region_, emitter_;
+};
+
+vtkSmartPointer<vtkUnstructuredGrid> GridBuilder::build() {
+  meshSurfaces();
+  makeArrays();
+  for (std::size_t k = 0; k < surfaces_.size(); ++k) {
+    anyIndirect_ = anyIndirect_ || static_cast<bool>(surfaces_[k].indirect);
+    if (surfaces_[k].triangles)
+      addTriangles(k);
+    else
+      addFaceCells(k);
+  }
+  addData();
+  addFieldData();
+  return grid_;
+}
+
+// Every surface's mesh, and the grid's point and cell counts.
+void GridBuilder::meshSurfaces() {
+  meshes_.reserve(surfaces_.size());
+  for (std::size_t k = 0; k < surfaces_.size(); ++k) {
     throwIfCancelled();  // the refinement for the reflected light takes seconds
-    const FieldSurface& s = surfaces[k];
-    if (s.triangles) {
-      meshes.emplace_back();  // unused: the triangles are written
-      if (s.indirect) {
-        const auto [tolerance, minEdge] =
-            indirectRefinement(s, s.triangles->positions, s.triangles->irradiance);
-        refined[k] = refineTriangles(*s.triangles, indirectLuminance(s), tolerance, minEdge);
-      }
-      const TriangleMesh& t = refined[k] ? *refined[k] : *s.triangles;
-      pointCount += static_cast<vtkIdType>(t.positions.size());
-      cellCount += static_cast<vtkIdType>(t.cells.size());
-      continue;
-    }
-    meshes.push_back(faceMesh(s.field, s.polygon));
-    std::optional<RefinedGrid> grid;
-    if (s.indirect) {
-      const FaceFrame& frame = s.field.frame();
-      auto [tolerance, minEdge] =
-          indirectRefinement(s, meshes.back().positions, meshes.back().irradiance);
-      minEdge = std::max(frame.width, frame.height) * kGridMinEdge;
-      grid = refineGrid(s.field, indirectLuminance(s), tolerance, minEdge);
-      // No new knot: the plain mesh, bit for bit as without reflected light.
-      if (grid->s.size() == s.field.knotsU().size() && grid->t.size() == s.field.knotsV().size())
-        grid.reset();
-      else
-        meshes.back() = faceMesh(s.field, s.polygon, *grid);
-    }
-    markHoles(s, meshes.back());
-    // The channels share the grid, so their meshes have the same nodes in
-    // the same order; only their values are kept.
-    for (int c = 0; c < 3; ++c) {
-      channelValues[k][c] = !s.channels ? meshes.back().irradiance
-                            : grid      ? faceMesh((*s.channels)[c], s.polygon, *grid).irradiance
-                                        : faceMesh((*s.channels)[c], s.polygon).irradiance;
-      ISOLUX_CHECK_EQ(channelValues[k][c].size(), meshes.back().irradiance.size());
-    }
-    pointCount += static_cast<vtkIdType>(meshes.back().positions.size());
-    cellCount += static_cast<vtkIdType>(meshes.back().cells.size());
+    if (surfaces_[k].triangles)
+      meshTriangles(k);
+    else
+      meshFace(k);
   }
+}
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(pointCount);
-  auto irradiance = namedArray<vtkDoubleArray>("irradiance", pointCount);
-  auto radiosity = namedArray<vtkDoubleArray>("radiosity", pointCount);
-  auto irradianceRgb = namedArray<vtkDoubleArray>("irradiance_rgb", pointCount, 3);
-  auto radiosityRgb = namedArray<vtkDoubleArray>("radiosity_rgb", pointCount, 3);
-  auto indirectRgb = namedArray<vtkDoubleArray>("irradiance_indirect", pointCount, 3);
-  bool anyIndirect = false;
-  auto surfaceId = namedArray<vtkIntArray>("surface_id", cellCount);
-  auto degreeU = namedArray<vtkIntArray>("degree_u", cellCount);
-  auto degreeV = namedArray<vtkIntArray>("degree_v", cellCount);
-  auto inside = namedArray<vtkIntArray>("inside", cellCount);
-  auto errorBound = namedArray<vtkDoubleArray>("error_bound", cellCount);
-  auto evaluations = namedArray<vtkTypeInt64Array>("face_evaluations", cellCount);
-  auto region = namedArray<vtkIntArray>("region", cellCount);
-  auto emitter = namedArray<vtkIntArray>("emitter", cellCount);
-
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->Allocate(cellCount);
-  vtkIdType firstPoint = 0, cell = 0;
-  for (std::size_t k = 0; k < surfaces.size(); ++k) {
-    const FieldSurface& s = surfaces[k];
-    anyIndirect = anyIndirect || static_cast<bool>(s.indirect);
-    const Rgb rho = s.reflectanceRgb ? *s.reflectanceRgb : grey(s.reflectance);
-    if (s.triangles) {
-      const TriangleMesh& t = refined[k] ? *refined[k] : *s.triangles;
-      const std::vector<Vec3d> probes = s.indirect ? pointsInsideCells(t) : std::vector<Vec3d>{};
-      for (std::size_t n = 0; n < t.positions.size(); ++n) {
-        const vtkIdType id = firstPoint + static_cast<vtkIdType>(n);
-        points->SetPoint(id, t.positions[n].x, t.positions[n].y, t.positions[n].z);
-        const Rgb ind = s.indirect ? s.indirect(probes[n]) : Rgb{};
-        const Rgb e = Rgb{t.channels[0][n], t.channels[1][n], t.channels[2][n]} + ind;
-        const Rgb b = rho * e;
-        const double total = t.irradiance[n] + luminance(ind);
-        irradiance->SetValue(id, total);
-        radiosity->SetValue(id, s.reflectanceRgb ? luminance(b) : s.reflectance * total);
-        const double iTuple[3] = {ind.r, ind.g, ind.b};
-        indirectRgb->SetTypedTuple(id, iTuple);
-        const double eTuple[3] = {e.r, e.g, e.b}, bTuple[3] = {b.r, b.g, b.b};
-        irradianceRgb->SetTypedTuple(id, eTuple);
-        radiosityRgb->SetTypedTuple(id, bTuple);
-      }
-      for (const TriangleMeshCell& c : t.cells) {
-        vtkIdType ids[6];
-        for (int n = 0; n < c.nodeCount; ++n)
-          ids[n] = firstPoint + c.nodes[static_cast<std::size_t>(n)];
-        grid->InsertNextCell(c.nodeCount == 3 ? VTK_TRIANGLE : VTK_QUADRATIC_TRIANGLE, c.nodeCount,
-                             ids);
-        const int degree = c.nodeCount == 3 ? 1 : 2;
-        surfaceId->SetValue(cell, s.id);
-        degreeU->SetValue(cell, degree);
-        degreeV->SetValue(cell, degree);
-        inside->SetValue(cell, 1);
-        errorBound->SetValue(cell, c.errorEstimate);
-        evaluations->SetValue(cell, static_cast<vtkTypeInt64>(t.evaluations));
-        region->SetValue(cell, c.region);
-        emitter->SetValue(cell, c.emitter);
-        ++cell;
-      }
-      firstPoint += static_cast<vtkIdType>(t.positions.size());
-      continue;
-    }
-    const FaceMesh& mesh = meshes[k];
-    // Points, then cells whose node indices are offset past earlier surfaces.
-    for (std::size_t n = 0; n < mesh.positions.size(); ++n) {
-      const vtkIdType id = firstPoint + static_cast<vtkIdType>(n);
-      const Vec3d& p = mesh.positions[n];
-      points->SetPoint(id, p.x, p.y, p.z);
-      const Rgb ind = s.indirect ? s.indirect(p) : Rgb{};
-      const Rgb e =
-          Rgb{channelValues[k][0][n], channelValues[k][1][n], channelValues[k][2][n]} + ind;
-      const Rgb b = rho * e;
-      const double total = mesh.irradiance[n] + luminance(ind);
-      irradiance->SetValue(id, total);
-      // Grey surfaces keep the scalar product (bit for bit as before colour);
-      // coloured ones the luminance of the channels' radiosity.
-      radiosity->SetValue(id,
-                          s.reflectanceRgb || s.channels ? luminance(b) : s.reflectance * total);
-      const double iTuple[3] = {ind.r, ind.g, ind.b};
-      indirectRgb->SetTypedTuple(id, iTuple);
-      const double eTuple[3] = {e.r, e.g, e.b}, bTuple[3] = {b.r, b.g, b.b};
-      irradianceRgb->SetTypedTuple(id, eTuple);
-      radiosityRgb->SetTypedTuple(id, bTuple);
-    }
-    const auto faceTotal = static_cast<vtkTypeInt64>(s.field.evaluations().total());
-    for (const FaceMeshCell& c : mesh.cells) {
-      vtkIdType ids[9];
-      for (int n = 0; n < c.nodeCount; ++n)
-        ids[n] = firstPoint + c.nodes[n];
-      grid->InsertNextCell(c.nodeCount == 4 ? VTK_QUAD : VTK_BIQUADRATIC_QUAD, c.nodeCount, ids);
-      surfaceId->SetValue(cell, s.id);
-      degreeU->SetValue(cell, c.degreeU);
-      degreeV->SetValue(cell, c.degreeV);
-      inside->SetValue(cell, c.inside ? 1 : 0);
-      errorBound->SetValue(cell, c.bound);
-      evaluations->SetValue(cell, faceTotal);
-      region->SetValue(cell, 0);  // an unshadowed receiver is lit wherever it is lit
-      emitter->SetValue(cell, -1);
-      ++cell;
-    }
-    firstPoint += static_cast<vtkIdType>(mesh.positions.size());
+// Shadowed receivers' triangles, refined for the reflected light.
+void GridBuilder::meshTriangles(std::size_t k) {
+  const FieldSurface& s = surfaces_[k];
+  meshes_.emplace_back();  // unused: the triangles are written
+  if (s.indirect) {
+    const auto [tolerance, minEdge] =
+        indirectRefinement(s, s.triangles->positions, s.triangles->irradiance);
+    refined_[k] = refineTriangles(*s.triangles, indirectLuminance(s), tolerance, minEdge);
   }
-  grid->SetPoints(points);
-  grid->GetPointData()->AddArray(irradiance);
-  grid->GetPointData()->AddArray(radiosity);
-  grid->GetPointData()->AddArray(irradianceRgb);
-  grid->GetPointData()->AddArray(radiosityRgb);
-  if (anyIndirect) grid->GetPointData()->AddArray(indirectRgb);
-  grid->GetPointData()->SetActiveScalars("irradiance");
+  const TriangleMesh& t = refined_[k] ? *refined_[k] : *s.triangles;
+  pointCount_ += static_cast<vtkIdType>(t.positions.size());
+  cellCount_ += static_cast<vtkIdType>(t.cells.size());
+}
+
+// A structured reconstruction's cells, on a grid refined for the reflected
+// light; the channels' values at its nodes.
+void GridBuilder::meshFace(std::size_t k) {
+  const FieldSurface& s = surfaces_[k];
+  meshes_.push_back(faceMesh(s.field, s.polygon));
+  std::optional<RefinedGrid> grid;
+  if (s.indirect) {
+    const FaceFrame& frame = s.field.frame();
+    auto [tolerance, minEdge] =
+        indirectRefinement(s, meshes_.back().positions, meshes_.back().irradiance);
+    minEdge = std::max(frame.width, frame.height) * kGridMinEdge;
+    grid = refineGrid(s.field, indirectLuminance(s), tolerance, minEdge);
+    // No new knot: the plain mesh, bit for bit as without reflected light.
+    if (grid->s.size() == s.field.knotsU().size() && grid->t.size() == s.field.knotsV().size())
+      grid.reset();
+    else
+      meshes_.back() = faceMesh(s.field, s.polygon, *grid);
+  }
+  markHoles(s, meshes_.back());
+  // The channels share the grid, so their meshes have the same nodes in
+  // the same order; only their values are kept.
+  for (int c = 0; c < 3; ++c) {
+    channelValues_[k][c] = !s.channels ? meshes_.back().irradiance
+                           : grid      ? faceMesh((*s.channels)[c], s.polygon, *grid).irradiance
+                                       : faceMesh((*s.channels)[c], s.polygon).irradiance;
+    ISOLUX_CHECK_EQ(channelValues_[k][c].size(), meshes_.back().irradiance.size());
+  }
+  pointCount_ += static_cast<vtkIdType>(meshes_.back().positions.size());
+  cellCount_ += static_cast<vtkIdType>(meshes_.back().cells.size());
+}
+
+void GridBuilder::makeArrays() {
+  points_ = vtkSmartPointer<vtkPoints>::New();
+  points_->SetDataTypeToDouble();
+  points_->SetNumberOfPoints(pointCount_);
+  irradiance_ = namedArray<vtkDoubleArray>("irradiance", pointCount_);
+  radiosity_ = namedArray<vtkDoubleArray>("radiosity", pointCount_);
+  irradianceRgb_ = namedArray<vtkDoubleArray>("irradiance_rgb", pointCount_, 3);
+  radiosityRgb_ = namedArray<vtkDoubleArray>("radiosity_rgb", pointCount_, 3);
+  indirectRgb_ = namedArray<vtkDoubleArray>("irradiance_indirect", pointCount_, 3);
+  surfaceId_ = namedArray<vtkIntArray>("surface_id", cellCount_);
+  degreeU_ = namedArray<vtkIntArray>("degree_u", cellCount_);
+  degreeV_ = namedArray<vtkIntArray>("degree_v", cellCount_);
+  inside_ = namedArray<vtkIntArray>("inside", cellCount_);
+  errorBound_ = namedArray<vtkDoubleArray>("error_bound", cellCount_);
+  evaluations_ = namedArray<vtkTypeInt64Array>("face_evaluations", cellCount_);
+  region_ = namedArray<vtkIntArray>("region", cellCount_);
+  emitter_ = namedArray<vtkIntArray>("emitter", cellCount_);
+  grid_ = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid_->Allocate(cellCount_);
+}
+
+// A point and its values: the direct light (channels and their total, as
+// reconstructed) plus the reflected light. `coloured`: the radiosity is the
+// luminance of the channels' radiosity, else the scalar reflectance times
+// the total (grey surfaces, bit for bit as before colour).
+void GridBuilder::setPoint(vtkIdType id, const Vec3d& p, const Rgb& direct, double directTotal,
+                           const Rgb& indirect, const FieldSurface& s, bool coloured) {
+  const Rgb rho = s.reflectanceRgb ? *s.reflectanceRgb : grey(s.reflectance);
+  points_->SetPoint(id, p.x, p.y, p.z);
+  const Rgb e = direct + indirect;
+  const Rgb b = rho * e;
+  const double total = directTotal + luminance(indirect);
+  irradiance_->SetValue(id, total);
+  radiosity_->SetValue(id, coloured ? luminance(b) : s.reflectance * total);
+  const double iTuple[3] = {indirect.r, indirect.g, indirect.b};
+  indirectRgb_->SetTypedTuple(id, iTuple);
+  const double eTuple[3] = {e.r, e.g, e.b}, bTuple[3] = {b.r, b.g, b.b};
+  irradianceRgb_->SetTypedTuple(id, eTuple);
+  radiosityRgb_->SetTypedTuple(id, bTuple);
+}
+
+void GridBuilder::setCell(vtkIdType cell, int surfaceId, int degreeU, int degreeV, bool inside,
+                          double errorBound, vtkTypeInt64 evaluations, int region, int emitter) {
+  surfaceId_->SetValue(cell, surfaceId);
+  degreeU_->SetValue(cell, degreeU);
+  degreeV_->SetValue(cell, degreeV);
+  inside_->SetValue(cell, inside ? 1 : 0);
+  errorBound_->SetValue(cell, errorBound);
+  evaluations_->SetValue(cell, evaluations);
+  region_->SetValue(cell, region);
+  emitter_->SetValue(cell, emitter);
+}
+
+// A shadowed receiver's triangles (linear or quadratic), the reflected
+// light read a hair inside the cells (pointsInsideCells).
+void GridBuilder::addTriangles(std::size_t k) {
+  const FieldSurface& s = surfaces_[k];
+  const TriangleMesh& t = refined_[k] ? *refined_[k] : *s.triangles;
+  const std::vector<Vec3d> probes = s.indirect ? pointsInsideCells(t) : std::vector<Vec3d>{};
+  for (std::size_t n = 0; n < t.positions.size(); ++n) {
+    const Rgb ind = s.indirect ? s.indirect(probes[n]) : Rgb{};
+    setPoint(firstPoint_ + static_cast<vtkIdType>(n), t.positions[n],
+             Rgb{t.channels[0][n], t.channels[1][n], t.channels[2][n]}, t.irradiance[n], ind, s,
+             static_cast<bool>(s.reflectanceRgb));
+  }
+  for (const TriangleMeshCell& c : t.cells) {
+    vtkIdType ids[6];
+    for (int n = 0; n < c.nodeCount; ++n)
+      ids[n] = firstPoint_ + c.nodes[static_cast<std::size_t>(n)];
+    grid_->InsertNextCell(c.nodeCount == 3 ? VTK_TRIANGLE : VTK_QUADRATIC_TRIANGLE, c.nodeCount,
+                          ids);
+    const int degree = c.nodeCount == 3 ? 1 : 2;
+    setCell(cell_, s.id, degree, degree, true, c.errorEstimate,
+            static_cast<vtkTypeInt64>(t.evaluations), c.region, c.emitter);
+    ++cell_;
+  }
+  firstPoint_ += static_cast<vtkIdType>(t.positions.size());
+}
+
+// A structured reconstruction's points, then its cells, whose node indices
+// are offset past earlier surfaces.
+void GridBuilder::addFaceCells(std::size_t k) {
+  const FieldSurface& s = surfaces_[k];
+  const FaceMesh& mesh = meshes_[k];
+  for (std::size_t n = 0; n < mesh.positions.size(); ++n) {
+    const Vec3d& p = mesh.positions[n];
+    const Rgb ind = s.indirect ? s.indirect(p) : Rgb{};
+    setPoint(firstPoint_ + static_cast<vtkIdType>(n), p,
+             Rgb{channelValues_[k][0][n], channelValues_[k][1][n], channelValues_[k][2][n]},
+             mesh.irradiance[n], ind, s, s.reflectanceRgb || s.channels);
+  }
+  const auto faceTotal = static_cast<vtkTypeInt64>(s.field.evaluations().total());
+  for (const FaceMeshCell& c : mesh.cells) {
+    vtkIdType ids[9];
+    for (int n = 0; n < c.nodeCount; ++n)
+      ids[n] = firstPoint_ + c.nodes[n];
+    grid_->InsertNextCell(c.nodeCount == 4 ? VTK_QUAD : VTK_BIQUADRATIC_QUAD, c.nodeCount, ids);
+    // An unshadowed receiver is lit wherever it is lit: region 0, no emitter.
+    setCell(cell_, s.id, c.degreeU, c.degreeV, c.inside, c.bound, faceTotal, 0, -1);
+    ++cell_;
+  }
+  firstPoint_ += static_cast<vtkIdType>(mesh.positions.size());
+}
+
+void GridBuilder::addData() {
+  grid_->SetPoints(points_);
+  grid_->GetPointData()->AddArray(irradiance_);
+  grid_->GetPointData()->AddArray(radiosity_);
+  grid_->GetPointData()->AddArray(irradianceRgb_);
+  grid_->GetPointData()->AddArray(radiosityRgb_);
+  if (anyIndirect_) grid_->GetPointData()->AddArray(indirectRgb_);
+  grid_->GetPointData()->SetActiveScalars("irradiance");
   for (vtkDataArray* a :
-       {static_cast<vtkDataArray*>(surfaceId), static_cast<vtkDataArray*>(degreeU),
-        static_cast<vtkDataArray*>(degreeV), static_cast<vtkDataArray*>(inside),
-        static_cast<vtkDataArray*>(errorBound), static_cast<vtkDataArray*>(evaluations),
-        static_cast<vtkDataArray*>(region), static_cast<vtkDataArray*>(emitter)})
-    grid->GetCellData()->AddArray(a);
+       {static_cast<vtkDataArray*>(surfaceId_), static_cast<vtkDataArray*>(degreeU_),
+        static_cast<vtkDataArray*>(degreeV_), static_cast<vtkDataArray*>(inside_),
+        static_cast<vtkDataArray*>(errorBound_), static_cast<vtkDataArray*>(evaluations_),
+        static_cast<vtkDataArray*>(region_), static_cast<vtkDataArray*>(emitter_)})
+    grid_->GetCellData()->AddArray(a);
+}
 
-  // Field data: a table of the surfaces, and the unit.
-  const auto n = static_cast<vtkIdType>(surfaces.size());
+// Field data: a table of the surfaces, their polygons, and the unit.
+void GridBuilder::addFieldData() {
+  const auto n = static_cast<vtkIdType>(surfaces_.size());
   auto ids = namedArray<vtkIntArray>("surface_ids", n);
   auto reflectances = namedArray<vtkDoubleArray>("surface_reflectance", n);
   vtkNew<vtkStringArray> names;
   names->SetName("surface_name");
   names->SetNumberOfValues(n);
   for (vtkIdType k = 0; k < n; ++k) {
-    ids->SetValue(k, surfaces[k].id);
-    reflectances->SetValue(k, surfaces[k].reflectance);
-    names->SetValue(k, surfaces[k].name);
+    ids->SetValue(k, surfaces_[k].id);
+    reflectances->SetValue(k, surfaces_[k].reflectance);
+    names->SetValue(k, surfaces_[k].name);
   }
   vtkNew<vtkStringArray> unit;
   unit->SetName("irradiance_unit");
-  unit->InsertNextValue(std::string(irradianceUnit));
-  vtkFieldData* field = grid->GetFieldData();
+  unit->InsertNextValue(std::string(irradianceUnit_));
+  vtkFieldData* field = grid_->GetFieldData();
   field->AddArray(ids);
   field->AddArray(names);
   field->AddArray(reflectances);
   field->AddArray(unit);
-  addPolygons(surfaces, field);
-  return grid;
+  addPolygons(surfaces_, field);
+}
+
+// The grid of every surface's cells, with the documented arrays (docs/outputs.md).
+vtkSmartPointer<vtkUnstructuredGrid> buildGrid(const std::vector<FieldSurface>& surfaces,
+                                               std::string_view irradianceUnit) {
+  return GridBuilder(surfaces, irradianceUnit).build();
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> readGrid(const std::string& path) {
