@@ -359,85 +359,69 @@ int solveWithElements(const Arguments& arguments, const Scene& scene, const Solv
   return 0;
 }
 
-}  // namespace
+// The files `isolux solve` writes into DIR.
+struct OutputPaths {
+  std::string field, report, calculationJson, calculationCsv, discontinuities;
+  ViewFiles view;
+};
 
-int runSolve(std::span<const std::string> args) {
-  std::vector<std::string> rest;
-  const std::optional<std::string> render = takeRender(args, rest);
-  const Arguments arguments = parseArguments(rest, kOptions, "solve");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    usage("expected one SCENE.json, got " + std::to_string(arguments.positional.size()) +
-          " arguments (see 'isolux solve --help')");
-  }
-  const std::optional<std::string> outDir = arguments.value("out");
-  if (!outDir) usage("missing --out DIR, the output directory (see 'isolux solve --help')");
-  const Verbosity verbosity = verbosityOf(arguments, "solve");
-  enableCancellation();
-  const std::string& scenePath = arguments.positional[0];
-  const std::string fieldPath = (std::filesystem::path(*outDir) / "field.vtu").string();
-  const std::string reportPath = (std::filesystem::path(*outDir) / "report.json").string();
-  const std::string calculationJsonPath =
-      (std::filesystem::path(*outDir) / "calculation.json").string();
-  const std::string calculationCsvPath =
-      (std::filesystem::path(*outDir) / "calculation.csv").string();
+OutputPaths outputPaths(const std::string& dir) {
+  const std::filesystem::path d(dir);
+  return {.field = (d / "field.vtu").string(),
+          .report = (d / "report.json").string(),
+          .calculationJson = (d / "calculation.json").string(),
+          .calculationCsv = (d / "calculation.csv").string(),
+          .discontinuities = (d / "discontinuities.vtp").string(),
+          .view = {.exr = (d / "view.exr").string(), .png = (d / "view.png").string()}};
+}
 
-  // Read and validate everything before touching the output directory.
-  Phases phases;
-  auto start = std::chrono::steady_clock::now();
+// The scene, read and checked, none of its inputs (the scene file, the
+// models it includes) among the outputs; with --render, its camera and the
+// view's files (`paths.view`, VIEW.exr if given).
+Scene readCheckedScene(const std::string& scenePath, const std::optional<std::string>& render,
+                       OutputPaths& paths) {
   const std::string sceneInputs[] = {scenePath};
-  checkNotAnInput(fieldPath, sceneInputs);
-  checkNotAnInput(reportPath, sceneInputs);
-  const Scene scene = readScene(scenePath);
+  checkNotAnInput(paths.field, sceneInputs);
+  checkNotAnInput(paths.report, sceneInputs);
+  Scene scene = readScene(scenePath);
   refuseLuminaires(scene, "solve");
   // The included models are inputs too.
   std::vector<std::string> modelFiles;
   for (const SceneObject& object : scene.objects)
     modelFiles.push_back(object.file);
-  checkNotAnInput(fieldPath, modelFiles);
-  checkNotAnInput(reportPath, modelFiles);
-  for (const std::string& path : {calculationJsonPath, calculationCsvPath}) {
+  checkNotAnInput(paths.field, modelFiles);
+  checkNotAnInput(paths.report, modelFiles);
+  for (const std::string& path : {paths.calculationJson, paths.calculationCsv}) {
     checkNotAnInput(path, sceneInputs);
     checkNotAnInput(path, modelFiles);
   }
-  ViewFiles view{(std::filesystem::path(*outDir) / "view.exr").string(),
-                 (std::filesystem::path(*outDir) / "view.png").string()};
   if (render) {
     if (!scene.camera) usage("--render: the scene has no \"camera\" (docs/scene-format.md)");
-    if (!render->empty()) view.exr = *render;
-    const std::string ours[] = {fieldPath, reportPath};
-    for (const std::string& path : {view.exr, *view.png}) {
+    if (!render->empty()) paths.view.exr = *render;
+    const std::string ours[] = {paths.field, paths.report};
+    for (const std::string& path : {paths.view.exr, *paths.view.png}) {
       checkNotAnInput(path, sceneInputs);
       checkNotAnInput(path, modelFiles);
       checkNotAnInput(path, ours);
     }
   }
-  std::optional<int> threads = scene.settings.threads;
+  return scene;
+}
+
+// --threads, else the scene's settings; none: every core.
+std::optional<int> threadsOf(const Arguments& arguments, const SceneSettings& settings) {
+  std::optional<int> threads = settings.threads;
   if (const auto value = arguments.value("threads")) {
     const long long n = integerOption("solve", "threads", *value);
     if (n < 1 || n > 1024) usage("--threads: must be from 1 to 1024, got " + *value);
     threads = static_cast<int>(n);
   }
-  if (arguments.value("method") == std::optional<std::string>("elements")) {
-    return solveWithElements(arguments, scene, {*outDir, fieldPath, reportPath, render, view},
-                             verbosity, threads, phases, start);
-  }
-  if (arguments.value("element-visibility"))
-    usage("--element-visibility applies only to --method elements");
-  SceneSolveOptions options;
-  options.direct = parseOptions(arguments, scene.settings);
-  // Visibility when something may block light and the user did not say
-  // otherwise.
-  options.visibility = !arguments.flag("unoccluded");
-  if (options.visibility && options.direct.method != DirectOptions::kStructured &&
-      !isConvexEnclosure(scene)) {
-    usage("--method " + std::string(methodName(options.direct.method)) +
-          ": the uniform baselines solve unshadowed scenes only (the scene is not a convex "
-          "enclosure); pass --unoccluded to assert nothing blocks the light");
-  }
+  return threads;
+}
+
+// The interreflection's options: --no-interreflection, --element-size,
+// --unshot and --clusters.
+void readInterreflectionOptions(const Arguments& arguments, SceneSolveOptions& options) {
   // Interreflection unless turned off; solveIndirect skips it when every
   // reflectance is zero.
   options.interreflection = !arguments.flag("no-interreflection");
@@ -461,6 +445,25 @@ int runSolve(std::span<const std::string> args) {
     if (!(options.clusters.opening >= 0 && options.clusters.opening <= 0.5))
       usage("--clusters: must be from 0 to 0.5, got " + *value);
   }
+}
+
+// The structured and uniform methods' options (the element baseline has
+// its own, solveWithElements).
+SceneSolveOptions sceneSolveOptions(const Arguments& arguments, const Scene& scene) {
+  if (arguments.value("element-visibility"))
+    usage("--element-visibility applies only to --method elements");
+  SceneSolveOptions options;
+  options.direct = parseOptions(arguments, scene.settings);
+  // Visibility when something may block light and the user did not say
+  // otherwise.
+  options.visibility = !arguments.flag("unoccluded");
+  if (options.visibility && options.direct.method != DirectOptions::kStructured &&
+      !isConvexEnclosure(scene)) {
+    usage("--method " + std::string(methodName(options.direct.method)) +
+          ": the uniform baselines solve unshadowed scenes only (the scene is not a convex "
+          "enclosure); pass --unoccluded to assert nothing blocks the light");
+  }
+  readInterreflectionOptions(arguments, options);
   if (const auto value = arguments.value("events")) {
     if (*value == "all") {
       options.events.interiorEvents = true;
@@ -473,6 +476,144 @@ int runSolve(std::span<const std::string> args) {
       usage("--zones: expected auto or one, got '" + *value + "'");
     options.zones = *value == "auto";
   }
+  return options;
+}
+
+// solveScene with a progress bar per stage, each opened as the stage
+// starts.
+SceneSolution solveWithProgress(const Scene& scene, std::vector<Receiver> receivers,
+                                SceneSolveOptions options, Verbosity verbosity) {
+  std::optional<Progress> progress;
+  std::string stage;
+  std::mutex progressMutex;
+  options.progress = [&](const char* name, std::size_t done, std::size_t total) {
+    const std::lock_guard<std::mutex> lock(progressMutex);
+    if (stage != name) {
+      progress.reset();
+      stage = name;
+      const std::string unit =
+          stage == "interreflection" ? "interreflection (shots, then the final gather)" : stage;
+      progress.emplace("isolux solve", unit, std::max<std::size_t>(total, 1), verbosity);
+    }
+    progress->update(done);
+  };
+  SceneSolution solution = solveScene(scene, std::move(receivers), options);
+  progress.reset();
+  for (const SolvedZone& z : solution.solved)
+    if (z.indirect) printPhase(verbosity, "isolux solve", "interreflection", z.indirect->seconds);
+  return solution;
+}
+
+// field.vtu: the scene's own receivers (the calculation surfaces are in
+// calculation.json and .csv only), direct and reflected light.
+void writeField(const std::string& path, const Scene& scene, const SceneSolution& solution,
+                std::size_t sceneReceivers) {
+  const std::vector<SurfaceSolution>& solved = solution.direct;
+  const std::optional<SolveShadows>& shadows = solution.shadows;
+  std::vector<FieldSurface> surfaces;
+  surfaces.reserve(sceneReceivers);
+  for (std::size_t k = 0; k < sceneReceivers; ++k) {
+    const Receiver& r = solution.receivers[k];
+    const TriangleMesh* triangles = shadows && shadows->meshes[k] ? &*shadows->meshes[k] : nullptr;
+    std::function<Rgb(const Vec3d&)> reflected;
+    if (const IndirectField* field = solution.reflected[k])
+      reflected = [field](const Vec3d& p) { return field->channelsAt(p); };
+    surfaces.push_back({r.id, r.name, luminance(r.reflectance), r.outer, solved[k].field,
+                        &solved[k].channels, r.reflectance, r.holes, triangles, reflected});
+  }
+  writeFieldVtu(path, surfaces, irradianceUnit(scene.units));
+}
+
+// The events of this solve, or none: a file left by an earlier solve of
+// another scene in this directory would not belong to this field.
+void writeDiscontinuities(const std::string& path, const Scene& scene,
+                          const std::optional<SolveShadows>& shadows) {
+  std::vector<DiscontinuityLine> lines;
+  if (shadows)
+    for (const DiscontinuityLine& line : shadows->lines)
+      if (line.surface < static_cast<int>(scene.surfaces.size())) lines.push_back(line);
+  if (!lines.empty()) {
+    writeDiscontinuitiesVtp(path, lines);
+  } else {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+}
+
+// The calculation surfaces' plans (their names, written into `dir`) and
+// the contents of calculation.json and .csv (written, not committed).
+std::vector<std::string> writeCalculation(const std::string& dir, const Scene& scene,
+                                          const SceneSolution& solution, std::size_t sceneReceivers,
+                                          const std::vector<CalculationGrid>& grids, bool certify,
+                                          AtomicFile& json, AtomicFile& csv) {
+  const std::vector<CalculationResult> calculation =
+      calculationResults(scene, solution, sceneReceivers, grids, certify);
+  std::vector<std::string> plans;
+  for (std::size_t c = 0; c < calculation.size(); ++c) {
+    plans.push_back("calculation-" + std::to_string(c) + ".png");
+    const PlanSize size = planSize(calculation[c].grid);
+    const std::vector<double> raster =
+        receiverRaster(solution, sceneReceivers + c, calculation[c].grid.frame,
+                       scene.calculationSurfaces[c].polygon, size.width, size.height);
+    writeCalculationPlan((std::filesystem::path(dir) / plans.back()).string(), calculation[c],
+                         scene.calculationSurfaces[c].polygon, raster, irradianceUnit(scene.units));
+  }
+  json.write(calculationJson(calculation, irradianceUnit(scene.units), plans).dump(2) + "\n");
+  csv.write(calculationCsv(calculation));
+  return plans;
+}
+
+// Plans of an earlier solve that this one did not write (it may have fewer
+// calculation surfaces, or none).
+void removeStalePlans(const std::string& dir, const std::vector<std::string>& plans) {
+  std::error_code ignored;
+  std::vector<std::filesystem::path> stale;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ignored)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("calculation-", 0) == 0 && name.size() > 16 &&
+        name.compare(name.size() - 4, 4, ".png") == 0 &&
+        std::find(plans.begin(), plans.end(), name) == plans.end())
+      stale.push_back(entry.path());
+  }
+  for (const std::filesystem::path& path : stale)
+    std::filesystem::remove(path, ignored);
+}
+
+}  // namespace
+
+// The stages: read and check everything (arguments, scene, options,
+// receivers) before the output directory is touched, solve the scene
+// (pipeline/scene_solve.h), write the field and the other files, then the
+// report; see docs/architecture.md, "How a solve flows".
+int runSolve(std::span<const std::string> args) {
+  std::vector<std::string> rest;
+  const std::optional<std::string> render = takeRender(args, rest);
+  const Arguments arguments = parseArguments(rest, kOptions, "solve");
+  if (arguments.help) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (arguments.positional.size() != 1) {
+    usage("expected one SCENE.json, got " + std::to_string(arguments.positional.size()) +
+          " arguments (see 'isolux solve --help')");
+  }
+  const std::optional<std::string> outDir = arguments.value("out");
+  if (!outDir) usage("missing --out DIR, the output directory (see 'isolux solve --help')");
+  const Verbosity verbosity = verbosityOf(arguments, "solve");
+  enableCancellation();
+  OutputPaths paths = outputPaths(*outDir);
+
+  // Read and validate everything before touching the output directory.
+  Phases phases;
+  auto start = std::chrono::steady_clock::now();
+  const Scene scene = readCheckedScene(arguments.positional[0], render, paths);
+  const std::optional<int> threads = threadsOf(arguments, scene.settings);
+  if (arguments.value("method") == std::optional<std::string>("elements")) {
+    return solveWithElements(arguments, scene,
+                             {*outDir, paths.field, paths.report, render, paths.view}, verbosity,
+                             threads, phases, start);
+  }
+  const SceneSolveOptions options = sceneSolveOptions(arguments, scene);
   // Receivers are checked (a disc that does not emit cannot receive), and
   // the calculation surfaces' grids made, before anything is written. The
   // calculation surfaces are solved as receivers that block nothing, after
@@ -488,112 +629,42 @@ int runSolve(std::span<const std::string> args) {
   // The report's temporary first, so that an unwritable directory fails
   // before the computation.
   makeOutputDirectory(*outDir);
-  AtomicFile report(reportPath);
+  AtomicFile report(paths.report);
   std::optional<AtomicFile> calculationJsonFile, calculationCsvFile;
   if (!grids.empty()) {
-    calculationJsonFile.emplace(calculationJsonPath);
-    calculationCsvFile.emplace(calculationCsvPath);
+    calculationJsonFile.emplace(paths.calculationJson);
+    calculationCsvFile.emplace(paths.calculationCsv);
   }
 
   start = std::chrono::steady_clock::now();
   std::optional<tbb::global_control> threadLimit;
   if (threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *threads);
-  // One bar per stage, each opened as the stage starts.
-  std::optional<Progress> progress;
-  std::string stage;
-  std::mutex progressMutex;
-  options.progress = [&](const char* name, std::size_t done, std::size_t total) {
-    const std::lock_guard<std::mutex> lock(progressMutex);
-    if (stage != name) {
-      progress.reset();
-      stage = name;
-      const std::string unit =
-          stage == "interreflection" ? "interreflection (shots, then the final gather)" : stage;
-      progress.emplace("isolux solve", unit, std::max<std::size_t>(total, 1), verbosity);
-    }
-    progress->update(done);
-  };
-  const SceneSolution solution = solveScene(scene, std::move(receivers), options);
-  progress.reset();
-  for (const SolvedZone& z : solution.solved)
-    if (z.indirect) printPhase(verbosity, "isolux solve", "interreflection", z.indirect->seconds);
+  const SceneSolution solution = solveWithProgress(scene, std::move(receivers), options, verbosity);
   phases.solve = secondsSince(start);
   printPhase(verbosity, "isolux solve", "solve", phases.solve);
   throwIfCancelled();  // a request during the last surfaces: still nothing written
 
   start = std::chrono::steady_clock::now();
-  const std::vector<SurfaceSolution>& solved = solution.direct;
-  const std::optional<SolveShadows>& shadows = solution.shadows;
-  std::vector<FieldSurface> surfaces;
-  surfaces.reserve(sceneReceivers);
-  // The scene's own receivers: the calculation surfaces are in
-  // calculation.json and .csv only.
-  for (std::size_t k = 0; k < sceneReceivers; ++k) {
-    const Receiver& r = solution.receivers[k];
-    const TriangleMesh* triangles = shadows && shadows->meshes[k] ? &*shadows->meshes[k] : nullptr;
-    std::function<Rgb(const Vec3d&)> reflected;
-    if (const IndirectField* field = solution.reflected[k])
-      reflected = [field](const Vec3d& p) { return field->channelsAt(p); };
-    surfaces.push_back({r.id, r.name, luminance(r.reflectance), r.outer, solved[k].field,
-                        &solved[k].channels, r.reflectance, r.holes, triangles, reflected});
-  }
-  writeFieldVtu(fieldPath, surfaces, irradianceUnit(scene.units));
-  // The events of this solve, or none: a file left by an earlier solve of
-  // another scene in this directory would not belong to this field.
-  const std::string linesPath = (std::filesystem::path(*outDir) / "discontinuities.vtp").string();
-  std::vector<DiscontinuityLine> lines;
-  if (shadows)
-    for (const DiscontinuityLine& line : shadows->lines)
-      if (line.surface < static_cast<int>(scene.surfaces.size())) lines.push_back(line);
-  if (!lines.empty()) {
-    writeDiscontinuitiesVtp(linesPath, lines);
-  } else {
-    std::error_code ignored;
-    std::filesystem::remove(linesPath, ignored);
-  }
+  writeField(paths.field, scene, solution, sceneReceivers);
+  writeDiscontinuities(paths.discontinuities, scene, solution.shadows);
   // The calculation surfaces, or none: files of an earlier solve would not
   // belong to this one.
-  std::vector<CalculationResult> calculation;
   std::vector<std::string> plans;
   if (!grids.empty()) {
-    calculation = calculationResults(scene, solution, sceneReceivers, grids,
-                                     options.direct.method == DirectOptions::kStructured);
-    for (std::size_t c = 0; c < calculation.size(); ++c) {
-      plans.push_back("calculation-" + std::to_string(c) + ".png");
-      const PlanSize size = planSize(calculation[c].grid);
-      const std::vector<double> raster =
-          receiverRaster(solution, sceneReceivers + c, calculation[c].grid.frame,
-                         scene.calculationSurfaces[c].polygon, size.width, size.height);
-      writeCalculationPlan((std::filesystem::path(*outDir) / plans.back()).string(), calculation[c],
-                           scene.calculationSurfaces[c].polygon, raster,
-                           irradianceUnit(scene.units));
-    }
-    calculationJsonFile->write(
-        calculationJson(calculation, irradianceUnit(scene.units), plans).dump(2) + "\n");
-    calculationCsvFile->write(calculationCsv(calculation));
+    plans = writeCalculation(*outDir, scene, solution, sceneReceivers, grids,
+                             options.direct.method == DirectOptions::kStructured,
+                             *calculationJsonFile, *calculationCsvFile);
   } else {
     std::error_code ignored;
-    std::filesystem::remove(calculationJsonPath, ignored);
-    std::filesystem::remove(calculationCsvPath, ignored);
+    std::filesystem::remove(paths.calculationJson, ignored);
+    std::filesystem::remove(paths.calculationCsv, ignored);
   }
-  // Plans of an earlier solve that this one did not write (it may have
-  // fewer calculation surfaces, or none).
-  {
-    std::error_code ignored;
-    std::vector<std::filesystem::path> stale;
-    for (const auto& entry : std::filesystem::directory_iterator(*outDir, ignored)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("calculation-", 0) == 0 && name.size() > 16 &&
-          name.compare(name.size() - 4, 4, ".png") == 0 &&
-          std::find(plans.begin(), plans.end(), name) == plans.end())
-        stale.push_back(entry.path());
-    }
-    for (const std::filesystem::path& path : stale)
-      std::filesystem::remove(path, ignored);
-  }
+  removeStalePlans(*outDir, plans);
   phases.write = secondsSince(start);
   printPhase(verbosity, "isolux solve", "write", phases.write);
 
+  const std::vector<SurfaceSolution>& solved = solution.direct;
+  const std::optional<SolveShadows>& shadows = solution.shadows;
   Json json = reportJson(scene, options.direct, solution.receivers, solved, solution.emitters,
                          phases, shadows ? &*shadows : nullptr);
   json["direct_tolerance"] = options.direct.method == DirectOptions::kStructured
@@ -610,18 +681,18 @@ int runSolve(std::span<const std::string> args) {
       json["totals"]["cells"].get<unsigned long long>(),
       json["totals"]["evaluations"]["value"].get<unsigned long long>() +
           json["totals"]["evaluations"]["derivative"].get<unsigned long long>(),
-      phases.solve, fieldPath.c_str(), reportPath.c_str());
+      phases.solve, paths.field.c_str(), paths.report.c_str());
   if (!grids.empty()) {
     calculationJsonFile->commit();
     calculationCsvFile->commit();
     std::printf("isolux solve: %zu calculation surface%s; wrote %s and %s\n", grids.size(),
-                grids.size() == 1 ? "" : "s", calculationJsonPath.c_str(),
-                calculationCsvPath.c_str());
+                grids.size() == 1 ? "" : "s", paths.calculationJson.c_str(),
+                paths.calculationCsv.c_str());
   }
   if (render) {
-    const ViewSummary rendered = renderFieldFile(scene, fieldPath, *scene.camera, view);
+    const ViewSummary rendered = renderFieldFile(scene, paths.field, *scene.camera, paths.view);
     std::printf("isolux solve: rendered %dx%d in %.3g s; wrote %s and %s\n", rendered.width,
-                rendered.height, rendered.seconds, view.exr.c_str(), view.png->c_str());
+                rendered.height, rendered.seconds, paths.view.exr.c_str(), paths.view.png->c_str());
   }
   return 0;
 }
