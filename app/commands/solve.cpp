@@ -579,6 +579,31 @@ void removeStalePlans(const std::string& dir, const std::vector<std::string>& pl
     std::filesystem::remove(path, ignored);
 }
 
+// report.json, committed, and the solve's summary on stdout.
+void writeReport(AtomicFile& report, const OutputPaths& paths, const Scene& scene,
+                 const SceneSolveOptions& options, const SceneSolution& solution,
+                 const Phases& phases) {
+  const std::vector<SurfaceSolution>& solved = solution.direct;
+  const std::optional<SolveShadows>& shadows = solution.shadows;
+  Json json = reportJson(scene, options.direct, solution.receivers, solved, solution.emitters,
+                         phases, shadows ? &*shadows : nullptr);
+  json["direct_tolerance"] = options.direct.method == DirectOptions::kStructured
+                                 ? Json(solution.directTolerance)
+                                 : Json(nullptr);
+  json["interreflection"] = interreflectionJson(solution, options.interreflection);
+  json["zones"] = zonesJson(solution);
+  json["peak_memory_bytes"] = peakMemoryBytes();
+  report.write(json.dump(2) + "\n");
+  report.commit();
+  std::printf(
+      "isolux solve: %zu surface%s, %llu cells, %llu evaluations in %.3g s; wrote %s and %s\n",
+      solved.size(), solved.size() == 1 ? "" : "s",
+      json["totals"]["cells"].get<unsigned long long>(),
+      json["totals"]["evaluations"]["value"].get<unsigned long long>() +
+          json["totals"]["evaluations"]["derivative"].get<unsigned long long>(),
+      phases.solve, paths.field.c_str(), paths.report.c_str());
+}
+
 }  // namespace
 
 // The stages: read and check everything (arguments, scene, options,
@@ -663,25 +688,7 @@ int runSolve(std::span<const std::string> args) {
   phases.write = secondsSince(start);
   printPhase(verbosity, "isolux solve", "write", phases.write);
 
-  const std::vector<SurfaceSolution>& solved = solution.direct;
-  const std::optional<SolveShadows>& shadows = solution.shadows;
-  Json json = reportJson(scene, options.direct, solution.receivers, solved, solution.emitters,
-                         phases, shadows ? &*shadows : nullptr);
-  json["direct_tolerance"] = options.direct.method == DirectOptions::kStructured
-                                 ? Json(solution.directTolerance)
-                                 : Json(nullptr);
-  json["interreflection"] = interreflectionJson(solution, options.interreflection);
-  json["zones"] = zonesJson(solution);
-  json["peak_memory_bytes"] = peakMemoryBytes();
-  report.write(json.dump(2) + "\n");
-  report.commit();
-  std::printf(
-      "isolux solve: %zu surface%s, %llu cells, %llu evaluations in %.3g s; wrote %s and %s\n",
-      solved.size(), solved.size() == 1 ? "" : "s",
-      json["totals"]["cells"].get<unsigned long long>(),
-      json["totals"]["evaluations"]["value"].get<unsigned long long>() +
-          json["totals"]["evaluations"]["derivative"].get<unsigned long long>(),
-      phases.solve, paths.field.c_str(), paths.report.c_str());
+  writeReport(report, paths, scene, options, solution, phases);
   if (!grids.empty()) {
     calculationJsonFile->commit();
     calculationCsvFile->commit();
