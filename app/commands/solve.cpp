@@ -298,64 +298,77 @@ int solveWithElements(const Arguments& arguments, const Scene& scene, const Elem
   return 0;
 }
 
-}  // namespace
+// The files `isolux solve` writes into DIR.
+// The files of a solve, and the render's.
+struct OutputPaths : SolvePaths {
+  explicit OutputPaths(const std::string& directory)
+      : SolvePaths(directory),
+        view{(std::filesystem::path(directory) / "view.exr").string(),
+             (std::filesystem::path(directory) / "view.png").string()} {}
+  ViewFiles view;
+};
 
-int runSolve(std::span<const std::string> args) {
-  std::vector<std::string> rest;
-  const std::optional<std::string> render = takeRender(args, rest);
-  const Arguments arguments = parseArguments(rest, kOptions, "solve");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    usage("expected one SCENE.json, got " + std::to_string(arguments.positional.size()) +
-          " arguments (see 'isolux solve --help')");
-  }
-  const std::optional<std::string> outDir = arguments.value("out");
-  if (!outDir) usage("missing --out DIR, the output directory (see 'isolux solve --help')");
-  const Verbosity verbosity = verbosityOf(arguments, "solve");
-  enableCancellation();
-  const std::string& scenePath = arguments.positional[0];
-  const SolvePaths paths(*outDir);
-  const std::string& fieldPath = paths.field;
-  const std::string& reportPath = paths.report;
-
-  // Read and validate everything before touching the output directory.
-  Phases phases;
-  auto start = std::chrono::steady_clock::now();
+// The scene, read and checked, none of its inputs (the scene file, the
+// models it includes) among the outputs; with --render, its camera and the
+// view's files (`paths.view`, VIEW.exr if given).
+Scene readCheckedScene(const std::string& scenePath, const std::optional<std::string>& render,
+                       OutputPaths& paths) {
   const std::string sceneInputs[] = {scenePath};
-  checkNotAnInput(fieldPath, sceneInputs);
-  checkNotAnInput(reportPath, sceneInputs);
-  const Scene scene = readScene(scenePath);
+  checkNotAnInput(paths.field, sceneInputs);
+  checkNotAnInput(paths.report, sceneInputs);
+  Scene scene = readScene(scenePath);
   refuseLuminaires(scene, "solve");
   // The included models are inputs too.
   std::vector<std::string> modelFiles;
   for (const SceneObject& object : scene.objects)
     modelFiles.push_back(object.file);
-  checkNotAnInput(fieldPath, modelFiles);
-  checkNotAnInput(reportPath, modelFiles);
+  checkNotAnInput(paths.field, modelFiles);
+  checkNotAnInput(paths.report, modelFiles);
   for (const std::string& path : {paths.calculationJson, paths.calculationCsv}) {
     checkNotAnInput(path, sceneInputs);
     checkNotAnInput(path, modelFiles);
   }
-  ViewFiles view{(std::filesystem::path(*outDir) / "view.exr").string(),
-                 (std::filesystem::path(*outDir) / "view.png").string()};
   if (render) {
     if (!scene.camera) usage("--render: the scene has no \"camera\" (docs/scene-format.md)");
-    if (!render->empty()) view.exr = *render;
-    const std::string ours[] = {fieldPath, reportPath};
-    for (const std::string& path : {view.exr, *view.png}) {
+    if (!render->empty()) paths.view.exr = *render;
+    const std::string ours[] = {paths.field, paths.report};
+    for (const std::string& path : {paths.view.exr, *paths.view.png}) {
       checkNotAnInput(path, sceneInputs);
       checkNotAnInput(path, modelFiles);
       checkNotAnInput(path, ours);
     }
   }
-  const std::optional<int> threads = solveThreads(arguments.value("threads"), scene);
-  if (arguments.value("method") == std::optional<std::string>("elements")) {
-    return solveWithElements(arguments, scene, {*outDir, fieldPath, reportPath, render, view},
-                             verbosity, threads, phases, start);
-  }
+  return scene;
+}
+
+// solveScene with a progress bar per stage, each opened as the stage
+// starts.
+SceneSolution solveWithProgress(const Scene& scene, std::vector<Receiver> receivers,
+                                SceneSolveOptions options, Verbosity verbosity) {
+  std::optional<Progress> progress;
+  std::string stage;
+  std::mutex progressMutex;
+  options.progress = [&](const char* name, std::size_t done, std::size_t total) {
+    const std::lock_guard<std::mutex> lock(progressMutex);
+    if (stage != name) {
+      progress.reset();
+      stage = name;
+      const std::string unit =
+          stage == "interreflection" ? "interreflection (shots, then the final gather)" : stage;
+      progress.emplace("isolux solve", unit, std::max<std::size_t>(total, 1), verbosity);
+    }
+    progress->update(done);
+  };
+  SceneSolution solution = solveScene(scene, std::move(receivers), options);
+  progress.reset();
+  for (const SolvedZone& z : solution.solved)
+    if (z.indirect) printPhase(verbosity, "isolux solve", "interreflection", z.indirect->seconds);
+  return solution;
+}
+
+// The solve's options as the command line gives them, checked in one place
+// (pipeline/solve_request.h) with the library's and the Python module's.
+SolvePlan solvePlanOf(const Arguments& arguments, const Scene& scene) {
   if (arguments.value("element-visibility"))
     usage("--element-visibility applies only to --method elements");
   SolveRequest request;
@@ -372,13 +385,49 @@ int runSolve(std::span<const std::string> args) {
   request.interreflection = !arguments.flag("no-interreflection");
   if (!request.interreflection && arguments.flag("interreflection"))
     usage("--interreflection and --no-interreflection contradict each other");
-  SolvePlan plan = solvePlan(request, scene);
-  SceneSolveOptions& options = plan.options;
+  return solvePlan(request, scene);
+}
+
+}  // namespace
+
+// The stages: read and check everything (arguments, scene, options,
+// receivers) before the output directory is touched, solve the scene
+// (pipeline/scene_solve.h), write the field and the other files, then the
+// report; see docs/architecture.md, "How a solve flows".
+int runSolve(std::span<const std::string> args) {
+  std::vector<std::string> rest;
+  const std::optional<std::string> render = takeRender(args, rest);
+  const Arguments arguments = parseArguments(rest, kOptions, "solve");
+  if (arguments.help) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (arguments.positional.size() != 1) {
+    usage("expected one SCENE.json, got " + std::to_string(arguments.positional.size()) +
+          " arguments (see 'isolux solve --help')");
+  }
+  const std::optional<std::string> outDir = arguments.value("out");
+  if (!outDir) usage("missing --out DIR, the output directory (see 'isolux solve --help')");
+  const Verbosity verbosity = verbosityOf(arguments, "solve");
+  enableCancellation();
+  OutputPaths paths(*outDir);
+
+  // Read and validate everything before touching the output directory.
+  Phases phases;
+  auto start = std::chrono::steady_clock::now();
+  const Scene scene = readCheckedScene(arguments.positional[0], render, paths);
+  const std::optional<int> threads = solveThreads(arguments.value("threads"), scene);
+  if (arguments.value("method") == std::optional<std::string>("elements")) {
+    return solveWithElements(arguments, scene,
+                             {*outDir, paths.field, paths.report, render, paths.view}, verbosity,
+                             threads, phases, start);
+  }
+  const SolvePlan plan = solvePlanOf(arguments, scene);
   // Receivers are checked (a disc that does not emit cannot receive), and
   // the calculation surfaces' grids made, before anything is written. The
   // calculation surfaces are solved as receivers that block nothing, after
   // the scene's own.
-  SolveReceivers receivers = solveReceivers(scene);
+  const SolveReceivers receivers = solveReceivers(scene);
   phases.read = secondsSince(start);
   printPhase(verbosity, "isolux solve", "read", phases.read);
 
@@ -388,38 +437,20 @@ int runSolve(std::span<const std::string> args) {
 
   start = std::chrono::steady_clock::now();
   std::optional<tbb::global_control> threadLimit;
-  if (plan.threads)
-    threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *plan.threads);
-  // One bar per stage, each opened as the stage starts.
-  std::optional<Progress> progress;
-  std::string stage;
-  std::mutex progressMutex;
-  options.progress = [&](const char* name, std::size_t done, std::size_t total) {
-    const std::lock_guard<std::mutex> lock(progressMutex);
-    if (stage != name) {
-      progress.reset();
-      stage = name;
-      const std::string unit =
-          stage == "interreflection" ? "interreflection (shots, then the final gather)" : stage;
-      progress.emplace("isolux solve", unit, std::max<std::size_t>(total, 1), verbosity);
-    }
-    progress->update(done);
-  };
-  const SceneSolution solution = solveScene(scene, receivers.receivers, options);
-  progress.reset();
-  for (const SolvedZone& z : solution.solved)
-    if (z.indirect) printPhase(verbosity, "isolux solve", "interreflection", z.indirect->seconds);
+  if (threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *threads);
+  const SceneSolution solution =
+      solveWithProgress(scene, receivers.receivers, plan.options, verbosity);
   phases.solve = secondsSince(start);
   printPhase(verbosity, "isolux solve", "solve", phases.solve);
   throwIfCancelled();  // a request during the last surfaces: still nothing written
 
   start = std::chrono::steady_clock::now();
-  const bool structured = options.direct.method == DirectOptions::kStructured;
-  files.writeFields(scene, solution, receivers, structured);
+  files.writeFields(scene, solution, receivers,
+                    plan.options.direct.method == DirectOptions::kStructured);
   phases.write = secondsSince(start);
   printPhase(verbosity, "isolux solve", "write", phases.write);
 
-  const Json json = sceneReportJson(scene, options, solution, phases);
+  const Json json = sceneReportJson(scene, plan.options, solution, phases);
   files.commit(json.dump(2) + "\n");
   std::printf(
       "isolux solve: %zu surface%s, %llu cells, %llu evaluations in %.3g s; wrote %s and %s\n",
@@ -427,16 +458,16 @@ int runSolve(std::span<const std::string> args) {
       json["totals"]["cells"].get<unsigned long long>(),
       json["totals"]["evaluations"]["value"].get<unsigned long long>() +
           json["totals"]["evaluations"]["derivative"].get<unsigned long long>(),
-      phases.solve, fieldPath.c_str(), reportPath.c_str());
+      phases.solve, paths.field.c_str(), paths.report.c_str());
   if (!receivers.grids.empty()) {
     std::printf("isolux solve: %zu calculation surface%s; wrote %s and %s\n",
                 receivers.grids.size(), receivers.grids.size() == 1 ? "" : "s",
-                files.paths().calculationJson.c_str(), files.paths().calculationCsv.c_str());
+                paths.calculationJson.c_str(), paths.calculationCsv.c_str());
   }
   if (render) {
-    const ViewSummary rendered = renderFieldFile(scene, fieldPath, *scene.camera, view);
+    const ViewSummary rendered = renderFieldFile(scene, paths.field, *scene.camera, paths.view);
     std::printf("isolux solve: rendered %dx%d in %.3g s; wrote %s and %s\n", rendered.width,
-                rendered.height, rendered.seconds, view.exr.c_str(), view.png->c_str());
+                rendered.height, rendered.seconds, paths.view.exr.c_str(), paths.view.png->c_str());
   }
   return 0;
 }
