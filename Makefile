@@ -4,7 +4,10 @@ PRESET ?= release
 BUILD  := build/$(PRESET)
 JOBS   ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test bench format check-format clean
+.PHONY: all deps configure build demo test bench install deb format check-format clean
+
+PREFIX ?= /usr/local
+SOURCES := core sampling meshing solver pipeline io api include app python examples tests bench fuzz
 
 all: build
 
@@ -28,11 +31,21 @@ test: build
 bench: build
 	$(BUILD)/bench/isolux_bench_kernel
 
+# libisolux, its headers and CMake package, the program and the Python
+# module under PREFIX (docs/api.md, docs/python.md).
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# The Debian packages libisolux, libisolux-dev, isolux and python3-isolux
+# in $(BUILD)/packages/.
+deb: build
+	cd $(BUILD) && cpack -G DEB
+
 format:
-	find core sampling meshing solver pipeline io app tests bench fuzz -name '*.h' -o -name '*.cpp' | xargs -r clang-format -i
+	find $(SOURCES) -name '*.h' -o -name '*.cpp' | xargs -r clang-format -i
 
 check-format:
-	find core sampling meshing solver pipeline io app tests bench fuzz -name '*.h' -o -name '*.cpp' | xargs -r clang-format --dry-run -Werror
+	find $(SOURCES) -name '*.h' -o -name '*.cpp' | xargs -r clang-format --dry-run -Werror
 
 clean:
 	rm -rf build out

@@ -72,8 +72,7 @@ std::vector<Vec3d> points(std::span<const Vec3> in, const char* what) {
   for (std::size_t i = 0; i < in.size(); ++i) {
     for (double x : in[i])
       if (!std::isfinite(x))
-        throw InputError("", std::string(what) + "[" + std::to_string(i) + "]",
-                         "is not finite");
+        throw InputError("", std::string(what) + "[" + std::to_string(i) + "]", "is not finite");
     out.push_back(vec(in[i]));
   }
   return out;
@@ -175,9 +174,9 @@ Mesh meshOf(const FieldFile& file, std::optional<int> surface) {
         index = static_cast<long long>(mesh.points.size());
         mesh.points.push_back(vec(file.points[p]));
         mesh.irradiance.push_back(file.irradiance[p]);
-        const isolux::Rgb e = colour ? file.irradianceRgb[p]
-                                     : isolux::Rgb{file.irradiance[p], file.irradiance[p],
-                                                   file.irradiance[p]};
+        const isolux::Rgb e =
+            colour ? file.irradianceRgb[p]
+                   : isolux::Rgb{file.irradiance[p], file.irradiance[p], file.irradiance[p]};
         mesh.irradianceRgb.push_back({e.r, e.g, e.b});
       }
       cell.nodes.push_back(index);
@@ -279,8 +278,8 @@ std::vector<double> Field::probe(std::span<const Vec3> positions,
                                  std::span<const Vec3> normals) const {
   return translated([&] {
     const std::vector<Vec3d> p = points(positions, "points");
-    const std::vector<Vec3d> n = normals.empty() ? std::vector<Vec3d>{}
-                                                 : unitNormals(normals, p.size());
+    const std::vector<Vec3d> n =
+        normals.empty() ? std::vector<Vec3d>{} : unitNormals(normals, p.size());
     return impl_->grid->probe(p, n);
   });
 }
@@ -289,8 +288,8 @@ std::vector<Rgb> Field::probeRgb(std::span<const Vec3> positions,
                                  std::span<const Vec3> normals) const {
   return translated([&] {
     const std::vector<Vec3d> p = points(positions, "points");
-    const std::vector<Vec3d> n = normals.empty() ? std::vector<Vec3d>{}
-                                                 : unitNormals(normals, p.size());
+    const std::vector<Vec3d> n =
+        normals.empty() ? std::vector<Vec3d>{} : unitNormals(normals, p.size());
     std::vector<Rgb> out;
     for (const isolux::Rgb& c : impl_->grid->probeRgb(p, n))
       out.push_back({c.r, c.g, c.b});
@@ -302,8 +301,8 @@ std::vector<Sample> Field::sample(std::span<const Vec3> positions,
                                   std::span<const Vec3> normals) const {
   return translated([&] {
     const std::vector<Vec3d> p = points(positions, "points");
-    const std::vector<Vec3d> n = normals.empty() ? std::vector<Vec3d>{}
-                                                 : unitNormals(normals, p.size());
+    const std::vector<Vec3d> n =
+        normals.empty() ? std::vector<Vec3d>{} : unitNormals(normals, p.size());
     std::vector<long long> cells;
     const std::vector<double> values = impl_->grid->probe(p, n, &cells);
     const FieldFile file = impl_->grid->contents();

@@ -9,6 +9,12 @@ endif()
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
+# The module is built for one Python minor version (its file name says
+# which): the Debian package depends on that one.
+math(EXPR next "${Python_VERSION_MINOR} + 1")
+set(ISOLUX_PYTHON_NEXT_MINOR ${next} PARENT_SCOPE)
+set(Python_VERSION_MAJOR ${Python_VERSION_MAJOR} PARENT_SCOPE)
+set(Python_VERSION_MINOR ${Python_VERSION_MINOR} PARENT_SCOPE)
 
 # NO_EXTRAS: no link-time optimization (the work is in libisolux) and no
 # stripping (debuggable, like the rest).

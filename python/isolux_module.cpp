@@ -116,8 +116,7 @@ api::Rgb rgb(const py::handle& value, const char* what) {
     return {x, x, x};
   }
   const auto c = value.cast<std::vector<double>>();
-  if (c.size() != 3)
-    throw py::value_error(std::string(what) + ": expected a number or [r, g, b]");
+  if (c.size() != 3) throw py::value_error(std::string(what) + ": expected a number or [r, g, b]");
   return {c[0], c[1], c[2]};
 }
 
@@ -144,8 +143,8 @@ api::Scene sceneFromPolygons(const py::list& polygons, const std::string& units)
     }
     in.push_back(std::move(p));
   }
-  return api::Scene::fromPolygons(in, units == "photometric" ? api::Units::kPhotometric
-                                                             : api::Units::kRadiometric);
+  return api::Scene::fromPolygons(
+      in, units == "photometric" ? api::Units::kPhotometric : api::Units::kRadiometric);
 }
 
 py::dict meshDict(const api::Mesh& mesh) {
@@ -188,10 +187,8 @@ PYBIND11_MODULE(isolux, m) {
   m.attr("__version__") = api::version();
 
   static py::exception<api::Error> error(m, "Error", PyExc_ValueError);
-  static py::object inputError = py::reinterpret_steal<py::object>(
-      PyErr_NewExceptionWithDoc("isolux.InputError",
-                                "Bad input: a file, a scene's content, a point.", error.ptr(),
-                                nullptr));
+  static py::object inputError = py::reinterpret_steal<py::object>(PyErr_NewExceptionWithDoc(
+      "isolux.InputError", "Bad input: a file, a scene's content, a point.", error.ptr(), nullptr));
   static py::object usageError = py::reinterpret_steal<py::object>(PyErr_NewExceptionWithDoc(
       "isolux.UsageError", "A bad option or combination of options.", error.ptr(), nullptr));
   m.attr("InputError") = inputError;
@@ -216,7 +213,10 @@ PYBIND11_MODULE(isolux, m) {
 
   py::class_<api::Scene>(m, "Scene", "A validated scene (docs/scene-format.md).")
       .def_static(
-          "read", [](const std::string& path) { return interruptible([&] { return api::Scene::read(path); }); },
+          "read",
+          [](const std::string& path) {
+            return interruptible([&] { return api::Scene::read(path); });
+          },
           py::arg("path"), "Reads a scene file and what it includes.")
       .def_static("from_polygons", &sceneFromPolygons, py::arg("polygons"),
                   py::arg("units") = "radiometric",
@@ -291,10 +291,9 @@ PYBIND11_MODULE(isolux, m) {
             });
           },
           py::arg("directory"), "DIR/field.vtu, DIR/report.json, ... as `isolux solve` writes.")
-      .def_property_readonly("report",
-                             [](const api::Field& f) {
-                               return py::module_::import("json").attr("loads")(f.report());
-                             })
+      .def_property_readonly(
+          "report",
+          [](const api::Field& f) { return py::module_::import("json").attr("loads")(f.report()); })
       .def_property_readonly("receivers", [](const api::Field& f) {
         py::list out;
         for (const api::Receiver& r : f.receivers())

@@ -13,6 +13,8 @@ packages=(
   libvtk9-dev
   nlohmann-json3-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  dpkg-dev
   clang-format
   clang libclang-rt-dev
 )

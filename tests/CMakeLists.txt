@@ -59,3 +59,9 @@ add_dependencies(api_tests isolux)
 target_include_directories(api_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(api_tests PRIVATE ISOLUX_EXECUTABLE="$<TARGET_FILE:isolux>"
                                              ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The installed package and the Debian packages, used from outside the
+# source tree (scripts/test_install.sh).
+add_test(NAME install.package
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/test_install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.package PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)

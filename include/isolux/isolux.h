@@ -81,8 +81,7 @@ class Scene {
   static Scene read(const std::string& path);
   // A scene of `polygons`, validated as a scene file with those surfaces
   // would be (messages name "surfaces[i]").
-  static Scene fromPolygons(std::span<const Polygon> polygons,
-                            Units units = Units::kRadiometric);
+  static Scene fromPolygons(std::span<const Polygon> polygons, Units units = Units::kRadiometric);
 
   std::size_t surfaces() const;
   std::size_t emitters() const;
@@ -176,10 +175,8 @@ class Field {
   // The field at each point (as `isolux probe` on its field.vtu, bit for
   // bit): with normals, only cells facing the same way count; NaN on no
   // cell.
-  std::vector<double> probe(std::span<const Vec3> points,
-                            std::span<const Vec3> normals = {}) const;
-  std::vector<Rgb> probeRgb(std::span<const Vec3> points,
-                            std::span<const Vec3> normals = {}) const;
+  std::vector<double> probe(std::span<const Vec3> points, std::span<const Vec3> normals = {}) const;
+  std::vector<Rgb> probeRgb(std::span<const Vec3> points, std::span<const Vec3> normals = {}) const;
   // The same with the bound of the cell that holds each point: for an
   // element-meshing pipeline's own vertices.
   std::vector<Sample> sample(std::span<const Vec3> points,
