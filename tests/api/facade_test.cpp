@@ -51,17 +51,21 @@ TEST_F(Facade, IrradianceIsTheCommandsBitForBit) {
   const std::vector<api::Vec3> points = floorPoints();
   const std::vector<api::Vec3> normals(points.size(), {0, 0, 1});
   write("points.csv", pointsCsv(points));
-  const api::Scene scene = api::Scene::read(scenePath("occluded_box.json"));
-  for (const bool unoccluded : {false, true}) {
-    const std::vector<double> values = api::irradiance(scene, points, normals, {unoccluded});
-    const auto r = run("irradiance '" + scenePath("occluded_box.json") +
-                       "' --points points.csv --out e.csv" + (unoccluded ? " --unoccluded" : ""));
-    ASSERT_EQ(r.status, 0) << r.err;
-    const auto rows = parseResultCsv(false, read("e.csv"));
-    ASSERT_EQ(rows.size(), values.size());
-    for (std::size_t i = 0; i < values.size(); ++i)
-      EXPECT_EQ(values[i], rows[i][6]) << i;
+  for (const char* name :
+       {"occluded_box.json", "two_lamps.json", "disc_lamp.json", "tilted_panel.json"}) {
+    const api::Scene scene = api::Scene::read(scenePath(name));
+    for (const bool unoccluded : {false, true}) {
+      const auto r = run("irradiance '" + scenePath(name) + "' --points points.csv --out e.csv" +
+                         (unoccluded ? " --unoccluded" : ""));
+      ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+      const std::vector<double> values = api::irradiance(scene, points, normals, {unoccluded});
+      const auto rows = parseResultCsv(false, read("e.csv"));
+      ASSERT_EQ(rows.size(), values.size());
+      for (std::size_t i = 0; i < values.size(); ++i)
+        EXPECT_EQ(values[i], rows[i][6]) << name << " point " << i;
+    }
   }
+  const api::Scene scene = api::Scene::read(scenePath("occluded_box.json"));
   // The box shadows the floor below it.
   const std::vector<api::Vec3> below{{0.0, 0.0, 0.0}};
   const std::vector<api::Vec3> up{{0, 0, 1}};
