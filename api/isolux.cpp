@@ -274,24 +274,32 @@ Field solve(const Scene& scene, const SolveOptions& options) {
   });
 }
 
+namespace {
+
+// A field query's points and (optional) normals, checked and normalized.
+struct Query {
+  Query(std::span<const Vec3> positions, std::span<const Vec3> normalsIn)
+      : points(isolux::api::points(positions, "points")),
+        normals(normalsIn.empty() ? std::vector<Vec3d>{} : unitNormals(normalsIn, points.size())) {}
+  std::vector<Vec3d> points, normals;
+};
+
+}  // namespace
+
 std::vector<double> Field::probe(std::span<const Vec3> positions,
                                  std::span<const Vec3> normals) const {
   return translated([&] {
-    const std::vector<Vec3d> p = points(positions, "points");
-    const std::vector<Vec3d> n =
-        normals.empty() ? std::vector<Vec3d>{} : unitNormals(normals, p.size());
-    return impl_->grid->probe(p, n);
+    const Query q(positions, normals);
+    return impl_->grid->probe(q.points, q.normals);
   });
 }
 
 std::vector<Rgb> Field::probeRgb(std::span<const Vec3> positions,
                                  std::span<const Vec3> normals) const {
   return translated([&] {
-    const std::vector<Vec3d> p = points(positions, "points");
-    const std::vector<Vec3d> n =
-        normals.empty() ? std::vector<Vec3d>{} : unitNormals(normals, p.size());
+    const Query q(positions, normals);
     std::vector<Rgb> out;
-    for (const isolux::Rgb& c : impl_->grid->probeRgb(p, n))
+    for (const isolux::Rgb& c : impl_->grid->probeRgb(q.points, q.normals))
       out.push_back({c.r, c.g, c.b});
     return out;
   });
@@ -300,11 +308,9 @@ std::vector<Rgb> Field::probeRgb(std::span<const Vec3> positions,
 std::vector<Sample> Field::sample(std::span<const Vec3> positions,
                                   std::span<const Vec3> normals) const {
   return translated([&] {
-    const std::vector<Vec3d> p = points(positions, "points");
-    const std::vector<Vec3d> n =
-        normals.empty() ? std::vector<Vec3d>{} : unitNormals(normals, p.size());
+    const Query q(positions, normals);
     std::vector<long long> cells;
-    const std::vector<double> values = impl_->grid->probe(p, n, &cells);
+    const std::vector<double> values = impl_->grid->probe(q.points, q.normals, &cells);
     const FieldFile file = impl_->grid->contents();
     std::vector<Sample> out(values.size());
     for (std::size_t i = 0; i < out.size(); ++i) {

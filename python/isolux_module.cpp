@@ -178,6 +178,14 @@ py::dict meshDict(const api::Mesh& mesh) {
   return d;
 }
 
+// [(id, name)] per receiver.
+py::list receiverList(const std::vector<api::Receiver>& receivers) {
+  py::list out;
+  for (const api::Receiver& r : receivers)
+    out.append(py::make_tuple(r.id, r.name));
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(isolux, m) {
@@ -231,12 +239,8 @@ PYBIND11_MODULE(isolux, m) {
                                return s.units() == api::Units::kPhotometric ? "photometric"
                                                                             : "radiometric";
                              })
-      .def_property_readonly("receivers", [](const api::Scene& s) {
-        py::list out;
-        for (const api::Receiver& r : s.receivers())
-          out.append(py::make_tuple(r.id, r.name));
-        return out;
-      });
+      .def_property_readonly("receivers",
+                             [](const api::Scene& s) { return receiverList(s.receivers()); });
 
   m.def(
       "irradiance",
@@ -294,12 +298,8 @@ PYBIND11_MODULE(isolux, m) {
       .def_property_readonly(
           "report",
           [](const api::Field& f) { return py::module_::import("json").attr("loads")(f.report()); })
-      .def_property_readonly("receivers", [](const api::Field& f) {
-        py::list out;
-        for (const api::Receiver& r : f.receivers())
-          out.append(py::make_tuple(r.id, r.name));
-        return out;
-      });
+      .def_property_readonly("receivers",
+                             [](const api::Field& f) { return receiverList(f.receivers()); });
 
   m.def(
       "solve",
