@@ -11,6 +11,10 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "app/launcher_environment.h"
+
+extern char** environ;
+
 namespace isolux {
 
 namespace {
@@ -50,6 +54,13 @@ ChildProcess::ChildProcess(const std::vector<std::string>& arguments, const std:
   for (std::string& a : argv)
     pointers.push_back(a.data());
   pointers.push_back(nullptr);
+  // The launcher's variables stay with the batch: a solve that saw them
+  // would take itself for a rank of the job (and refuse to run, or call
+  // MPI_Init in a library).
+  std::vector<char*> environment;
+  for (char** entry = environ; *entry; ++entry)
+    if (!isLauncherVariable(*entry)) environment.push_back(*entry);
+  environment.push_back(nullptr);
   const int devNull = openOrThrow("/dev/null", O_RDWR);
   int err = -1;
   try {
@@ -69,7 +80,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& arguments, const std:
     ::dup2(devNull, STDOUT_FILENO);
     ::dup2(err, STDERR_FILENO);
     if (!workingDirectory.empty() && ::chdir(workingDirectory.c_str()) != 0) ::_exit(127);
-    ::execv("/proc/self/exe", pointers.data());
+    ::execve("/proc/self/exe", pointers.data(), environment.data());
     const char message[] = "isolux: cannot run /proc/self/exe\n";
     [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, message, sizeof message - 1);
     ::_exit(127);

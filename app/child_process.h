@@ -24,12 +24,13 @@ struct ExitStatus {
 class ChildProcess {
  public:
   // Starts /proc/self/exe with `arguments` (argv[1] onwards) in
-  // `workingDirectory` (empty: this process's), its stdin and stdout on
-  // /dev/null and its stderr into the file `stderrPath` (created or
-  // truncated; relative to this process's directory). The child gets its own process group, so that
-  // a Ctrl-C in the terminal reaches only the parent (which forwards it once), and is sent SIGTERM
-  // if the parent dies (PR_SET_PDEATHSIG), so that a killed batch leaves no solve running. Throws
-  // std::runtime_error if it cannot.
+  // `workingDirectory` (empty: this process's), in this process's
+  // environment less an MPI launcher's variables (app/launcher_environment.h), its stdin and stdout
+  // on /dev/null and its stderr into the file `stderrPath` (created or truncated; relative to this
+  // process's directory). The child gets its own process group, so that a Ctrl-C in the terminal
+  // reaches only the parent (which forwards it once), and is sent SIGTERM if the parent dies
+  // (PR_SET_PDEATHSIG), so that a killed batch leaves no solve running. Throws std::runtime_error
+  // if it cannot.
   ChildProcess(const std::vector<std::string>& arguments, const std::string& stderrPath,
                const std::string& workingDirectory = "");
   // Waits for the child if it is still running (so none is left a zombie).

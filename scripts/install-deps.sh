@@ -13,6 +13,7 @@ packages=(
   libvtk9-dev
   nlohmann-json3-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   clang-format
   clang libclang-rt-dev
 )

@@ -41,9 +41,13 @@ endif()
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 if(APP_TEST_SOURCES)
   isolux_test_binary(app_tests SOURCES ${APP_TEST_SOURCES} LIBS isolux_io nlohmann_json::nlohmann_json PNG::PNG)
-  add_dependencies(app_tests isolux)
+  # A flock() that fails as on a file system without locks, preloaded into
+  # isolux by the batch lock tests.
+  add_library(no_flock_preload MODULE support/no_flock_preload.cpp)
+  add_dependencies(app_tests isolux no_flock_preload)
   target_compile_definitions(app_tests PRIVATE ISOLUX_EXECUTABLE="$<TARGET_FILE:isolux>"
-                                               ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                               ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               ISOLUX_NO_FLOCK_PRELOAD="$<TARGET_FILE:no_flock_preload>")
 endif()
 
 file(GLOB MESHING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/meshing/*.cpp)

@@ -5,10 +5,11 @@
 // renamed into place only when complete, so DIR/<item>/report.json means
 // "done" (skipped on the next run) and a left-over .partial folder means
 // "interrupted" (redone from scratch).
-#include <fcntl.h>
+//
+// With --shard I/N the run plans only its share of the items; with --mpi
+// (under mpirun) rank 0 plans as here and the other ranks run solves for it
+// (app/mpi_batch.h); docs/cluster.md.
 #include <signal.h>
-#include <sys/file.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,17 +20,22 @@
 #include <list>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "app/arguments.h"
+#include "app/batch_lock.h"
 #include "app/batch_summary.h"
 #include "app/child_process.h"
 #include "app/commands/commands.h"
+#include "app/launcher_environment.h"
+#include "app/mpi_batch.h"
 #include "app/option_values.h"
 #include "app/output.h"
 #include "app/progress.h"
+#include "app/remote_solves.h"
 #include "core/cancellation.h"
 #include "core/error.h"
 #include "io/animation.h"
@@ -45,7 +51,8 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kHelp =
-    R"(Usage: isolux batch MANIFEST.json --out DIR [--jobs N] [--quiet | --verbose]
+    R"(Usage: isolux batch MANIFEST.json --out DIR [--jobs N] [--shard I/N | --mpi]
+                    [--quiet | --verbose]
 
 Solves every item of the manifest (scenes, and animations: a scene whose
 named surfaces move along keyframes, one solve per frame; see docs/batch.md)
@@ -55,7 +62,13 @@ one failing item does not stop the others.
   MANIFEST.json     the manifest; paths in it are relative to its directory
   --out DIR         the output directory, created if needed
   --jobs N          solves at once, 1 to 64; default 1 (each solve already
-                    uses every core)
+                    uses every core); with --mpi, on each rank
+  --shard I/N       only the items whose index in the manifest (from 0) is
+                    I modulo N, 0 <= I < N: N such runs, at once or not, fill
+                    one DIR; a last run without --shard then writes the
+                    summary and solves nothing finished (docs/cluster.md)
+  --mpi             under mpirun: rank 0 plans and writes the summary, every
+                    rank runs solves (docs/cluster.md)
   --quiet           no progress on stderr
   --verbose         also the time of each phase and a line per item
   -h, --help        show this help
@@ -70,8 +83,8 @@ failed (the table says which and why), 2 for a bad manifest or usage
 are stopped, their folders removed, the finished ones kept).
 )";
 
-constexpr OptionSpec kOptions[] = {
-    {"out", true}, {"jobs", true}, {"quiet", false}, {"verbose", false}};
+constexpr OptionSpec kOptions[] = {{"out", true},  {"jobs", true},   {"shard", true},
+                                   {"mpi", false}, {"quiet", false}, {"verbose", false}};
 
 // How often the children are polled. A solve of a small scene takes tens
 // of milliseconds, so a coarser poll would leave cores idle between
@@ -88,10 +101,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 // "frame_007": zero-padded so that folders sort in frame order.
 std::string frameName(int frame, int frames) {
-  const int width = std::max<int>(3, static_cast<int>(std::to_string(frames - 1).size()));
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%0*d", width, frame);
-  return name;
+  const std::size_t width = std::max<std::size_t>(3, std::to_string(frames - 1).size());
+  std::string digits = std::to_string(frame);
+  if (digits.size() < width) digits.insert(0, width - digits.size(), '0');
+  return "frame_" + digits;
 }
 
 // The first non-empty line of a child's stderr, or "".
@@ -124,6 +137,8 @@ struct ItemRun {
   std::string sceneText;     // animations: the scene, moved per frame
   int tasks = 0, done = 0, running = 0;
   bool started = false, failed = false, finished = false;
+  bool outside = false;  // another shard's: not touched
+  std::set<int> ranks;   // --mpi: where its solves ran
 };
 
 struct Task {
@@ -133,15 +148,24 @@ struct Task {
 
 struct Running {
   Task task;
-  ChildProcess child;
+  std::optional<ChildProcess> child;  // a solve here, else on another rank
+  long long ticket = 0;               // names a solve on another rank
   fs::path stderrFile;
   std::chrono::steady_clock::time_point start;
 };
 
 class Batch {
  public:
-  Batch(const Manifest& manifest, fs::path out, int jobs, Verbosity verbosity)
-      : manifest_(manifest), out_(std::move(out)), jobs_(jobs), verbosity_(verbosity) {}
+  // `shard`: only its items; `remote`: solves also run there, beyond the
+  // `jobs` run here.
+  Batch(const Manifest& manifest, fs::path out, int jobs, Verbosity verbosity,
+        std::optional<Shard> shard, RemoteSolves* remote)
+      : manifest_(manifest),
+        out_(std::move(out)),
+        jobs_(jobs),
+        verbosity_(verbosity),
+        shard_(shard),
+        remote_(remote) {}
 
   // Reads the animations' scenes and checks every frame can be made, and
   // that no input lies where batch writes; throws InputError before any
@@ -173,7 +197,8 @@ class Batch {
     }
   }
 
-  // Solves what is not done yet and returns the outcomes. If interrupted,
+  // Solves what is not done yet and returns the outcomes (of this shard's
+  // items only, with --shard). If interrupted,
   // stops and cleans up first (cancel()); the caller then reports and
   // throws Cancelled.
   std::vector<ItemOutcome> run() {
@@ -190,12 +215,25 @@ class Batch {
         if (cancellationRequested()) break;
         launch();
         for (auto it = running_.begin(); it != running_.end();) {
-          if (const std::optional<ExitStatus> status = it->child.poll()) {
+          const std::optional<ExitStatus> status = it->child ? it->child->poll() : std::nullopt;
+          if (status) {
+            --localRunning_;
             finishTask(*it, *status);
             ++settled;
             it = running_.erase(it);
           } else {
             ++it;
+          }
+        }
+        if (remote_) {
+          for (const auto& [ticket, status] : remote_->poll()) {
+            const auto it = std::find_if(running_.begin(), running_.end(), [&](const Running& r) {
+              return !r.child && r.ticket == ticket;
+            });
+            if (it == running_.end()) continue;
+            finishTask(*it, status);
+            ++settled;
+            running_.erase(it);
           }
         }
         progress.update(settled + dropped_);
@@ -208,7 +246,7 @@ class Batch {
     printPhase(verbosity_, "isolux batch", "solve", secondsSince(start));
     std::vector<ItemOutcome> out;
     for (const ItemRun& run : items_)
-      out.push_back(run.outcome);
+      if (!run.outside) out.push_back(run.outcome);
     return out;
   }
 
@@ -218,6 +256,13 @@ class Batch {
   void plan() {
     for (std::size_t i = 0; i < items_.size(); ++i) {
       ItemRun& run = items_[i];
+      // By index alone, so that every shard of a split, whenever it runs,
+      // agrees on who owns what.
+      if (shard_ &&
+          static_cast<int>(i % static_cast<std::size_t>(shard_->count)) != shard_->index) {
+        run.outside = true;
+        continue;
+      }
       std::error_code ec;
       if (fs::exists(run.folder, ec)) {
         run.finished = true;
@@ -253,9 +298,10 @@ class Batch {
     }
   }
 
-  // Starts queued solves up to --jobs; those of failed items are dropped.
+  // Starts queued solves up to --jobs (here, and on each other rank); those
+  // of failed items are dropped.
   void launch() {
-    while (static_cast<int>(running_.size()) < jobs_ && !queue_.empty()) {
+    while (!queue_.empty() && (localRunning_ < jobs_ || (remote_ && remote_->freeSlots() > 0))) {
       const Task task = queue_.front();
       queue_.pop_front();
       ItemRun& run = items_[task.item];
@@ -278,7 +324,7 @@ class Batch {
       run.started = true;
     }
     std::vector<std::string> arguments;
-    fs::path dir = run.partial, workingDirectory;
+    fs::path dir = fs::absolute(run.partial), workingDirectory;
     if (task.frame < 0) {
       arguments = {"solve", fs::absolute(run.item->scene).string(), "--out",
                    fs::absolute(dir).string()};
@@ -297,9 +343,19 @@ class Batch {
     arguments.insert(arguments.end(), options.begin(), options.end());
     arguments.emplace_back("--quiet");
     const fs::path stderrFile = dir / ".solve.stderr";
-    running_.push_back({task,
-                        ChildProcess(arguments, stderrFile.string(), workingDirectory.string()),
-                        stderrFile, std::chrono::steady_clock::now()});
+    if (localRunning_ < jobs_) {
+      running_.push_back({task,
+                          ChildProcess(arguments, stderrFile.string(), workingDirectory.string()),
+                          0, stderrFile, std::chrono::steady_clock::now()});
+      ++localRunning_;
+      run.ranks.insert(0);
+    } else {
+      const long long ticket = ++tickets_;
+      run.ranks.insert(
+          remote_->start(ticket, {arguments, stderrFile.string(), workingDirectory.string()}));
+      running_.push_back(
+          {task, std::nullopt, ticket, stderrFile, std::chrono::steady_clock::now()});
+    }
     ++run.running;
   }
 
@@ -314,8 +370,14 @@ class Batch {
         what = frameName(finished.task.frame, run.item->animation->frames) + ": " + what;
       fail(run, line.empty() ? what : what + ": " + line);
       // The item's other frames under way are of no use now.
-      for (Running& other : running_)
-        if (other.task.item == finished.task.item) other.child.sendSignal(SIGINT);
+      for (Running& other : running_) {
+        if (other.task.item != finished.task.item) continue;
+        if (other.child) {
+          other.child->sendSignal(SIGINT);
+        } else {
+          remote_->interrupt(other.ticket);
+        }
+      }
     } else {
       // A successful solve's stderr holds its warnings, if any: kept as
       // solve.log beside its results, else removed.
@@ -343,8 +405,11 @@ class Batch {
       if (verbosity_ == Verbosity::kVerbose && progress_) {
         char line[64];
         std::snprintf(line, sizeof line, "%.3g", run.outcome.seconds.value_or(0));
+        std::string where;
+        for (const int rank : run.ranks)
+          where += (where.empty() ? " on ranks " : ", ") + std::to_string(rank);
         progress_->note("isolux batch: item '" + run.item->name + "' solved (" + line +
-                        " s of solving)");
+                        " s of solving" + (remote_ ? where : "") + ")");
       }
     } catch (const std::exception& e) {
       fail(run, e.what());
@@ -414,12 +479,13 @@ class Batch {
   // wait for them, and remove the folders of unfinished items.
   void cancel() {
     for (Running& r : running_)
-      r.child.sendSignal(SIGINT);
+      if (r.child) r.child->sendSignal(SIGINT);
+    if (remote_) remote_->interruptAll();
     for (Running& r : running_)
-      r.child.wait();
+      if (r.child) r.child->wait();
     running_.clear();
     for (ItemRun& run : items_) {
-      if (run.finished) continue;
+      if (run.finished || run.outside) continue;
       std::error_code ec;
       fs::remove_all(run.partial, ec);
       run.outcome.status = run.started ? ItemOutcome::kInterrupted : ItemOutcome::kNotRun;
@@ -430,6 +496,10 @@ class Batch {
   fs::path out_;
   int jobs_;
   Verbosity verbosity_;
+  std::optional<Shard> shard_;
+  RemoteSolves* remote_;
+  int localRunning_ = 0;  // solves running here
+  long long tickets_ = 0;
   std::vector<ItemRun> items_;
   std::deque<Task> queue_;
   std::list<Running> running_;
@@ -437,27 +507,23 @@ class Batch {
   Progress* progress_ = nullptr;  // while run() runs
 };
 
-// Holds an exclusive lock on DIR/.batch.lock while it lives, so that two
-// batches never write into one DIR (the second would remove the first's
-// folders under way as "interrupted"). The kernel releases it if we die.
-class DirectoryLock {
- public:
-  explicit DirectoryLock(const fs::path& dir) {
-    const std::string path = (dir / ".batch.lock").string();
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw InputError(dir.string(), "", "cannot create the lock file .batch.lock");
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      ::close(fd_);
-      throw InputError(dir.string(), "", "another 'isolux batch' is writing into this directory");
-    }
+// "I/N" with 0 <= I < N.
+Shard parseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const auto bad = [&] {
+    usage("--shard: expected I/N, shard I of N counted from 0 (0 <= I < N), got '" + text + "'");
+  };
+  if (slash == std::string::npos) bad();
+  long long index = 0, count = 0;
+  try {
+    index = integerOption("batch", "shard", text.substr(0, slash));
+    count = integerOption("batch", "shard", text.substr(slash + 1));
+  } catch (const UsageError&) {
+    bad();
   }
-  ~DirectoryLock() { ::close(fd_); }
-  DirectoryLock(const DirectoryLock&) = delete;
-  DirectoryLock& operator=(const DirectoryLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
+  if (count < 1 || count > 1000000 || index < 0 || index >= count) bad();
+  return {static_cast<int>(index), static_cast<int>(count)};
+}
 
 }  // namespace
 
@@ -480,32 +546,66 @@ int runBatch(std::span<const std::string> args) {
     jobs = static_cast<int>(n);
   }
   const Verbosity verbosity = verbosityOf(arguments, "batch");
+  std::optional<Shard> shard;
+  if (const std::optional<std::string> text = arguments.value("shard")) shard = parseShard(*text);
+  const bool mpi = arguments.flag("mpi");
+  if (mpi && shard) usage("--mpi and --shard do not mix: under mpirun the ranks share the solves");
+
+  // N copies of a batch that each plan the whole manifest would remove
+  // each other's work as interrupted; and --mpi needs the launcher.
+  const LauncherEnvironment launcher = launcherEnvironment();
+  if (mpi && !launcher.present) {
+    usage(
+        "--mpi: not started by an MPI launcher (no OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_RANK); "
+        "run 'mpirun -n N isolux batch ... --mpi', or leave out --mpi");
+  }
+  if (!mpi && launcher.size.value_or(1) > 1) {
+    if (launcher.rank.value_or(0) != 0) return 2;  // rank 0 says why, once
+    usage("started by an MPI launcher as " + std::to_string(*launcher.size) +
+          " processes: add --mpi to share the solves among them, or run one process");
+  }
   enableCancellation();
+
+  // Only --mpi starts MPI; ranks other than 0 run the solves rank 0 sends
+  // them and nothing else.
+  std::optional<MpiJob> mpiJob;
+  if (mpi) {
+    mpiJob.emplace();
+    if (mpiJob->rank() != 0) return mpiJob->serve();
+  }
 
   // The whole manifest and every animation's scene are checked before any
   // work.
   auto start = std::chrono::steady_clock::now();
   const Manifest manifest = readManifest(arguments.positional[0]);
-  Batch batch(manifest, *out, jobs, verbosity);
+  Batch batch(manifest, *out, jobs, verbosity, shard,
+              mpiJob ? mpiJob->remoteSolves(jobs) : nullptr);
   batch.check();
   printPhase(verbosity, "isolux batch", "read", secondsSince(start));
   makeOutputDirectory(*out);
-  const DirectoryLock lock(*out);
+  const BatchLock lock(*out, shard);
+  // Alone in DIR: no shard runs, so their locks and record can go.
+  if (!shard) lock.forgetShards();
 
   const std::vector<ItemOutcome> outcomes = batch.run();
 
   start = std::chrono::steady_clock::now();
   const bool interrupted = cancellationRequested();
+  // batch.json describes the whole directory, so only a run that planned
+  // every item writes it.
   const std::string batchJsonPath = (fs::path(*out) / "batch.json").string();
-  writeFileAtomically(batchJsonPath, batchJson(manifest.path, outcomes, interrupted));
+  if (!shard) writeFileAtomically(batchJsonPath, batchJson(manifest.path, outcomes, interrupted));
   std::fputs(summaryTable(outcomes).c_str(), stdout);
   int counts[5] = {};
   for (const ItemOutcome& o : outcomes)
     ++counts[o.status];
-  std::printf("isolux batch: %d solved, %d skipped, %d failed%s; wrote %s\n",
+  const std::string who =
+      shard ? "shard " + std::to_string(shard->index) + "/" + std::to_string(shard->count) + ": "
+            : "";
+  std::printf("isolux batch: %s%d solved, %d skipped, %d failed%s%s%s\n", who.c_str(),
               counts[ItemOutcome::kSolved], counts[ItemOutcome::kSkipped],
               counts[ItemOutcome::kFailed], interrupted ? ", interrupted" : "",
-              batchJsonPath.c_str());
+              shard ? "" : "; wrote ", shard ? "" : batchJsonPath.c_str());
   std::fflush(stdout);
   printPhase(verbosity, "isolux batch", "write", secondsSince(start));
   if (interrupted) throw Cancelled();

@@ -21,6 +21,7 @@
 #include "app/calculation_output.h"
 #include "app/calculation_plan.h"
 #include "app/commands/commands.h"
+#include "app/launcher_environment.h"
 #include "app/luminaires_pending.h"
 #include "app/option_values.h"
 #include "app/output.h"
@@ -376,6 +377,14 @@ int runSolve(std::span<const std::string> args) {
   const std::optional<std::string> outDir = arguments.value("out");
   if (!outDir) usage("missing --out DIR, the output directory (see 'isolux solve --help')");
   const Verbosity verbosity = verbosityOf(arguments, "solve");
+  // N copies under mpirun would each solve the whole scene into one DIR.
+  const LauncherEnvironment launcher = launcherEnvironment();
+  if (launcher.size.value_or(1) > 1) {
+    if (launcher.rank.value_or(0) != 0) return 2;  // rank 0 says why, once
+    usage("started by an MPI launcher as " + std::to_string(*launcher.size) +
+          " processes, each of which would solve the whole scene: run one process (many scenes: "
+          "'isolux batch --mpi')");
+  }
   enableCancellation();
   const std::string& scenePath = arguments.positional[0];
   const std::string fieldPath = (std::filesystem::path(*outDir) / "field.vtu").string();
