@@ -4,7 +4,9 @@
 // N at once. An item is built in the hidden sibling DIR/.<item>.partial and
 // renamed into place only when complete, so DIR/<item>/report.json means
 // "done" (skipped on the next run) and a left-over .partial folder means
-// "interrupted" (redone from scratch).
+// "interrupted" (a scene redone from scratch; an animation's finished
+// frames kept, the others redone). Frames are built the same way, each in
+// DIR/.<item>.partial/.frame_NNN.partial, renamed to frame_NNN once solved.
 //
 // With --shard I/N the run plans only its share of the items; with --mpi
 // (under mpirun) rank 0 plans as here and the other ranks run solves for it
@@ -204,9 +206,7 @@ class Batch {
   std::vector<ItemOutcome> run() {
     const auto start = std::chrono::steady_clock::now();
     plan();
-    std::size_t total = 0;
-    for (const ItemRun& run : items_)
-      total += static_cast<std::size_t>(run.tasks);
+    const std::size_t total = queue_.size();
     std::size_t settled = 0;  // solves ended, and those dropped with their failed item
     {
       Progress progress("isolux batch", "solves", std::max<std::size_t>(total, 1), verbosity_);
@@ -285,17 +285,80 @@ class Batch {
         }
         continue;
       }
-      fs::remove_all(run.partial, ec);
-      if (ec) {
-        fail(run,
-             "cannot remove the interrupted run's " + run.partial.string() + ": " + ec.message());
+      const int frames = run.item->animation ? run.item->animation->frames : 1;
+      std::vector<bool> kept(static_cast<std::size_t>(frames), false);
+      try {
+        if (run.item->animation) {
+          kept = keptFrames(run);
+        } else {
+          fs::remove_all(run.partial);
+        }
+      } catch (const std::exception& e) {
+        fail(run, "cannot clean up after the interrupted run in " + run.partial.string() + ": " +
+                      e.what());
         continue;
       }
-      const int frames = run.item->animation ? run.item->animation->frames : 1;
       run.tasks = frames;
-      for (int f = 0; f < frames; ++f)
-        queue_.push_back({i, run.item->animation ? f : -1});
+      for (int f = 0; f < frames; ++f) {
+        if (kept[static_cast<std::size_t>(f)]) {
+          ++run.done;
+        } else {
+          queue_.push_back({i, run.item->animation ? f : -1});
+        }
+      }
+      if (run.done > 0) run.started = true;
+      if (run.done == run.tasks) complete(run);  // interrupted while being completed
     }
+  }
+
+  // The solve options an animation's frames were solved with, kept in its
+  // partial folder: frames solved with other options are not resumed.
+  std::string solveRecord(const ItemRun& run) const {
+    std::string text;
+    for (const std::string& option : solveArguments(run.item->solve))
+      text += option + "\n";
+    return text;
+  }
+
+  // An interrupted animation's finished frames, which are kept: the folders
+  // frame_NNN of its partial folder that hold a report.json and the very
+  // scene.json this manifest makes for that frame, if they were solved with
+  // the same options. Everything else there (frames under way, the item's
+  // own files) is removed.
+  std::vector<bool> keptFrames(const ItemRun& run) const {
+    const int frames = run.item->animation->frames;
+    std::vector<bool> kept(static_cast<std::size_t>(frames), false);
+    std::error_code ec;
+    const fs::path record = run.partial / ".solve_options";
+    if (!fs::is_directory(run.partial, ec) || !fs::is_regular_file(record, ec) ||
+        readTextFile(record.string()) != solveRecord(run)) {
+      fs::remove_all(run.partial);
+      return kept;
+    }
+    std::vector<fs::path> stale;
+    for (const auto& entry : fs::directory_iterator(run.partial)) {
+      if (entry.path() == record) continue;
+      const std::string name = entry.path().filename().string();
+      int frame = -1;
+      if (name.starts_with("frame_") && name.size() > 6 && name.size() < 16 &&
+          name.find_first_not_of("0123456789", 6) == std::string::npos) {
+        frame = std::stoi(name.substr(6));
+      }
+      const bool keep = frame >= 0 && frame < frames && frameName(frame, frames) == name &&
+                        fs::is_regular_file(entry.path() / "report.json", ec) &&
+                        fs::is_regular_file(entry.path() / "scene.json", ec) &&
+                        readTextFile((entry.path() / "scene.json").string()) ==
+                            frameScene(run.sceneText, run.item->scene, *run.item->animation,
+                                       manifest_.path, frame);
+      if (keep) {
+        kept[static_cast<std::size_t>(frame)] = true;
+      } else {
+        stale.push_back(entry.path());
+      }
+    }
+    for (const fs::path& path : stale)
+      fs::remove_all(path);
+    return kept;
   }
 
   // Starts queued solves up to --jobs (here, and on each other rank); those
@@ -321,6 +384,8 @@ class Batch {
   void start(const Task& task, ItemRun& run) {
     if (!run.started) {
       fs::create_directories(run.partial);
+      if (run.item->animation)
+        writeFileAtomically((run.partial / ".solve_options").string(), solveRecord(run));
       run.started = true;
     }
     std::vector<std::string> arguments;
@@ -331,7 +396,10 @@ class Batch {
     } else {
       // The frame's scene is written next to its results and named
       // relative to them, so the folder stays whole once renamed.
-      dir /= frameName(task.frame, run.item->animation->frames);
+      std::string hidden(1, '.');  // (GCC 12 warns falsely of "." + a temporary string)
+      hidden += frameName(task.frame, run.item->animation->frames) + ".partial";
+      dir /= hidden;
+      fs::remove_all(dir);
       fs::create_directories(dir);
       writeFileAtomically((dir / "scene.json").string(),
                           frameScene(run.sceneText, run.item->scene, *run.item->animation,
@@ -387,6 +455,14 @@ class Batch {
       } else {
         fs::remove(finished.stderrFile, ec);
       }
+      if (finished.task.frame >= 0 && !run.failed) {
+        // Into place: from now on a finished frame, kept if the item is
+        // interrupted.
+        const fs::path frameFolder = finished.stderrFile.parent_path();
+        fs::rename(frameFolder,
+                   run.partial / frameName(finished.task.frame, run.item->animation->frames), ec);
+        if (ec) fail(run, "cannot rename " + frameFolder.string() + ": " + ec.message());
+      }
       if (!run.failed && ++run.done == run.tasks) complete(run);
     }
     cleanUpIfIdle(run);
@@ -396,7 +472,10 @@ class Batch {
   // that makes it count as done.
   void complete(ItemRun& run) {
     try {
-      if (run.item->animation) writeAnimationFiles(run);
+      if (run.item->animation) {
+        writeAnimationFiles(run);
+        fs::remove(run.partial / ".solve_options");
+      }
       fs::rename(run.partial, run.folder);
       run.finished = true;
       run.outcome.status = ItemOutcome::kSolved;
@@ -476,7 +555,8 @@ class Batch {
   }
 
   // Ctrl-C or SIGTERM: stop the children (they remove their temporaries),
-  // wait for them, and remove the folders of unfinished items.
+  // wait for them, and remove the folders of unfinished items but for their
+  // finished frames.
   void cancel() {
     for (Running& r : running_)
       if (r.child) r.child->sendSignal(SIGINT);
@@ -487,7 +567,17 @@ class Batch {
     for (ItemRun& run : items_) {
       if (run.finished || run.outside) continue;
       std::error_code ec;
-      fs::remove_all(run.partial, ec);
+      if (run.item->animation && run.done > 0) {
+        // Its finished frames stay for the next run; those under way go.
+        std::vector<fs::path> underWay;
+        for (const auto& entry : fs::directory_iterator(run.partial, ec))
+          if (entry.path().filename().string().starts_with(".frame_"))
+            underWay.push_back(entry.path());
+        for (const fs::path& path : underWay)
+          fs::remove_all(path, ec);
+      } else {
+        fs::remove_all(run.partial, ec);
+      }
       run.outcome.status = run.started ? ItemOutcome::kInterrupted : ItemOutcome::kNotRun;
     }
   }

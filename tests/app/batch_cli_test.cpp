@@ -251,7 +251,7 @@ TEST_F(BatchCli, ManifestErrorsExitTwoBeforeAnyWork) {
   EXPECT_FALSE(exists("out"));
 }
 
-TEST_F(BatchCli, AKilledBatchResumesSkippingFinishedItemsAndRedoingTheKilledOne) {
+TEST_F(BatchCli, AKilledBatchResumesSkippingFinishedItemsAndFramesAndRedoingTheRest) {
   constexpr int kFrames = 40;
   write("runs/m.json", manifest(kFrames));
   {
@@ -269,10 +269,13 @@ TEST_F(BatchCli, AKilledBatchResumesSkippingFinishedItemsAndRedoingTheKilledOne)
   ASSERT_FALSE(exists("out/sweep"));
   ASSERT_FALSE(exists("out/grid"));
   const auto before = mtimes(dir / "out/lamp");
+  const auto frame3 = mtimes(dir / "out/.sweep.partial/frame_003");
+  ASSERT_FALSE(frame3.empty());
 
   const Result r = run("batch runs/m.json --out out --quiet");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_EQ(mtimes(dir / "out/lamp"), before);  // skipped: not one file rewritten
+  EXPECT_EQ(mtimes(dir / "out/lamp"), before);             // skipped: not one file rewritten
+  EXPECT_EQ(mtimes(dir / "out/sweep/frame_003"), frame3);  // a finished frame: kept
   EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), ".batch.lock batch.json grid lamp sweep");
   const json summary = json::parse(read("out/batch.json"));
   EXPECT_EQ(summary["items"][0]["status"], "skipped");
@@ -285,7 +288,7 @@ TEST_F(BatchCli, AKilledBatchResumesSkippingFinishedItemsAndRedoingTheKilledOne)
   EXPECT_EQ(read("out/grid/field.vtu"), read("clean/grid/field.vtu"));
 }
 
-TEST_F(BatchCli, CtrlCStopsTheChildrenRemovesUnfinishedItemsAndKeepsFinishedOnes) {
+TEST_F(BatchCli, CtrlCStopsTheChildrenAndKeepsFinishedItemsAndFrames) {
   write("runs/m.json", manifest(40));
   BackgroundIsolux batch(dir, {"batch", "runs/m.json", "--out", "out", "--jobs", "2"});
   ASSERT_TRUE(BackgroundIsolux::waitFor([&] {
@@ -301,11 +304,44 @@ TEST_F(BatchCli, CtrlCStopsTheChildrenRemovesUnfinishedItemsAndKeepsFinishedOnes
   EXPECT_NE(out.find("interrupted"), std::string::npos) << out;  // the summary of what finished
   batch.removeCaptures();
   EXPECT_FALSE(cli_testing::processesUse(dir / "out"));  // every child was waited for
-  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), ".batch.lock batch.json lamp");
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"),
+            ".batch.lock .sweep.partial batch.json lamp");
   const json summary = json::parse(read("out/batch.json"));
   EXPECT_TRUE(summary["interrupted"].get<bool>());
   EXPECT_EQ(summary["items"][0]["status"], "solved");
   EXPECT_EQ(summary["items"][1]["status"], "interrupted");
+  // The animation's finished frames stay (frame_000 to frame_003 at least),
+  // the frames under way do not.
+  std::map<std::string, long long> kept;
+  for (const auto& entry : fs::directory_iterator(dir / "out/.sweep.partial")) {
+    const std::string name = entry.path().filename().string();
+    if (name == ".solve_options") continue;
+    EXPECT_EQ(name.rfind("frame_", 0), 0u) << name;
+    for (const auto& [file, time] : mtimes(entry.path()))
+      kept[name + "/" + file] = time;
+  }
+  for (const char* frame : {"frame_000", "frame_001", "frame_002", "frame_003"})
+    EXPECT_TRUE(kept.contains(std::string(frame) + "/field.vtu")) << frame;
+  fs::copy(dir / "out", dir / "changed", fs::copy_options::recursive);
+
+  // Resumed, only the other frames are solved: the kept ones are untouched
+  // and the animation is the clean run's.
+  Result r = run("batch runs/m.json --out out --jobs 2 --quiet");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  for (const auto& [file, time] : kept)
+    EXPECT_EQ(mtimes(dir / "out/sweep")[file], time) << file;
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out/sweep").substr(0, 29),
+            "field.pvd frame_000 frame_001");  // the partial's own files gone
+  ASSERT_EQ(run("batch runs/m.json --out clean --jobs 2 --quiet").status, 0);
+  expectSameSweep("out/sweep", "clean/sweep", 40);
+
+  // Frames solved with other options are not resumed.
+  std::string other = manifest(40);
+  other.replace(other.find("\"animation\""), 0, "\"solve\": {\"tolerance\": 0.2}, ");
+  write("runs/other.json", other);
+  r = run("batch runs/other.json --out changed --jobs 2 --quiet");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(read("changed/sweep/frame_000/field.vtu"), read("out/sweep/frame_000/field.vtu"));
 }
 
 }  // namespace

@@ -350,7 +350,11 @@ TEST_F(ClusterCli, SigtermToMpirunStopsEveryRankCleanlyBeforeItsSigkill) {
   EXPECT_NE(read("mpirun.out").find("isolux: interrupted"), std::string::npos)
       << read("mpirun.out");
   EXPECT_TRUE(json::parse(read("out/batch.json"))["interrupted"].get<bool>());
-  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), ".batch.lock batch.json");
+  // The finished frames stay for the rerun, those under way on either rank
+  // do not.
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), ".batch.lock .sweep.partial batch.json");
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out/.sweep.partial").find(".frame_"),
+            std::string::npos);
   // The rerun finishes what was left.
   write("runs/long.json", R"({"isolux_batch": 1, "items": [
     {"name": "lamp", "scene": "scenes/square_lamp.json"}]})");
