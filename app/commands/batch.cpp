@@ -642,17 +642,19 @@ int runBatch(std::span<const std::string> args) {
   if (mpi && shard) usage("--mpi and --shard do not mix: under mpirun the ranks share the solves");
 
   // N copies of a batch that each plan the whole manifest would remove
-  // each other's work as interrupted; and --mpi needs the launcher.
+  // each other's work as interrupted (shards are meant to run as copies,
+  // e.g. srun -n N with the rank as I); and --mpi needs the launcher.
   const LauncherEnvironment launcher = launcherEnvironment();
   if (mpi && !launcher.present) {
     usage(
         "--mpi: not started by an MPI launcher (no OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_RANK); "
         "run 'mpirun -n N isolux batch ... --mpi', or leave out --mpi");
   }
-  if (!mpi && launcher.size.value_or(1) > 1) {
+  if (!mpi && !shard && launcher.size.value_or(1) > 1) {
     if (launcher.rank.value_or(0) != 0) return 2;  // rank 0 says why, once
     usage("started by an MPI launcher as " + std::to_string(*launcher.size) +
-          " processes: add --mpi to share the solves among them, or run one process");
+          " processes: add --mpi to share the solves among them (or give each its --shard I/N), "
+          "or run one process");
   }
   enableCancellation();
 

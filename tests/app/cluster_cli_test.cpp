@@ -51,10 +51,12 @@ constexpr const char* kManifest = R"({"isolux_batch": 1,
 const std::vector<std::string> kItems = {"fine", "grid",   "sweep",  "coarse",
                                          "box",  "linear", "default"};
 
-// The environment Open MPI needs to run as root (CI runs as root).
+// The environment Open MPI needs to run as root (CI runs as root), and no
+// single-copy transfers between ranks (containers often forbid the ptrace
+// they need; batch's messages are small anyway).
 const std::string kMpirun =
-    "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe "
-    "--bind-to none ";
+    "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+    "OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun --oversubscribe --bind-to none ";
 
 bool mpirunAvailable() {
   return std::system("command -v mpirun >/dev/null 2>&1") == 0;
@@ -300,7 +302,7 @@ TEST_F(ClusterCli, MpiGuardsExitTwoWithOneLine) {
   EXPECT_EQ(r.status, 2) << r.err;
   const std::string line =
       "isolux: batch: started by an MPI launcher as 2 processes: add --mpi to share the solves "
-      "among them, or run one process\n";
+      "among them (or give each its --shard I/N), or run one process\n";
   ASSERT_NE(r.err.find(line), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find(line), r.err.rfind(line)) << r.err;  // once, from rank 0
   r = shell(kMpirun + "-n 2 isolux solve runs/scenes/square_lamp.json --out solved --quiet");
@@ -313,6 +315,12 @@ TEST_F(ClusterCli, MpiGuardsExitTwoWithOneLine) {
   // One process under mpirun is an ordinary run.
   r = shell(kMpirun + "-n 1 isolux solve runs/scenes/square_lamp.json --out solved --quiet");
   EXPECT_EQ(r.status, 0) << r.err;
+  // Shards are meant to run as copies: each rank its own shard.
+  r = shell(kMpirun + "-n 2 sh -c \"isolux batch runs/m.json --out shards " +
+            "--shard \\$OMPI_COMM_WORLD_RANK/2 --quiet\"");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("shard 0/2: 4 solved"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("shard 1/2: 3 solved"), std::string::npos) << r.out;
 }
 
 TEST_F(ClusterCli, SigtermToMpirunStopsEveryRankCleanlyBeforeItsSigkill) {
