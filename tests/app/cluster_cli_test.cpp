@@ -1,10 +1,11 @@
 // `isolux batch` beyond one process (docs/cluster.md), run as a user would:
 // three shards at once plus a closing run, and `mpirun -n 3 ... --mpi`, each
 // leave the same tree as one serial batch (the oracle: every field.vtu byte
-// for byte, the frames' scenes, the statuses); the guards against running N
-// copies by mistake; the directory lock's protocol (who may run beside
-// whom) against locks this test holds itself; and a file system without
-// locks, met by the real executable through a preloaded flock().
+// for byte, the frames' scenes, the statuses), and so does the rerun after
+// one rank was killed with SIGKILL; SIGTERM to mpirun stops every rank
+// cleanly; the guards against running N copies by mistake; the directory lock's protocol (who may
+// run beside whom) against locks this test holds itself; and a file system without locks, met by
+// the real executable through a preloaded flock().
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
@@ -12,8 +13,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -368,6 +371,66 @@ TEST_F(ClusterCli, SigtermToMpirunStopsEveryRankCleanlyBeforeItsSigkill) {
     {"name": "lamp", "scene": "scenes/square_lamp.json"}]})");
   const Result r = shell(kMpirun + "-n 2 isolux batch runs/long.json --out out --mpi --quiet");
   EXPECT_EQ(r.status, 0) << r.out << r.err;
+}
+
+TEST_F(ClusterCli, ARankKilledWithSigkillEndsTheJobAndTheRerunEqualsASerialBatch) {
+  if (!mpirunAvailable()) GTEST_SKIP() << "mpirun is not installed (scripts/install-deps.sh)";
+  write("runs/k.json",
+        R"({"isolux_batch": 1, "defaults": {"solve": {"unoccluded": true}}, "items": [
+    {"name": "fine", "scene": "scenes/square_lamp.json", "solve": {"tolerance": 0.02}},
+    {"name": "sweep", "scene": "scenes/square_lamp.json", "animation": {"frames": 30, "tracks": [
+      {"surfaces": ["lamp"], "keys": [{"frame": 0}, {"frame": 29, "translate": [1, 0, 0.5]}]}]}},
+    {"name": "grid", "scene": "scenes/square_lamp.json",
+     "solve": {"method": "uniform-quadratic", "budget": 81}}]})");
+  ASSERT_EQ(run("batch runs/k.json --out serial --quiet").status, 0);
+  const std::string manifest = (dir / "runs/k.json").string();
+  const pid_t mpirun = ::fork();
+  if (mpirun == 0) {
+    const std::string line = "cd '" + dir.string() + "' && exec env " + kMpirun + "-n 3 '" +
+                             ISOLUX_EXECUTABLE + "' batch '" + manifest +
+                             "' --out out --mpi --quiet >mpirun.out 2>&1";
+    ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ASSERT_TRUE(BackgroundIsolux::waitFor([&] { return exists("out/.sweep.partial/frame_005"); }))
+      << read("mpirun.out");
+  // Rank 1, found by the rank its launcher gave it.
+  pid_t rank1 = -1;
+  for (const pid_t pid : cli_testing::processesIn(manifest)) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/environ", std::ios::binary);
+    std::ostringstream environment;
+    environment << in.rdbuf();
+    if (environment.str().find(std::string("OMPI_COMM_WORLD_RANK=1\0", 23)) != std::string::npos)
+      rank1 = pid;
+  }
+  ASSERT_GT(rank1, 0);
+  ::kill(rank1, SIGKILL);
+  int status = 0;
+  ASSERT_TRUE(
+      BackgroundIsolux::waitFor([&] { return ::waitpid(mpirun, &status, WNOHANG) == mpirun; }));
+  ASSERT_TRUE(BackgroundIsolux::waitFor([&] {
+    return cli_testing::processesIn(dir / "out").empty() &&
+           cli_testing::processesIn(manifest).empty();
+  }));
+  EXPECT_NE(status, 0);  // mpirun says the job failed
+  EXPECT_FALSE(exists("out/sweep"));
+
+  // The rerun finishes what was left: the tree is the serial batch's.
+  const Result r = shell(kMpirun + "-n 3 isolux batch runs/k.json --out out --mpi --quiet");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), ".batch.lock batch.json fine grid sweep");
+  EXPECT_EQ(read("out/fine/field.vtu"), read("serial/fine/field.vtu"));
+  EXPECT_EQ(read("out/grid/field.vtu"), read("serial/grid/field.vtu"));
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out/sweep"),
+            isolux::testing::listDirectory(dir / "serial/sweep"));
+  EXPECT_EQ(read("out/sweep/field.pvd"), read("serial/sweep/field.pvd"));
+  for (int f = 0; f < 30; ++f) {
+    char frame[32];
+    std::snprintf(frame, sizeof frame, "/sweep/frame_%03d/", f);
+    EXPECT_EQ(read(std::string("out") + frame + "field.vtu"),
+              read(std::string("serial") + frame + "field.vtu"))
+        << frame;
+  }
 }
 
 }  // namespace
