@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
   dpkg-dev
+  libopenmpi-dev openmpi-bin
   clang-format
   clang libclang-rt-dev
 )
