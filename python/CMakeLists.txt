@@ -23,9 +23,10 @@ target_link_libraries(isolux_python PRIVATE isolux_api)
 # Importable from the build tree: build/<preset>/python/isolux*.so.
 set_target_properties(isolux_python PROPERTIES OUTPUT_NAME isolux
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-# Installed into PREFIX/lib/python3/dist-packages (Debian's place for
-# modules of every Python 3), finding libisolux in PREFIX/lib.
-set(ISOLUX_PYTHON_DIR lib/python3/dist-packages CACHE STRING
+# Installed into PREFIX/lib/python3.X/dist-packages, which Debian's Python
+# searches both under /usr/local (make install) and /usr (the package),
+# finding libisolux in PREFIX/lib.
+set(ISOLUX_PYTHON_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages CACHE STRING
     "Where `cmake --install` puts the Python module, relative to the prefix")
 file(RELATIVE_PATH ISOLUX_PYTHON_RPATH ${CMAKE_INSTALL_PREFIX}/${ISOLUX_PYTHON_DIR}
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})

@@ -37,7 +37,8 @@ check_prefix() {
   out=$("$work/$name-example/element_meshing" "$scene" 0.1) || fail "$name: the example failed"
   echo "$out" | grep -q "^floor .* elements (.* in shadow)" || fail "$name: unexpected output: $out"
   echo "$out" | grep -q "^isolux 0\.1\.0: worst relative bound" || fail "$name: unexpected output: $out"
-  local site=$prefix/lib/python3/dist-packages
+  local site
+  site=$(ls -d "$prefix"/lib/python3.*/dist-packages) || fail "$name: no lib/python3.X/dist-packages"
   (cd "$work" && PYTHONPATH="$site" "$python" -c "
 import isolux, numpy as np
 assert isolux.__file__.startswith('$site'), isolux.__file__
