@@ -40,6 +40,7 @@ struct Field::Impl {
   SolveReceivers receivers;
   SceneSolution solution;
   std::optional<FieldGrid> grid;
+  std::vector<double> cellBounds;  // per cell of the grid, its error_bound
   Phases phases;
 };
 
@@ -267,6 +268,8 @@ Field solve(const Scene& scene, const SolveOptions& options) {
       throwIfCancelled();
       impl->grid.emplace(fieldSurfaces(impl->solution, impl->receivers.own),
                          irradianceUnit(s.units));
+      for (const FieldFile::Cell& cell : impl->grid->contents().cells)
+        impl->cellBounds.push_back(cell.errorBound);
     });
     impl->phases.solve =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -311,13 +314,12 @@ std::vector<Sample> Field::sample(std::span<const Vec3> positions,
     const Query q(positions, normals);
     std::vector<long long> cells;
     const std::vector<double> values = impl_->grid->probe(q.points, q.normals, &cells);
-    const FieldFile file = impl_->grid->contents();
     std::vector<Sample> out(values.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
       out[i].value = values[i];
       out[i].cell = cells[i];
       out[i].bound = cells[i] < 0 ? std::numeric_limits<double>::quiet_NaN()
-                                  : file.cells[static_cast<std::size_t>(cells[i])].errorBound;
+                                  : impl_->cellBounds[static_cast<std::size_t>(cells[i])];
     }
     return out;
   });

@@ -635,7 +635,8 @@ namespace {
 std::vector<double> probeArray(vtkUnstructuredGrid* grid, const std::string& path,
                                std::span<const Vec3d> points, std::span<const Vec3d> normals,
                                const char* arrayName, int components,
-                               std::vector<long long>* cells = nullptr) {
+                               std::vector<long long>* cells = nullptr,
+                               vtkSmartPointer<vtkStaticCellLocator>* cached = nullptr) {
   ISOLUX_CHECK(normals.empty() || normals.size() == points.size());
   if (cells) cells->assign(points.size(), -1);
   vtkDataArray* array = grid->GetPointData()->GetArray(arrayName);
@@ -652,9 +653,14 @@ std::vector<double> probeArray(vtkUnstructuredGrid* grid, const std::string& pat
   if (grid->GetNumberOfCells() == 0) return out;
 
   const double tolerance = 1e-6 * grid->GetLength();  // m: the bounding box's diagonal
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(grid);
-  locator->BuildLocator();
+  // The cell locator, built once per grid when the caller keeps it.
+  vtkSmartPointer<vtkStaticCellLocator> built;
+  vtkSmartPointer<vtkStaticCellLocator>& locator = cached ? *cached : built;
+  if (!locator) {
+    locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+    locator->SetDataSet(grid);
+    locator->BuildLocator();
+  }
   vtkNew<vtkIdList> candidates;
   vtkNew<vtkGenericCell> cell;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -732,6 +738,7 @@ std::vector<Rgb> probeFieldVtuRgb(const std::string& path, std::span<const Vec3d
 
 struct FieldGrid::Impl {
   vtkSmartPointer<vtkUnstructuredGrid> grid;
+  vtkSmartPointer<vtkStaticCellLocator> locator;  // built by the first probe
   // VTK caches the grid's bounds and cell links on first use: one probe at
   // a time.
   std::mutex mutex;
@@ -759,13 +766,15 @@ FieldFile FieldGrid::contents() const {
 std::vector<double> FieldGrid::probe(std::span<const Vec3d> points, std::span<const Vec3d> normals,
                                      std::vector<long long>* cells) const {
   const std::lock_guard<std::mutex> lock(impl_->mutex);
-  return probeArray(impl_->grid, "the field", points, normals, "irradiance", 1, cells);
+  return probeArray(impl_->grid, "the field", points, normals, "irradiance", 1, cells,
+                    &impl_->locator);
 }
 
 std::vector<Rgb> FieldGrid::probeRgb(std::span<const Vec3d> points,
                                      std::span<const Vec3d> normals) const {
   const std::lock_guard<std::mutex> lock(impl_->mutex);
-  return asRgb(probeArray(impl_->grid, "the field", points, normals, "irradiance_rgb", 3));
+  return asRgb(probeArray(impl_->grid, "the field", points, normals, "irradiance_rgb", 3, nullptr,
+                          &impl_->locator));
 }
 
 }  // namespace isolux
