@@ -354,6 +354,7 @@ EmitterRegions::EmitterRegions(
   std::vector<std::exception_ptr> failures(meshes.size());
   parallelFor(0, emitters, [&](int e) {
     try {
+      throwIfCancelled();
       std::vector<DiscontinuitySegment> extremal;
       for (const DiscontinuitySegment& s : segments)
         if (s.type == EventType::kD0 || (s.emitter == e && s.extremal)) extremal.push_back(s);
@@ -385,6 +386,7 @@ void DiscontinuityMesh::classifyEachFace(
     const std::function<Visibility(int emitter, const Vec3d& point)>& visibility) {
   Impl& m = *impl_;
   for (std::size_t i = 0; i < m.faces.size(); ++i) {
+    throwIfCancelled();  // each face's visibility is an exact backprojection
     MeshFace& face = m.faces[i];
     const Vec3d p = m.receiver.toWorld(face.interior);
     for (int e = 0; e < m.emitters; ++e)

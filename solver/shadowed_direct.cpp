@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include "core/cancellation.h"
 #include "core/parallel.h"
 #include "sampling/irradiance.h"
 #include "sampling/line_sampling.h"
@@ -159,6 +160,7 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   // The mesh of every shadowing emitter's events.
   const ReceiverPlane plane = ReceiverPlane::of(receiver.outer, receiver.holes);
   for (int e : out.shadowingEmitters) {
+    throwIfCancelled();  // each emitter's events: many occluders' traces
     const Emitter& em = light.emitters()[static_cast<std::size_t>(e)];
     const std::vector<int>& near = out.candidates[static_cast<std::size_t>(e)];
     // A disc's events are not traced: it must not be shadowed anywhere on
@@ -222,6 +224,7 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   out.hidden.assign(mesh.faces().size() * emitterCount, 0);
   if (!options.events.visibleOnly) {
     parallelFor(std::size_t{0}, mesh.faces().size(), [&](std::size_t i) {
+      throwIfCancelled();
       thread_local std::vector<int> members;
       const MeshFace& f = mesh.faces()[i];
       const Vec3d p = plane.toWorld(f.interior);
