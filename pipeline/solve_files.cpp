@@ -2,12 +2,14 @@
 #include "pipeline/solve_files.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <system_error>
 
 #include "core/error.h"
 #include "io/discontinuities_vtp.h"
+#include "io/isolux_vtp.h"
 #include "pipeline/calculation.h"
 #include "pipeline/calculation_output.h"
 #include "pipeline/calculation_plan.h"
@@ -59,6 +61,7 @@ SolvePaths::SolvePaths(const std::string& directory)
       field(inDirectory(directory, "field.vtu")),
       report(inDirectory(directory, "report.json")),
       discontinuities(inDirectory(directory, "discontinuities.vtp")),
+      isolux(inDirectory(directory, "isolux.vtp")),
       calculationJson(inDirectory(directory, "calculation.json")),
       calculationCsv(inDirectory(directory, "calculation.csv")) {}
 
@@ -72,6 +75,22 @@ const std::string& madeDirectory(const std::string& dir) {
 
 }  // namespace
 
+double writeIsoluxLines(const std::string& path, const FieldFile& field,
+                        std::span<const double> levels) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<double> chosen = levels.empty()
+                                         ? defaultIsoluxLevels(field)
+                                         : std::vector<double>(levels.begin(), levels.end());
+  const std::vector<Isoline> lines = fieldIsolines(field, chosen);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!lines.empty())
+    writeIsoluxVtp(path, lines, field.irradianceUnit);
+  else
+    removeIfPresent(path);
+  return seconds;
+}
+
 SolveFiles::SolveFiles(const std::string& dir, bool calculation)
     : paths_(madeDirectory(dir)), report_(paths_.report) {
   if (calculation) {
@@ -81,12 +100,14 @@ SolveFiles::SolveFiles(const std::string& dir, bool calculation)
 }
 
 void SolveFiles::writeFields(const Scene& scene, const SceneSolution& solution,
-                             const SolveReceivers& receivers, bool certify, const FieldGrid* grid) {
-  if (grid)
-    grid->write(paths_.field);
-  else
-    writeFieldVtu(paths_.field, fieldSurfaces(solution, receivers.own),
-                  irradianceUnit(scene.units));
+                             const SolveReceivers& receivers, bool certify, const FieldGrid* grid,
+                             std::span<const double> isoluxLevels) {
+  // The grid once, for the file and for the isolux lines on its cells.
+  std::optional<FieldGrid> built;
+  if (!grid)
+    grid = &built.emplace(fieldSurfaces(solution, receivers.own), irradianceUnit(scene.units));
+  grid->write(paths_.field);
+  isoluxSeconds_ = writeIsoluxLines(paths_.isolux, grid->contents(), isoluxLevels);
   // The events of the scene's own surfaces (the calculation surfaces are
   // not in the field).
   std::vector<DiscontinuityLine> lines;

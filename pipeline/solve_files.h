@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,7 @@ std::vector<FieldSurface> fieldSurfaces(const SceneSolution& solution, std::size
 
 struct SolvePaths {
   explicit SolvePaths(const std::string& dir);
-  std::string dir, field, report, discontinuities, calculationJson, calculationCsv;
+  std::string dir, field, report, discontinuities, isolux, calculationJson, calculationCsv;
 };
 
 class SolveFiles {
@@ -51,12 +52,15 @@ class SolveFiles {
 
   const SolvePaths& paths() const { return paths_; }
 
-  // field.vtu (from `grid`, else built from the solution), the events, the
-  // calculation surfaces' files and plans. `certify`: the cells carry error
-  // bounds (the structured method), so the calculation surfaces get a
-  // certified minimum.
+  // field.vtu (from `grid`, else built from the solution), the isolux lines
+  // (`isoluxLevels`, else round levels), the events, the calculation
+  // surfaces' files and plans. `certify`: the cells carry error bounds (the
+  // structured method), so the calculation surfaces get a certified minimum.
   void writeFields(const Scene& scene, const SceneSolution& solution,
-                   const SolveReceivers& receivers, bool certify, const FieldGrid* grid = nullptr);
+                   const SolveReceivers& receivers, bool certify, const FieldGrid* grid = nullptr,
+                   std::span<const double> isoluxLevels = {});
+  // The time writeFields spent tracing the isolux lines, s.
+  double isoluxSeconds() const { return isoluxSeconds_; }
   // report.json, then the calculation files, into place.
   void commit(const std::string& report);
 
@@ -64,6 +68,14 @@ class SolveFiles {
   SolvePaths paths_;
   AtomicFile report_;
   std::optional<AtomicFile> calculationJson_, calculationCsv_;
+  double isoluxSeconds_ = 0;
 };
+
+// DIR/isolux.vtp (io/isolux_vtp.h): the lines of `levels` (empty: round
+// levels from the field's range) on `field`, what `path`'s field.vtu holds;
+// a file an earlier solve left there is removed when there is no line (a
+// constant or dark field). Returns the seconds spent tracing.
+double writeIsoluxLines(const std::string& path, const FieldFile& field,
+                        std::span<const double> levels);
 
 }  // namespace isolux

@@ -1,6 +1,8 @@
 // One validation of a solve's options (pipeline/solve_request.h).
 #include "pipeline/solve_request.h"
 
+#include <vector>
+
 #include "core/error.h"
 #include "io/option_values.h"
 #include "pipeline/occlusion.h"
@@ -85,9 +87,32 @@ std::optional<int> solveThreads(const std::optional<std::string>& threads, const
   return static_cast<int>(n);
 }
 
+namespace {}  // namespace
+
+std::vector<double> isoluxLevels(const std::string& text) {
+  std::vector<double> levels;
+  std::string previous;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string item =
+        text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    const double level = numberOption("solve", "isolux-levels", item);
+    if (!(level > 0)) usage("--isolux-levels: levels must be positive, got " + item);
+    if (!levels.empty() && !(level > levels.back()))
+      usage("--isolux-levels: levels must increase, got " + item + " after " + previous);
+    levels.push_back(level);
+    previous = item;
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return levels;
+}
+
 SolvePlan solvePlan(const SolveRequest& request, const Scene& scene) {
   SolvePlan plan;
   plan.threads = solveThreads(request.threads, scene);
+  if (request.isoluxLevels) plan.isoluxLevels = isoluxLevels(*request.isoluxLevels);
   SceneSolveOptions& options = plan.options;
   options.direct = directOptions(request, scene.settings);
   // Visibility when something may block light and the user did not say

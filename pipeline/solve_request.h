@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "io/scene.h"
 #include "pipeline/scene_solve.h"
@@ -20,13 +21,17 @@ struct SolveRequest {
   std::optional<std::string> elementSize, unshot, clusters;
   std::optional<std::string> events;  // all, extremal
   std::optional<std::string> zones;   // auto, one
-  bool unoccluded = false;            // the user's word that nothing blocks light
+  // The isolux lines' levels (DIR/isolux.vtp), "V1,V2,...": finite, positive,
+  // increasing, in the scene's irradiance unit.
+  std::optional<std::string> isoluxLevels;
+  bool unoccluded = false;  // the user's word that nothing blocks light
   bool interreflection = true;
 };
 
 struct SolvePlan {
   SceneSolveOptions options;
-  std::optional<int> threads;  // none: every core
+  std::optional<int> threads;        // none: every core
+  std::vector<double> isoluxLevels;  // empty: round levels from the field's range
 };
 
 // Throws UsageError for a value that is not one, out of its range, or an
@@ -39,5 +44,9 @@ SolvePlan solvePlan(const SolveRequest& request, const Scene& scene);
 // --threads (1 to 1024), else the scene's settings.threads; none: every
 // core. For the element baseline too.
 std::optional<int> solveThreads(const std::optional<std::string>& threads, const Scene& scene);
+
+// --isolux-levels "V1,V2,...": each a number, positive, each above the
+// last; a UsageError otherwise. For the element baseline too.
+std::vector<double> isoluxLevels(const std::string& text);
 
 }  // namespace isolux

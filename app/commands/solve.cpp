@@ -49,7 +49,7 @@ constexpr const char* kHelp =
                     [--method elements --element-size H [--element-visibility rays|exact]]
                     [--events all|extremal] [--render [VIEW.exr]]
                     [--no-interreflection | [--element-size M] [--unshot R]]
-                    [--zones auto|one]
+                    [--zones auto|one] [--isolux-levels V1,V2,...]
                     [--quiet | --verbose]
 
 The direct irradiance over every receiver of the scene (its non-emitting
@@ -68,7 +68,8 @@ scene's "settings" give defaults for --method,
                     with "calculation_surfaces" in the scene, also
                     DIR/calculation.json (EN 12464-1 statistics and the
                     certified minimum), DIR/calculation.csv (E at every
-                    grid point) and a plan DIR/calculation-K.png of each
+                    grid point) and a plan DIR/calculation-K.png of each;
+                    DIR/isolux.vtp: the isolux lines (docs/outputs.md)
   --method M        structured (default): error-bounded midline sampling.
                     uniform-linear, uniform-quadratic: the baselines, equal
                     cells near square, at most N samples per face; no bound.
@@ -127,6 +128,11 @@ scene's "settings" give defaults for --method,
                     (closed rooms), each solved with its own surfaces
                     alone (docs/zones.md; report.json: zones); one: the
                     whole scene as one zone
+  --isolux-levels V1,V2,...
+                    the levels of DIR/isolux.vtp's lines, in the scene's
+                    unit (W/m^2 or lx): positive, increasing (default:
+                    round values, multiples of 1, 2, 2.5 or 5 x 10^k, about
+                    11 over the field's range)
   --quiet           no progress on stderr (only errors)
   --verbose         also the time of each phase (read, solve, write)
   -h, --help        show this help
@@ -151,7 +157,8 @@ constexpr OptionSpec kOptions[] = {{"out", true},
                                    {"element-visibility", true},
                                    {"unshot", true},
                                    {"clusters", true},
-                                   {"zones", true}};
+                                   {"zones", true},
+                                   {"isolux-levels", true}};
 
 [[noreturn]] void usage(const std::string& problem) {
   throw UsageError("solve: " + problem);
@@ -216,6 +223,8 @@ int solveWithElements(const Arguments& arguments, const Scene& scene, const Elem
   options.elementSize = numberOption("solve", "element-size", *size);
   if (!(options.elementSize >= 1e-3 && options.elementSize <= 1e3))
     usage("--element-size: must be from 0.001 to 1000 m, got " + *size);
+  const std::optional<std::string> levelsText = arguments.value("isolux-levels");
+  const std::vector<double> levels = levelsText ? isoluxLevels(*levelsText) : std::vector<double>{};
   const bool unoccluded = arguments.flag("unoccluded");
   const bool blocking = !unoccluded && !isConvexEnclosure(scene);
   const std::optional<std::string> rule = arguments.value("element-visibility");
@@ -268,7 +277,10 @@ int solveWithElements(const Arguments& arguments, const Scene& scene, const Elem
     surfaces.push_back({r.id, r.name, luminance(r.reflectance), r.outer, kNoField, nullptr,
                         r.reflectance, r.holes, &solved.triangles[k], indirect});
   }
-  writeFieldVtu(files.field, surfaces, irradianceUnit(scene.units));
+  const FieldGrid grid(surfaces, irradianceUnit(scene.units));
+  grid.write(files.field);
+  writeIsoluxLines((std::filesystem::path(files.dir) / "isolux.vtp").string(), grid.contents(),
+                   levels);
   // No events in this method: a file left by an earlier solve would not
   // belong to this field.
   std::error_code ignored;
@@ -381,6 +393,7 @@ SolvePlan solvePlanOf(const Arguments& arguments, const Scene& scene) {
   request.clusters = arguments.value("clusters");
   request.events = arguments.value("events");
   request.zones = arguments.value("zones");
+  request.isoluxLevels = arguments.value("isolux-levels");
   request.unoccluded = arguments.flag("unoccluded");
   request.interreflection = !arguments.flag("no-interreflection");
   if (!request.interreflection && arguments.flag("interreflection"))
@@ -446,9 +459,11 @@ int runSolve(std::span<const std::string> args) {
 
   start = std::chrono::steady_clock::now();
   files.writeFields(scene, solution, receivers,
-                    plan.options.direct.method == DirectOptions::kStructured);
+                    plan.options.direct.method == DirectOptions::kStructured, nullptr,
+                    plan.isoluxLevels);
   phases.write = secondsSince(start);
   printPhase(verbosity, "isolux solve", "write", phases.write);
+  printPhase(verbosity, "isolux solve", "isolux lines", files.isoluxSeconds());
 
   const Json json = sceneReportJson(scene, plan.options, solution, phases);
   files.commit(json.dump(2) + "\n");

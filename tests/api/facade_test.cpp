@@ -84,6 +84,8 @@ TEST_F(Facade, SolveWritesWhatTheCommandWrites) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(read("api/field.vtu"), read("cli/field.vtu"));
   EXPECT_EQ(read("api/discontinuities.vtp"), read("cli/discontinuities.vtp"));
+  EXPECT_EQ(read("api/isolux.vtp"), read("cli/isolux.vtp"));
+  EXPECT_FALSE(read("api/isolux.vtp").empty());
   EXPECT_FALSE(read("api/field.vtu").empty());
   EXPECT_EQ(listing(), "api cli");
   EXPECT_EQ(isolux::testing::listDirectory(dir / "api"),

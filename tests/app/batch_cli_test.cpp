@@ -97,11 +97,11 @@ TEST_F(BatchCli, SolvesEveryItemAsSolveWouldIntoItsOwnFolder) {
   const Result r = run("batch runs/m.json --out out --jobs 2");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), ".batch.lock batch.json grid lamp sweep");
-  EXPECT_EQ(isolux::testing::listDirectory(dir / "out/lamp"), "field.vtu report.json");
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out/lamp"), "field.vtu isolux.vtp report.json");
   EXPECT_EQ(isolux::testing::listDirectory(dir / "out/sweep"),
             "field.pvd frame_000 frame_001 report.json");
   EXPECT_EQ(isolux::testing::listDirectory(dir / "out/sweep/frame_001"),
-            "field.vtu report.json scene.json");
+            "field.vtu isolux.vtp report.json scene.json");
 
   // The oracles: the same solves run by hand.
   const std::string scene = "runs/scenes/square_lamp.json";

@@ -41,7 +41,7 @@ TEST_F(CalculationCli, WritesStatisticsAndGridPoints) {
   const Result r = run("solve scene.json --out out --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(isolux::testing::listDirectory(dir / "out"),
-            "calculation-0.png calculation.csv calculation.json field.vtu report.json");
+            "calculation-0.png calculation.csv calculation.json field.vtu isolux.vtp report.json");
   const json calc = json::parse(read("out/calculation.json"));
   EXPECT_EQ(calc["unit"], "lx");
   ASSERT_EQ(calc["surfaces"].size(), 1u);
@@ -113,7 +113,7 @@ TEST_F(CalculationCli, WritesStatisticsAndGridPoints) {
   write("plain.json", scene(""));
   const Result again = run("solve plain.json --out out --quiet");
   ASSERT_EQ(again.status, 0) << again.err;
-  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu report.json");
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu isolux.vtp report.json");
 }
 
 TEST_F(CalculationCli, UniformBaselinesCertifyNothing) {

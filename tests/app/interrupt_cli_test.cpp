@@ -120,7 +120,7 @@ TEST_F(InterruptCli, CtrlCStopsASolveCleanlyAndKeepsTheEarlierResult) {
   // The solve had not finished: nothing was written, nothing left over.
   EXPECT_EQ(err.find("64/64"), std::string::npos) << err;
   solve.removeCaptures();
-  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu report.json");
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu isolux.vtp report.json");
   EXPECT_EQ(read("out/field.vtu"), field);
   EXPECT_EQ(read("out/report.json"), report);
 }

@@ -44,7 +44,7 @@ class SolveCli : public cli_testing::CliFixture {
     const Result r = run("solve " + args + " --out out --quiet");
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
-    EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu report.json");
+    EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu isolux.vtp report.json");
     return json::parse(read("out/report.json"));
   }
 };
@@ -172,7 +172,7 @@ TEST_F(SolveCli, UniformMethodsSpendTheirBudget) {
 TEST_F(SolveCli, MakesTheOutputDirectoryWithItsParents) {
   const Result r = run("solve " + kSquareLamp + " --out a/b/c");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(isolux::testing::listDirectory(dir / "a/b/c"), "field.vtu report.json");
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "a/b/c"), "field.vtu isolux.vtp report.json");
 }
 
 // A scene where a surface blocks light is solved with exact shadows: the
@@ -186,7 +186,7 @@ TEST_F(SolveCli, OccludedScenesGetExactShadows) {
   const Result r = run("solve " + box + " --out out --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(isolux::testing::listDirectory(dir / "out"),
-            "discontinuities.vtp field.vtu report.json");
+            "discontinuities.vtp field.vtu isolux.vtp report.json");
   const json report = json::parse(read("out/report.json"));
   EXPECT_EQ(report["visibility"], "exact");
   EXPECT_EQ(report["discontinuities"], "discontinuities.vtp");
@@ -296,7 +296,7 @@ TEST_F(SolveCli, AFailedRunKeepsAnEarlierResult) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(read("out/field.vtu"), field);
   EXPECT_EQ(read("out/report.json"), report);
-  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu report.json");
+  EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu isolux.vtp report.json");
   // The probe's output may not overwrite its inputs.
   expectRefused("probe out/field.vtu --points " + kFloorGrid + " --out out/field.vtu",
                 "out/field.vtu: is the same file as the input");
