@@ -184,19 +184,31 @@ constexpr EdgeShape kTriangleEdges[3] = {{0, 1, {0, 0}, {2, 0}, {0, -1}},
                                          {2, 0, {0, 2}, {0, 0}, {-1, 0}}};
 
 // One edge of the mesh as a level sees it: its canonical values (from the
-// lower corner node to the higher) and its crossings, shared by the cells on
+// lexicographically first corner to the other) and its crossings, shared by the cells on
 // both sides that agree on those values.
 struct EdgeRecord {
   double values[3];
+  Vec3d middle;             // the edge's midpoint (its node, or the corners' mean)
   std::vector<double> tau;  // canonical parameter of each crossing, increasing
   std::vector<int> crossing;
 };
 
+// An edge by its two corners' positions, in lexicographic order: nodes
+// doubled at one place (a shadowed receiver's, across the faces of its
+// discontinuity mesh) are one edge, joined where their values agree.
+using EdgeKey = std::array<double, 6>;
 struct EdgeKeyHash {
-  std::size_t operator()(const std::pair<long long, long long>& k) const {
-    return std::hash<long long>()(k.first) * 1000003u ^ std::hash<long long>()(k.second);
+  std::size_t operator()(const EdgeKey& k) const {
+    std::size_t h = 0;
+    for (double v : k)
+      h = h * 1000003u ^ std::hash<double>()(v);
+    return h;
   }
 };
+
+bool lexicographicallyBefore(const Vec3d& a, const Vec3d& b) {
+  return std::array<double, 3>{a.x, a.y, a.z} < std::array<double, 3>{b.x, b.y, b.z};
+}
 
 // The crossings of g0 + B tau + C tau^2 (the edge's quadratic through g0, gm,
 // g1 at 0, 1/2, 1) in [0, 1]. Signs decide how many: one where g0 and g1
@@ -282,7 +294,7 @@ class LevelTracer {
   std::span<const CellPolynomials> polynomials_;
   double level_, tolerance_;
 
-  std::unordered_map<std::pair<long long, long long>, std::vector<EdgeRecord>, EdgeKeyHash> edges_;
+  std::unordered_map<EdgeKey, std::vector<EdgeRecord>, EdgeKeyHash> edges_;
   std::vector<Crossing> crossings_;
   std::vector<Segment> segments_;
   long long failures_ = 0;
@@ -309,9 +321,11 @@ std::vector<LevelTracer::CellCrossing> LevelTracer::crossingsOf(std::size_t c,
                                                 : std::span<const EdgeShape>(kTriangleEdges);
   std::vector<CellCrossing> out;
   for (const EdgeShape& e : shapes) {
-    const long long n0 = cell.nodes[static_cast<std::size_t>(e.cornerFrom)],
-                    n1 = cell.nodes[static_cast<std::size_t>(e.cornerTo)];
-    const bool reversed = n0 > n1;
+    const Vec3d& x0 =
+        points_[static_cast<std::size_t>(cell.nodes[static_cast<std::size_t>(e.cornerFrom)])];
+    const Vec3d& x1 =
+        points_[static_cast<std::size_t>(cell.nodes[static_cast<std::size_t>(e.cornerTo)])];
+    const bool reversed = lexicographicallyBefore(x1, x0);
     const int mid[2] = {(e.from[0] + e.to[0]) / 2, (e.from[1] + e.to[1]) / 2};
     double v[3] = {p.lattice[e.from[0]][e.from[1]], p.lattice[mid[0]][mid[1]],
                    p.lattice[e.to[0]][e.to[1]]};
@@ -322,12 +336,14 @@ std::vector<LevelTracer::CellCrossing> LevelTracer::crossingsOf(std::size_t c,
       std::swap(x[0], x[2]);
     }
     // Shared with a neighbour that agrees on the edge's three values.
-    std::vector<EdgeRecord>& records = edges_[{std::min(n0, n1), std::max(n0, n1)}];
+    std::vector<EdgeRecord>& records = edges_[{x[0].x, x[0].y, x[0].z, x[2].x, x[2].y, x[2].z}];
     const EdgeRecord* record = nullptr;
     for (const EdgeRecord& r : records)
-      if (r.values[0] == v[0] && r.values[1] == v[1] && r.values[2] == v[2]) record = &r;
+      if (r.values[0] == v[0] && r.values[1] == v[1] && r.values[2] == v[2] && r.middle == x[1])
+        record = &r;
     if (!record) {
-      EdgeRecord r{{v[0], v[1], v[2]}, edgeRoots(v[0] - level_, v[1] - level_, v[2] - level_), {}};
+      EdgeRecord r{
+          {v[0], v[1], v[2]}, x[1], edgeRoots(v[0] - level_, v[1] - level_, v[2] - level_), {}};
       for (double t : r.tau) {
         const double l0 = (2 * t - 1) * (t - 1), lm = 4 * t * (1 - t), l1 = t * (2 * t - 1);
         r.crossing.push_back(static_cast<int>(crossings_.size()));
