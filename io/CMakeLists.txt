@@ -1,8 +1,9 @@
 # File formats: scenes (JSON), receiver points and results (CSV), field files
 # (VTK .vtu), images (OpenEXR, PNG), and the atomic writing of outputs.
 # nlohmann/json, VTK, OpenEXR and libpng stay private to this folder; VTK
-# only in field_vtk.cpp, element_vtp.cpp and discontinuities_vtp.cpp, and
-# only the modules they use; OpenEXR and libpng only in image.cpp;
+# only in field_vtk.cpp and the polydata writers (element_vtp.cpp,
+# discontinuities_vtp.cpp, isolux_vtp.cpp, polydata_file.h), and only the
+# modules they use; OpenEXR and libpng only in image.cpp;
 # tinyobjloader (doubles) only in obj.cpp. GLOBAL for OpenEXR and PNG: the
 # tests read images back.
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -9,18 +9,15 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <filesystem>
 
 #include "core/error.h"
-#include "io/atomic_file.h"
+#include "io/polydata_file.h"
 
 namespace isolux {
 
 void writeDiscontinuitiesVtp(const std::string& path, const std::vector<DiscontinuityLine>& lines) {
-  AtomicFile file(path);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> cells;
@@ -53,26 +50,13 @@ void writeDiscontinuitiesVtp(const std::string& path, const std::vector<Disconti
     names->InsertNextValue(n);
   data->GetFieldData()->AddArray(names);
 
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(file.temporaryPath().c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw InputError(path, "", "cannot write the discontinuity lines");
-  file.commit();
+  polydata_file::write(data, path, "the discontinuity lines");
 }
 
 std::vector<DiscontinuityLine> readDiscontinuitiesVtp(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path, "", "cannot open: no such file");
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
+  const vtkSmartPointer<vtkXMLPolyDataReader> reader = polydata_file::read(path);
   vtkPolyData* data = reader->GetOutput();
-  auto array = [&](const char* name) {
-    auto* a = vtkArrayDownCast<vtkDataArray>(data->GetCellData()->GetArray(name));
-    if (!a) throw InputError(path, "", std::string("has no cell array '") + name + "'");
-    return a;
-  };
+  auto array = [&](const char* name) { return polydata_file::cellArray(data, name, path); };
   vtkDataArray* type = array("event_type");
   vtkDataArray* extremal = array("extremal");
   vtkDataArray* emitter = array("emitter");

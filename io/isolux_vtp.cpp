@@ -12,8 +12,6 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkXMLPolyDataReader.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -21,7 +19,7 @@
 #include <optional>
 
 #include "core/error.h"
-#include "io/atomic_file.h"
+#include "io/polydata_file.h"
 
 namespace isolux {
 
@@ -76,7 +74,6 @@ std::vector<Isoline> fieldIsolines(const FieldFile& field, std::span<const doubl
 
 void writeIsoluxVtp(const std::string& path, const std::vector<Isoline>& lines,
                     const std::string& unit) {
-  AtomicFile file(path);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> cells;
@@ -108,26 +105,13 @@ void writeIsoluxVtp(const std::string& path, const std::vector<Isoline>& lines,
   unitArray->InsertNextValue(unit);
   data->GetFieldData()->AddArray(unitArray);
 
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(file.temporaryPath().c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw InputError(path, "", "cannot write the isolux lines");
-  file.commit();
+  polydata_file::write(data, path, "the isolux lines");
 }
 
 IsoluxFile readIsoluxVtp(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path, "", "cannot open: no such file");
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
+  const vtkSmartPointer<vtkXMLPolyDataReader> reader = polydata_file::read(path);
   vtkPolyData* data = reader->GetOutput();
-  auto array = [&](const char* name) {
-    auto* a = vtkArrayDownCast<vtkDataArray>(data->GetCellData()->GetArray(name));
-    if (!a) throw InputError(path, "", std::string("has no cell array '") + name + "'");
-    return a;
-  };
+  auto array = [&](const char* name) { return polydata_file::cellArray(data, name, path); };
   vtkDataArray* level = array("level");
   vtkDataArray* surface = array("surface_id");
   vtkDataArray* closed = array("closed");
