@@ -1,6 +1,8 @@
 // Subcommand argument parsing (app/arguments.h).
 #include "app/arguments.h"
 
+#include <cstdio>
+
 #include <algorithm>
 
 namespace isolux {
@@ -59,6 +61,22 @@ Arguments parseArguments(std::span<const std::string> args, std::span<const Opti
     out.values.emplace(name, std::move(value));
   }
   return out;
+}
+
+bool printedHelp(const Arguments& arguments, const char* help) {
+  if (!arguments.help) return false;
+  std::fputs(help, stdout);
+  return true;
+}
+
+const std::string& onePositional(const Arguments& arguments, std::string_view command,
+                                 std::string_view what) {
+  if (arguments.positional.size() != 1) {
+    throw UsageError(std::string(command) + ": expected one " + std::string(what) + ", got " +
+                     std::to_string(arguments.positional.size()) + " arguments (see 'isolux " +
+                     std::string(command) + " --help')");
+  }
+  return arguments.positional[0];
 }
 
 }  // namespace isolux

@@ -30,6 +30,15 @@ struct Arguments {
   bool flag(std::string_view name) const { return flags.contains(name); }
 };
 
+// The preamble every command shares. printedHelp: with -h or --help,
+// prints `help` and returns true (the command then returns 0).
+// onePositional: the command's one positional argument; otherwise a
+// UsageError "COMMAND: expected one WHAT, got N arguments (see 'isolux
+// COMMAND --help')".
+bool printedHelp(const Arguments& arguments, const char* help);
+const std::string& onePositional(const Arguments& arguments, std::string_view command,
+                                 std::string_view what);
+
 // Throws UsageError for an unknown option, a missing or unexpected value,
 // or an option given twice.
 Arguments parseArguments(std::span<const std::string> args, std::span<const OptionSpec> options,

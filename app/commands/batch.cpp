@@ -619,14 +619,8 @@ Shard parseShard(const std::string& text) {
 
 int runBatch(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "batch");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    usage("expected one MANIFEST.json, got " + std::to_string(arguments.positional.size()) +
-          " arguments (see 'isolux batch --help')");
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
+  onePositional(arguments, "batch", "MANIFEST.json");
   const std::optional<std::string> out = arguments.value("out");
   if (!out) usage("missing --out DIR, the output directory (see 'isolux batch --help')");
   int jobs = 1;

@@ -143,10 +143,7 @@ std::string formatTable(const Json& result) {
 
 int runCompare(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "compare");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
   if (arguments.positional.size() != 2) {
     throw UsageError("compare: expected DIR and REFERENCE.csv, got " +
                      std::to_string(arguments.positional.size()) +

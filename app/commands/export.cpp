@@ -53,14 +53,8 @@ constexpr OptionSpec kOptions[] = {
 
 int runExport(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "export");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    usage("expected one FIELD.vtu, got " + std::to_string(arguments.positional.size()) +
-          " arguments (see 'isolux export --help')");
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
+  onePositional(arguments, "export", "FIELD.vtu");
   const std::optional<std::string> elements = arguments.value("elements");
   if (!elements) usage("missing --elements MAX_EDGE, the longest element edge in m");
   const double maxEdge = numberOption("export", "elements", *elements);

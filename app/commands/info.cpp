@@ -230,15 +230,8 @@ void printText(const Json& j) {
 
 int runInfo(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "info");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    throw UsageError("info: expected one SCENE.json, got " +
-                     std::to_string(arguments.positional.size()) +
-                     " arguments (see 'isolux info --help')");
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
+  onePositional(arguments, "info", "SCENE.json");
   const Json j = summary(readScene(arguments.positional[0]));
   if (arguments.flag("json")) {
     std::printf("%s\n", j.dump(2).c_str());

@@ -194,15 +194,8 @@ void addLuminaires(const Scene& scene, const ReceiverPoints& points, const std::
 
 int runIrradiance(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "irradiance");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    throw UsageError("irradiance: expected one SCENE.json, got " +
-                     std::to_string(arguments.positional.size()) +
-                     " arguments (see 'isolux irradiance --help')");
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
+  onePositional(arguments, "irradiance", "SCENE.json");
   const std::optional<std::string> pointsPath = arguments.value("points");
   if (!pointsPath)
     throw UsageError("irradiance: missing --points POINTS.csv (see 'isolux irradiance --help')");

@@ -187,10 +187,7 @@ void parseMethodOptions(const Arguments& arguments, LineRequest& request) {
 }
 
 LineRequest parseRequest(const Arguments& arguments) {
-  if (arguments.positional.size() != 1) {
-    usage("expected one SCENE.json, got " + std::to_string(arguments.positional.size()) +
-          " arguments (see 'isolux line --help')");
-  }
+  onePositional(arguments, "line", "SCENE.json");
   LineRequest request;
   parseGeometry(arguments, request);
   parseMethodOptions(arguments, request);
@@ -281,10 +278,7 @@ LineReconstruction reconstruct(const LineRequest& request, LineFunction& f) {
 
 int runLine(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "line");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
   const LineRequest request = parseRequest(arguments);
   const std::string& scenePath = arguments.positional[0];
   const std::optional<std::string> outPath = arguments.value("out");

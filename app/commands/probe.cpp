@@ -48,15 +48,8 @@ constexpr OptionSpec kOptions[] = {{"points", true}, {"out", true}};
 
 int runProbe(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "probe");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    throw UsageError("probe: expected one FIELD.vtu, got " +
-                     std::to_string(arguments.positional.size()) +
-                     " arguments (see 'isolux probe --help')");
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
+  onePositional(arguments, "probe", "FIELD.vtu");
   const std::optional<std::string> pointsPath = arguments.value("points");
   if (!pointsPath)
     throw UsageError("probe: missing --points POINTS.csv (see 'isolux probe --help')");

@@ -66,15 +66,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 int runReference(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "reference");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    throw UsageError("reference: expected one SCENE.json, got " +
-                     std::to_string(arguments.positional.size()) +
-                     " arguments (see 'isolux reference --help')");
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
+  onePositional(arguments, "reference", "SCENE.json");
   const std::optional<std::string> outPath = arguments.value("out");
   if (!outPath)
     throw UsageError("reference: missing --out REFERENCE.csv (see 'isolux reference --help')");

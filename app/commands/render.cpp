@@ -136,14 +136,8 @@ ViewSummary renderFieldFile(const Scene& scene, const std::string& fieldPath, co
 
 int runRender(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "render");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    usage("expected one FIELD.vtu, got " + std::to_string(arguments.positional.size()) +
-          " arguments (see 'isolux render --help')");
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
+  onePositional(arguments, "render", "FIELD.vtu");
   const std::optional<std::string> scenePath = arguments.value("scene");
   if (!scenePath) usage("missing --scene SCENE.json, the scene the field was solved from");
   const std::optional<std::string> outPath = arguments.value("out");

@@ -205,10 +205,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 int runReproduce(std::span<const std::string> args) {
   const Arguments arguments = parseArguments(args, kOptions, "reproduce");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
   const Request request = parseRequest(arguments);
   const std::string markdownPath = (std::filesystem::path(request.out) / "table1.md").string();
   const std::string jsonPath = (std::filesystem::path(request.out) / "table1.json").string();

@@ -412,14 +412,8 @@ int runSolve(std::span<const std::string> args) {
   std::vector<std::string> rest;
   const std::optional<std::string> render = takeRender(args, rest);
   const Arguments arguments = parseArguments(rest, kOptions, "solve");
-  if (arguments.help) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (arguments.positional.size() != 1) {
-    usage("expected one SCENE.json, got " + std::to_string(arguments.positional.size()) +
-          " arguments (see 'isolux solve --help')");
-  }
+  if (printedHelp(arguments, kHelp)) return 0;
+  onePositional(arguments, "solve", "SCENE.json");
   const std::optional<std::string> outDir = arguments.value("out");
   if (!outDir) usage("missing --out DIR, the output directory (see 'isolux solve --help')");
   const Verbosity verbosity = verbosityOf(arguments, "solve");
