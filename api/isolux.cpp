@@ -37,6 +37,7 @@ struct Scene::Impl {
 struct Field::Impl {
   std::shared_ptr<const Scene::Impl> scene;  // the solution points into it
   SceneSolveOptions options;
+  std::vector<double> isoluxLevels;
   SolveReceivers receivers;
   SceneSolution solution;
   std::optional<FieldGrid> grid;
@@ -248,6 +249,14 @@ Field solve(const Scene& scene, const SolveOptions& options) {
     if (options.clusters) request.clusters = number(*options.clusters);
     request.events = options.events;
     request.zones = options.zones;
+    if (!options.isoluxLevels.empty()) {
+      std::string levels;
+      for (double level : options.isoluxLevels) {
+        if (!levels.empty()) levels += ",";
+        levels += number(level);
+      }
+      request.isoluxLevels = levels;
+    }
     request.unoccluded = options.unoccluded;
     request.interreflection = options.interreflection;
     SolvePlan plan = solvePlan(request, s);
@@ -259,6 +268,7 @@ Field solve(const Scene& scene, const SolveOptions& options) {
     auto impl = std::make_shared<Field::Impl>();
     impl->scene = std::shared_ptr<const Scene::Impl>(scene.impl_);
     impl->options = plan.options;
+    impl->isoluxLevels = plan.isoluxLevels;
     const auto start = std::chrono::steady_clock::now();
     impl->receivers = solveReceivers(s);
     const int threads = plan.threads.value_or(tbb::task_arena::automatic);
@@ -369,7 +379,8 @@ void Field::write(const std::string& directory) const {
     SolveFiles files(directory, !impl_->receivers.grids.empty());
     const auto start = std::chrono::steady_clock::now();
     files.writeFields(scene, impl_->solution, impl_->receivers,
-                      impl_->options.direct.method == DirectOptions::kStructured, &*impl_->grid);
+                      impl_->options.direct.method == DirectOptions::kStructured, &*impl_->grid,
+                      impl_->isoluxLevels);
     Phases phases = impl_->phases;
     phases.write = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     files.commit(sceneReportJson(scene, impl_->options, impl_->solution, phases).dump(2) + "\n");

@@ -307,7 +307,8 @@ PYBIND11_MODULE(isolux, m) {
          std::optional<std::string> method, std::optional<int> budget, std::optional<int> threads,
          bool unoccluded, bool interreflection, std::optional<double> elementSize,
          std::optional<double> unshot, std::optional<double> clusters,
-         std::optional<std::string> events, std::optional<std::string> zones) {
+         std::optional<std::string> events, std::optional<std::string> zones,
+         std::vector<double> isoluxLevels) {
         api::SolveOptions o;
         o.tolerance = tolerance;
         o.method = std::move(method);
@@ -320,6 +321,7 @@ PYBIND11_MODULE(isolux, m) {
         o.clusters = clusters;
         o.events = std::move(events);
         o.zones = std::move(zones);
+        o.isoluxLevels = std::move(isoluxLevels);
         return interruptible([&] { return api::solve(scene, o); });
       },
       py::arg("scene"), py::kw_only(), py::arg("tolerance") = py::none(),
@@ -328,6 +330,7 @@ PYBIND11_MODULE(isolux, m) {
       py::arg("interreflection") = true, py::arg("element_size") = py::none(),
       py::arg("unshot") = py::none(), py::arg("clusters") = py::none(),
       py::arg("events") = py::none(), py::arg("zones") = py::none(),
+      py::arg("isolux_levels") = std::vector<double>{},
       "Solves the scene as `isolux solve` does (its options, the same checks; unset: the "
       "scene's settings, else the command's defaults, tolerance 0.05).");
 }

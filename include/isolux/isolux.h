@@ -128,6 +128,9 @@ struct SolveOptions {
   std::optional<double> clusters;
   std::optional<std::string> events;  // extremal, all
   std::optional<std::string> zones;   // auto, one
+  // The isolux lines' levels (DIR/isolux.vtp), increasing, positive;
+  // empty: round levels from the field's range.
+  std::vector<double> isoluxLevels;
 };
 
 // The field at a point with the bound that applies there.

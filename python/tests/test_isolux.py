@@ -73,6 +73,17 @@ def test_solve_writes_what_the_command_writes(tmp_path):
     assert np.array_equal(field.probe(points, normals), read_e(tmp_path / "probed.csv"))
 
 
+def test_isolux_levels_reach_the_written_lines(tmp_path):
+    scene = isolux.Scene.read(BOX)
+    isolux.solve(scene, tolerance=0.1, isolux_levels=[2.5, 5, 7.5]).write(str(tmp_path / "py"))
+    r = run("solve", BOX, "--out", "cli", "--tolerance", "0.1", "--isolux-levels", "2.5,5,7.5",
+            "--quiet", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "py" / "isolux.vtp").read_bytes() == (tmp_path / "cli" / "isolux.vtp").read_bytes()
+    with pytest.raises(isolux.UsageError, match="--isolux-levels"):
+        isolux.solve(scene, isolux_levels=[5, 2])
+
+
 def test_samples_bounds_and_mesh():
     field = isolux.solve(isolux.Scene.read(BOX), tolerance=0.1, interreflection=False)
     mesh = field.mesh()
