@@ -1,11 +1,13 @@
-// The occlusion rule (app/occlusion.h).
+// The occlusion rule and the scene-level direct light (pipeline/occlusion.h).
 #include "pipeline/occlusion.h"
 
-#include "sampling/irradiance.h"
-
 #include <cmath>
+#include <numbers>
 
 #include "core/error.h"
+#include "core/quadrature.h"
+#include "core/vecmath.h"
+#include "sampling/irradiance.h"
 #include "solver/enclosure.h"
 
 namespace isolux {
@@ -109,6 +111,62 @@ std::vector<double> sceneIrradiance(const Scene& scene, std::span<const Vec3d> p
       total[i] += one[i];
   }
   return total;
+}
+
+namespace {
+
+// The nodes in [0, 2 pi) of `panels` equal panels of the 8-point
+// Gauss-Legendre rule, panel by panel.
+std::vector<double> panelAngles(int panels) {
+  const GaussLegendreRule rule = gaussLegendre(8);
+  const double width = 2 * std::numbers::pi / panels;
+  std::vector<double> out;
+  for (int p = 0; p < panels; ++p)
+    for (std::size_t k = 0; k < rule.nodes.size(); ++k)
+      out.push_back(width * (p + 0.5 * (rule.nodes[k] + 1)));
+  return out;
+}
+
+}  // namespace
+
+std::vector<CylindricalIrradiance> cylindricalIrradiance(const Scene& scene,
+                                                         std::span<const Vec3d> positions,
+                                                         std::span<const Vec3d> axes,
+                                                         bool unoccluded) {
+  ISOLUX_CHECK_EQ(positions.size(), axes.size());
+  constexpr int kCoarse = 24, kFine = 48;
+  const GaussLegendreRule rule = gaussLegendre(8);
+  std::vector<double> angles = panelAngles(kCoarse);
+  const std::vector<double> fine = panelAngles(kFine);
+  angles.insert(angles.end(), fine.begin(), fine.end());
+  // Every point's planes in one batch: point-major, angle-minor.
+  std::vector<Vec3d> points, normals;
+  points.reserve(positions.size() * angles.size());
+  normals.reserve(points.capacity());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    Vec3d u, v;
+    orthonormalBasis(axes[i], u, v);
+    for (double phi : angles) {
+      points.push_back(positions[i]);
+      normals.push_back(std::cos(phi) * u + std::sin(phi) * v);
+    }
+  }
+  const std::vector<double> e = sceneIrradiance(scene, points, normals, unoccluded);
+  std::vector<CylindricalIrradiance> out(positions.size());
+  const std::size_t coarseNodes = static_cast<std::size_t>(kCoarse) * rule.nodes.size();
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const double* at = e.data() + i * angles.size();
+    double coarse = 0, refined = 0;
+    for (std::size_t k = 0; k < angles.size(); ++k) {
+      const double w = rule.weights[k % rule.weights.size()];
+      (k < coarseNodes ? coarse : refined) += w * at[k];
+    }
+    // Each panel's weights sum to 2: the mean is the sum over 2 x panels.
+    coarse /= 2.0 * kCoarse;
+    refined /= 2.0 * kFine;
+    out[i] = {refined, std::abs(refined - coarse)};
+  }
+  return out;
 }
 
 }  // namespace isolux

@@ -30,6 +30,26 @@ DirectLight directLightOf(const Scene& scene, std::vector<int>* emitterSurfaces 
 std::vector<double> sceneIrradiance(const Scene& scene, std::span<const Vec3d> positions,
                                     std::span<const Vec3d> normals, bool unoccluded);
 
+// The cylindrical irradiance at each point (EN 12464-1's cylindrical
+// illuminance for a photometric scene): the mean of the direct irradiance
+// on the planes through the point that contain its axis (`axes`, unit; the
+// vertical (0, 0, 1) for the standard's vertical cylinder), i.e. over the
+// surface of a vanishingly small cylinder about that axis. Each plane's
+// irradiance is sceneIrradiance's (exact, with visibility unless
+// `unoccluded`); the mean over the planes' directions is a composite
+// Gauss-Legendre rule, computed with 24 and 48 panels of 8 nodes:
+// `estimatedError` is the difference of the two (the function is
+// continuously differentiable, with kinks in its second derivative where
+// a plane's horizon crosses an emitter's vertex).
+struct CylindricalIrradiance {
+  double value = 0;           // the 48-panel mean
+  double estimatedError = 0;  // |48-panel - 24-panel|
+};
+std::vector<CylindricalIrradiance> cylindricalIrradiance(const Scene& scene,
+                                                         std::span<const Vec3d> positions,
+                                                         std::span<const Vec3d> axes,
+                                                         bool unoccluded);
+
 // The Monte Carlo reference over the scene (solver/monte_carlo.h): every
 // emitter sampled (discs exactly), every surface a blocker, emitters
 // included. A disc, which shadow rays cannot hit as such, blocks light as a

@@ -30,7 +30,7 @@ namespace {
 
 constexpr const char* kHelp =
     R"(Usage: isolux irradiance SCENE.json --points POINTS.csv [--out OUT.csv] [--unoccluded]
-                         [--tolerance 0.01] [--floor 0.001]
+                         [--cylindrical] [--tolerance 0.01] [--floor 0.001]
                          [--reference montecarlo|pathtrace [--samples 4096] [--seed 1]
                           [--bounces B]]
 
@@ -53,6 +53,15 @@ plus interreflected), path traced.
                        (backprojection, docs/occlusion.md). Disc emitters
                        block nothing; a disc emitter that a surface may
                        shadow is refused (give it as a polygon).
+  --cylindrical        instead of the irradiance on each point's plane, the
+                       cylindrical irradiance about its normal as the axis
+                       (EN 12464-1's cylindrical illuminance for the normal
+                       0,0,1): the mean of the exact direct irradiance on
+                       the planes that contain the axis, by a composite
+                       Gauss-Legendre rule over their directions (48 panels
+                       of 8), with the difference from 24 panels as the
+                       extra column E_estimated_error. Not with --reference;
+                       luminaires are not included yet (refused)
   --tolerance T        the relative error bound of the light of the scene's
                        luminaires (tabulated photometry, docs/luminaires.md),
                        in (0, 1), default 0.01: each luminaire's value is
@@ -100,9 +109,10 @@ Exit status: 0 on success, 2 for bad input or usage (no output written),
 1 for an internal error.
 )";
 
-constexpr OptionSpec kOptions[] = {{"points", true},    {"out", true},       {"unoccluded", false},
-                                   {"reference", true}, {"samples", true},   {"seed", true},
-                                   {"bounces", true},   {"tolerance", true}, {"floor", true}};
+constexpr OptionSpec kOptions[] = {
+    {"points", true},  {"out", true},         {"unoccluded", false}, {"reference", true},
+    {"samples", true}, {"seed", true},        {"bounces", true},     {"tolerance", true},
+    {"floor", true},   {"cylindrical", false}};
 
 // What --reference asks for: nothing, the direct Monte Carlo reference, or
 // the path tracer, with their settings; every inconsistency is a
@@ -166,6 +176,25 @@ std::string formatReferenceCsv(const ReceiverPoints& points,
   return out;
 }
 
+// The cylindrical irradiance's CSV: formatIrradianceCsv's columns (the
+// normal is the cylinder's axis) and the estimated error, printed the same
+// way (%.17g).
+std::string formatCylindricalCsv(const ReceiverPoints& points,
+                                 std::span<const CylindricalIrradiance> values) {
+  std::string out = "x,y,z,nx,ny,nz,E,E_estimated_error\n";
+  char buffer[8 * 32];
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3d& p = points.positions[i];
+    const Vec3d& n = points.normals[i];
+    const int length =
+        std::snprintf(buffer, sizeof buffer, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                      p.x, p.y, p.z, n.x, n.y, n.z, values[i].value, values[i].estimatedError);
+    ISOLUX_CHECK(length > 0 && static_cast<std::size_t>(length) < sizeof buffer);
+    out.append(buffer, static_cast<std::size_t>(length));
+  }
+  return out;
+}
+
 // The unoccluded light of the scene's luminaires, added to `total`, each
 // within `tolerance` (sampling/luminaire.h); a point where a luminaire's
 // bound does not converge is refused, naming both.
@@ -220,6 +249,14 @@ int runIrradiance(std::span<const std::string> args) {
   }
   const Scene scene = readScene(scenePath);
   const ReceiverPoints points = readPoints(*pointsPath);
+  const bool cylindrical = arguments.flag("cylindrical");
+  if (cylindrical && reference.kind != ReferenceChoice::Kind::kNone)
+    throw UsageError(
+        "irradiance: --cylindrical evaluates the exact direct light; it cannot be combined with "
+        "--reference");
+  if (cylindrical && !scene.luminaires.empty())
+    throw InputError(scenePath, scene.luminaires.front().place,
+                     "luminaires are not included in --cylindrical yet");
   if (!scene.luminaires.empty() &&
       (reference.kind != ReferenceChoice::Kind::kNone || !arguments.flag("unoccluded")))
     throw InputError(scenePath, scene.luminaires.front().place,
@@ -246,6 +283,11 @@ int runIrradiance(std::span<const std::string> args) {
     return 0;
   }
   const bool unoccluded = arguments.flag("unoccluded");
+  if (cylindrical) {
+    output.write(formatCylindricalCsv(
+        points, cylindricalIrradiance(scene, points.positions, points.normals, unoccluded)));
+    return 0;
+  }
   std::vector<double> values = sceneIrradiance(scene, points.positions, points.normals, unoccluded);
   if (unoccluded) addLuminaires(scene, points, *pointsPath, tolerance, floor, values);
   output.write(formatIrradianceCsv(points, values));
