@@ -236,6 +236,21 @@ std::vector<double> irradiance(const Scene& scene, std::span<const Vec3> positio
   });
 }
 
+std::vector<CylindricalValue> cylindricalIrradiance(const Scene& scene,
+                                                    std::span<const Vec3> positions,
+                                                    std::span<const Vec3> axes,
+                                                    const IrradianceOptions& options) {
+  return translated([&] {
+    const std::vector<Vec3d> p = points(positions, "points");
+    const std::vector<Vec3d> a = unitNormals(axes, p.size());
+    std::vector<CylindricalValue> out;
+    for (const CylindricalIrradiance& e :
+         isolux::cylindricalIrradiance(scene.impl().scene, p, a, options.unoccluded))
+      out.push_back({e.value, e.estimatedError});
+    return out;
+  });
+}
+
 Field solve(const Scene& scene, const SolveOptions& options) {
   return translated([&] {
     const isolux::Scene& s = scene.impl().scene;

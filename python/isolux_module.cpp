@@ -254,6 +254,25 @@ PYBIND11_MODULE(isolux, m) {
       "The direct irradiance at each point (N, 3) with its front normal (N, 3), as "
       "`isolux irradiance` computes it; unoccluded: no visibility.");
 
+  m.def(
+      "cylindrical_irradiance",
+      [](const api::Scene& scene, const Array& points, const Array& axes, bool unoccluded) {
+        const std::vector<api::Vec3> p = vectors(points, "points");
+        const std::vector<api::Vec3> a = vectors(axes, "axes");
+        const std::vector<api::CylindricalValue> e =
+            interruptible([&] { return api::cylindricalIrradiance(scene, p, a, {unoccluded}); });
+        std::vector<double> values, errors;
+        for (const api::CylindricalValue& x : e) {
+          values.push_back(x.value);
+          errors.push_back(x.estimatedError);
+        }
+        return py::make_tuple(asArray(std::move(values)), asArray(std::move(errors)));
+      },
+      py::arg("scene"), py::arg("points"), py::arg("axes"), py::kw_only(),
+      py::arg("unoccluded") = false,
+      "(values, estimated_errors): the cylindrical irradiance about each axis (N, 3), as "
+      "`isolux irradiance --cylindrical`; axes (0, 0, 1) give EN 12464-1's E_z.");
+
   py::class_<api::Field>(m, "Field", "A solved scene's field (docs/python.md).")
       .def(
           "probe",

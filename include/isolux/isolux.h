@@ -113,6 +113,21 @@ std::vector<double> irradiance(const Scene& scene, std::span<const Vec3> points,
                                std::span<const Vec3> normals,
                                const IrradianceOptions& options = {});
 
+// The cylindrical irradiance about each point's axis (unit; 0, 0, 1 for
+// EN 12464-1's cylindrical illuminance), as `isolux irradiance
+// --cylindrical` computes it: the mean of the exact direct irradiance on
+// the planes that contain the axis, by a composite Gauss-Legendre rule over
+// their directions; `estimatedError` is its difference from a rule of half
+// as many panels.
+struct CylindricalValue {
+  double value = 0;
+  double estimatedError = 0;
+};
+std::vector<CylindricalValue> cylindricalIrradiance(const Scene& scene,
+                                                    std::span<const Vec3> points,
+                                                    std::span<const Vec3> axes,
+                                                    const IrradianceOptions& options = {});
+
 // The options of `isolux solve` (docs/cli.md), the same names and the same
 // checks (Error(kUsage) with the command's message). Unset: the scene's
 // "settings", else the command's default.

@@ -52,6 +52,22 @@ def test_irradiance_is_the_commands_bit_for_bit(tmp_path, unoccluded):
     assert np.array_equal(values, read_e(tmp_path / "e.csv"))
 
 
+def test_cylindrical_irradiance_is_the_commands(tmp_path):
+    scene = isolux.Scene.read(BOX)
+    points, _ = floor_points()
+    points = points + [0.0, 0.0, 1.2]
+    axes = np.tile([0.0, 0.0, 1.0], (len(points), 1))
+    values, errors = isolux.cylindrical_irradiance(scene, points, axes)
+    write_points(tmp_path / "p.csv", points, axes)
+    r = run("irradiance", BOX, "--points", "p.csv", "--out", "e.csv", "--cylindrical",
+            cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    rows = np.genfromtxt(tmp_path / "e.csv", delimiter=",", names=True)
+    assert np.array_equal(values, rows["E"])
+    assert np.array_equal(errors, rows["E_estimated_error"])
+    assert (values > 0).all() and (errors <= 1e-4 * values).all()
+
+
 def test_solve_writes_what_the_command_writes(tmp_path):
     scene = isolux.Scene.read(BOX)
     field = isolux.solve(scene, tolerance=0.1, threads=2)
