@@ -158,37 +158,20 @@ ReferenceChoice referenceSettings(const Arguments& arguments) {
   return choice;
 }
 
-// The output CSV of the reference: formatIrradianceCsv's columns plus the
-// standard error, printed the same way (%.17g).
-std::string formatReferenceCsv(const ReceiverPoints& points,
-                               std::span<const MonteCarloEstimate> estimates) {
-  std::string out = "x,y,z,nx,ny,nz,E,E_standard_error\n";
-  char buffer[8 * 32];
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3d& p = points.positions[i];
-    const Vec3d& n = points.normals[i];
-    const int length = std::snprintf(
-        buffer, sizeof buffer, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", p.x, p.y, p.z,
-        n.x, n.y, n.z, estimates[i].irradiance, estimates[i].standardError);
-    ISOLUX_CHECK(length > 0 && static_cast<std::size_t>(length) < sizeof buffer);
-    out.append(buffer, static_cast<std::size_t>(length));
-  }
-  return out;
-}
-
-// The cylindrical irradiance's CSV: formatIrradianceCsv's columns (the
-// normal is the cylinder's axis) and the estimated error, printed the same
-// way (%.17g).
-std::string formatCylindricalCsv(const ReceiverPoints& points,
-                                 std::span<const CylindricalIrradiance> values) {
-  std::string out = "x,y,z,nx,ny,nz,E,E_estimated_error\n";
+// formatIrradianceCsv's columns plus one more (`extra`, e.g.
+// "E_standard_error"), every number printed the same way (%.17g); `value`
+// and `second` give each point's two numbers.
+template <class Value, class Second>
+std::string formatTwoColumnCsv(const ReceiverPoints& points, const char* extra, Value value,
+                               Second second) {
+  std::string out = std::string("x,y,z,nx,ny,nz,E,") + extra + "\n";
   char buffer[8 * 32];
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3d& p = points.positions[i];
     const Vec3d& n = points.normals[i];
     const int length =
         std::snprintf(buffer, sizeof buffer, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                      p.x, p.y, p.z, n.x, n.y, n.z, values[i].value, values[i].estimatedError);
+                      p.x, p.y, p.z, n.x, n.y, n.z, value(i), second(i));
     ISOLUX_CHECK(length > 0 && static_cast<std::size_t>(length) < sizeof buffer);
     out.append(buffer, static_cast<std::size_t>(length));
   }
@@ -272,8 +255,11 @@ int runIrradiance(std::span<const std::string> args) {
   CommandOutput output(outPath);
   if (reference.kind == ReferenceChoice::Kind::kMonteCarlo) {
     const MonteCarloDirect monteCarlo = monteCarloOf(scene);
-    output.write(formatReferenceCsv(
-        points, monteCarlo.irradiance(points.positions, points.normals, reference.monteCarlo)));
+    const std::vector<MonteCarloEstimate> e =
+        monteCarlo.irradiance(points.positions, points.normals, reference.monteCarlo);
+    output.write(formatTwoColumnCsv(
+        points, "E_standard_error", [&](std::size_t i) { return e[i].irradiance; },
+        [&](std::size_t i) { return e[i].standardError; }));
     return 0;
   }
   if (reference.kind == ReferenceChoice::Kind::kPathTrace) {
@@ -284,8 +270,12 @@ int runIrradiance(std::span<const std::string> args) {
   }
   const bool unoccluded = arguments.flag("unoccluded");
   if (cylindrical) {
-    output.write(formatCylindricalCsv(
-        points, cylindricalIrradiance(scene, points.positions, points.normals, unoccluded)));
+    // The normal is the cylinder's axis.
+    const std::vector<CylindricalIrradiance> e =
+        cylindricalIrradiance(scene, points.positions, points.normals, unoccluded);
+    output.write(formatTwoColumnCsv(
+        points, "E_estimated_error", [&](std::size_t i) { return e[i].value; },
+        [&](std::size_t i) { return e[i].estimatedError; }));
     return 0;
   }
   std::vector<double> values = sceneIrradiance(scene, points.positions, points.normals, unoccluded);

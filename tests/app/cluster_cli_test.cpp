@@ -273,7 +273,8 @@ TEST_F(ClusterCli, AFileSystemWithoutLocksIsAWarningNotAnotherBatch) {
 }
 
 TEST_F(ClusterCli, MpirunWithThreeRanksEqualsASerialBatch) {
-  if (!mpirunAvailable()) GTEST_SKIP() << "mpirun is not installed (scripts/install-deps.sh)";
+  // scripts/install-deps.sh installs Open MPI: without it the set-up is broken, not the test moot.
+  ASSERT_TRUE(mpirunAvailable()) << "mpirun is not installed (scripts/install-deps.sh)";
   ASSERT_EQ(run("batch runs/m.json --out serial --quiet").status, 0);
   const Result r = shell(kMpirun + "-n 3 isolux batch runs/m.json --out mpi --mpi --verbose");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
@@ -299,7 +300,8 @@ TEST_F(ClusterCli, MpirunWithThreeRanksEqualsASerialBatch) {
 TEST_F(ClusterCli, MpiGuardsExitTwoWithOneLine) {
   expectRefused("batch runs/m.json --out out --mpi",
                 "batch: --mpi: not started by an MPI launcher");
-  if (!mpirunAvailable()) GTEST_SKIP() << "mpirun is not installed (scripts/install-deps.sh)";
+  // scripts/install-deps.sh installs Open MPI: without it the set-up is broken, not the test moot.
+  ASSERT_TRUE(mpirunAvailable()) << "mpirun is not installed (scripts/install-deps.sh)";
   // Two copies each planning the whole manifest: refused, said once.
   Result r = shell(kMpirun + "-n 2 isolux batch runs/m.json --out out --quiet");
   EXPECT_EQ(r.status, 2) << r.err;
@@ -327,7 +329,8 @@ TEST_F(ClusterCli, MpiGuardsExitTwoWithOneLine) {
 }
 
 TEST_F(ClusterCli, SigtermToMpirunStopsEveryRankCleanlyBeforeItsSigkill) {
-  if (!mpirunAvailable()) GTEST_SKIP() << "mpirun is not installed (scripts/install-deps.sh)";
+  // scripts/install-deps.sh installs Open MPI: without it the set-up is broken, not the test moot.
+  ASSERT_TRUE(mpirunAvailable()) << "mpirun is not installed (scripts/install-deps.sh)";
   write("runs/long.json", R"({"isolux_batch": 1, "items": [
     {"name": "sweep", "scene": "scenes/square_lamp.json", "animation": {"frames": 2000, "tracks": [
       {"surfaces": ["lamp"], "keys": [{"frame": 0}, {"frame": 1999, "translate": [1, 0, 0]}]}]}},
@@ -374,7 +377,8 @@ TEST_F(ClusterCli, SigtermToMpirunStopsEveryRankCleanlyBeforeItsSigkill) {
 }
 
 TEST_F(ClusterCli, ARankKilledWithSigkillEndsTheJobAndTheRerunEqualsASerialBatch) {
-  if (!mpirunAvailable()) GTEST_SKIP() << "mpirun is not installed (scripts/install-deps.sh)";
+  // scripts/install-deps.sh installs Open MPI: without it the set-up is broken, not the test moot.
+  ASSERT_TRUE(mpirunAvailable()) << "mpirun is not installed (scripts/install-deps.sh)";
   write("runs/k.json",
         R"({"isolux_batch": 1, "defaults": {"solve": {"unoccluded": true}}, "items": [
     {"name": "fine", "scene": "scenes/square_lamp.json", "solve": {"tolerance": 0.02}},
