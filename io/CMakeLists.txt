@@ -16,7 +16,7 @@ add_library(isolux_io STATIC animation.cpp atomic_file.cpp option_values.cpp col
                              element_mesh.cpp element_vtp.cpp eulumdat.cpp field_lookup.cpp field_vtk.cpp ies.cpp isolux_vtp.cpp
                              image.cpp json_input.cpp json_position.cpp manifest.cpp obj.cpp ply.cpp
                              points.cpp raster_text.cpp read_file.cpp receivers.cpp reference_csv.cpp scene.cpp scene_calculation.cpp scene_include.cpp scene_luminaires.cpp
-                             scene_settings.cpp)
+                             scene_settings.cpp solve_options.cpp)
 target_link_libraries(isolux_io PUBLIC isolux_core isolux_sampling
                                 PRIVATE isolux_solver nlohmann_json::nlohmann_json VTK::CommonCore
                                         VTK::CommonDataModel VTK::IOXML OpenEXR::OpenEXR PNG::PNG

@@ -168,11 +168,10 @@ void markHoles(const FieldSurface& s, FaceMesh& mesh) {
 // largest let the written ceiling be 10% off inside the office's panel
 // outlines, where 7-20 lx come through the slit beside 170 lx outside),
 // with cells down to 1/512 of the face's longer side in tensor grids (a
-// knot cuts a whole row or column; at 1/256, 3 cm on the office's 8 m
-// ceiling, the written field was 6.7% off 4 mm inside a panel's outline,
-// where the slit's light rises from 20 to 170 lx within 10 cm: 2.5% at
-// 1/512, the file 51 -> 66 MB) and 1/256 of the nodes' extent in
-// triangles.
+// knot cuts a whole row or column; a coarser floor leaves the written
+// field several percent off just inside a panel's outline, where the
+// slit's light rises nearly tenfold within 10 cm) and 1/256 of the nodes'
+// extent in triangles.
 constexpr double kRefinementTolerance = 0.01;
 constexpr double kRefinementFloor = 0.05;
 constexpr double kRefinementMinEdge = 1.0 / 256;

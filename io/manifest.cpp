@@ -11,6 +11,7 @@
 #include "io/json_input.h"
 #include "io/json_position.h"
 #include "io/read_file.h"
+#include "io/solve_options.h"
 
 namespace isolux {
 
@@ -20,7 +21,6 @@ using nlohmann::json;
 namespace {
 
 constexpr int kMaxFrames = 100000;
-constexpr long long kMaxBudget = 1000000;  // as `isolux solve --budget`
 constexpr std::size_t kMaxNameLength = 100;
 
 std::string shortest(double v) {
@@ -144,47 +144,55 @@ class Reader {
 };
 
 // Settings from a "solve" object, over `base` (the defaults): each key given
-// replaces the default's.
+// replaces the default's. The rules are `isolux solve`'s
+// (io/solve_options.h).
 SolveSettings readSolve(const Reader& r, const Node& node, SolveSettings base) {
   r.object(node, {"method", "tolerance", "budget", "unoccluded"});
   if (node.value.contains("method")) {
     const Node method = r.child(node, "method");
     base.method = r.string(method);
-    if (*base.method != "structured" && *base.method != "uniform-linear" &&
-        *base.method != "uniform-quadratic") {
-      r.fail(method, method.name() +
-                         " must be \"structured\", \"uniform-linear\" or \"uniform-quadratic\", "
-                         "not \"" +
-                         *base.method + "\"");
+    if (!solve_options::method(*base.method)) {
+      r.fail(method, method.name() + " must be one of " + std::string(solve_options::kMethods) +
+                         ", not \"" + *base.method + "\"");
     }
   }
   if (node.value.contains("tolerance")) {
     const Node tolerance = r.child(node, "tolerance");
     base.tolerance = r.number(tolerance);
-    if (!(*base.tolerance > 0 && *base.tolerance < 1))
-      r.fail(tolerance, tolerance.name() + " must be in (0, 1), not " + shortest(*base.tolerance));
+    if (!solve_options::validTolerance(*base.tolerance)) {
+      r.fail(tolerance, tolerance.name() + " must be " +
+                            std::string(solve_options::kToleranceRule) + ", not " +
+                            shortest(*base.tolerance));
+    }
   }
-  if (node.value.contains("budget"))
-    base.budget = r.integer(r.child(node, "budget"), 4, kMaxBudget);
+  if (node.value.contains("budget")) {
+    base.budget = r.integer(r.child(node, "budget"),
+                            solve_options::leastBudget(DirectOptions::kUniformLinear),
+                            solve_options::kMaxBudget);
+  }
   if (node.value.contains("unoccluded")) base.unoccluded = r.boolean(r.child(node, "unoccluded"));
   return base;
 }
 
-// The combination `isolux solve` accepts: a tolerance for the structured
-// method, a budget (enough for one cell) for the uniform ones.
+// The rules tying the method to its parameters, as `isolux solve` applies
+// them, where the manifest decides them: an item that names its method
+// (here or in the defaults). Without one the method is the scene's
+// settings' (or structured), which the solve checks, as it checks a
+// uniform method's budget that the scene's settings may give.
 void checkSolve(const Reader& r, const Node& item, const SolveSettings& s) {
-  const std::string method = s.method.value_or("structured");
-  const std::string at = item.name() + " (with the defaults)";
-  if (method == "structured") {
-    if (s.budget) r.fail(item, at + ": \"budget\" applies only to the uniform methods");
-    return;
-  }
-  if (s.tolerance)
-    r.fail(item, at + ": \"tolerance\" applies only to the structured method, not " + method);
-  if (!s.budget) r.fail(item, at + ": method " + method + " needs \"budget\"");
-  if (method == "uniform-quadratic" && *s.budget < 9)
-    r.fail(item, at + ": uniform-quadratic needs a budget of at least 9, not " +
-                     std::to_string(*s.budget));
+  if (!s.method) return;
+  solve_options::MethodParameters given;
+  given.tolerance = s.tolerance.has_value();
+  given.budget = s.budget.has_value();
+  given.budgetValue = s.budget;
+  given.budgetComplete = false;
+  const auto quoted = [](std::string_view key) {
+    std::string q(1, '"');  // (GCC 12 warns falsely of "\"" + a temporary string)
+    q += key;
+    return q + '"';
+  };
+  if (auto problem = solve_options::methodProblem(*solve_options::method(*s.method), given, quoted))
+    r.fail(item, item.name() + " (with the defaults): " + *problem);
 }
 
 RigidKey readKey(const Reader& r, const Node& node, int frames) {

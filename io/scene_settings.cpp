@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "io/scene_parts.h"
+#include "io/solve_options.h"
 
 namespace isolux::scene_parts {
 
@@ -30,8 +31,6 @@ std::string shortest(const Rgb& c) {
 namespace {
 
 constexpr int kMaxResolution = 16384;  // pixels per side
-constexpr long long kMaxBudget = 1000000;
-constexpr int kMaxThreads = 1024;
 
 // An integer in [least, most] under `key`.
 long long integerIn(const JsonObject& object, std::string_view key, long long least,
@@ -91,21 +90,27 @@ SceneSettings readSettings(const JsonObject& top) {
   SceneSettings settings;
   if (object.has("tolerance")) {
     const double tolerance = object.number("tolerance");
-    if (!(tolerance > 0 && tolerance < 1))
-      object.fail("tolerance must be in (0, 1) (0.05 is 5%), not " + shortest(tolerance));
+    if (!solve_options::validTolerance(tolerance))
+      object.fail("tolerance must be " + std::string(solve_options::kToleranceRule) + ", not " +
+                  shortest(tolerance));
     settings.tolerance = tolerance;
   }
   if (object.has("method")) {
     const std::string method = object.string("method");
-    if (method != "structured" && method != "uniform-linear" && method != "uniform-quadratic")
-      object.fail(
-          "method must be \"structured\", \"uniform-linear\" or \"uniform-quadratic\", not \"" +
-          method + "\"");
+    if (!solve_options::method(method))
+      object.fail("method must be one of " + std::string(solve_options::kMethods) + ", not \"" +
+                  method + "\"");
     settings.method = method;
   }
-  if (object.has("budget")) settings.budget = integerIn(object, "budget", 4, kMaxBudget);
+  // A budget below a uniform method's least is refused where the method is
+  // known: by the solve, which merges these settings with its options.
+  if (object.has("budget"))
+    settings.budget =
+        integerIn(object, "budget", solve_options::leastBudget(DirectOptions::kUniformLinear),
+                  solve_options::kMaxBudget);
   if (object.has("threads"))
-    settings.threads = static_cast<int>(integerIn(object, "threads", 1, kMaxThreads));
+    settings.threads =
+        static_cast<int>(integerIn(object, "threads", 1, solve_options::kMaxThreads));
   return settings;
 }
 

@@ -4,19 +4,9 @@
 
 #include <algorithm>
 
-namespace isolux {
+#include "io/solve_options.h"
 
-const char* methodName(DirectOptions::Method method) {
-  switch (method) {
-    case DirectOptions::kUniformLinear:
-      return "uniform-linear";
-    case DirectOptions::kUniformQuadratic:
-      return "uniform-quadratic";
-    case DirectOptions::kStructured:
-      break;
-  }
-  return "structured";
-}
+namespace isolux {
 
 // The largest resident set size of this process so far, in bytes (Linux
 // reports ru_maxrss in KiB).
@@ -218,7 +208,7 @@ Json reportJson(const Scene& scene, const DirectOptions& options,
     seconds += solved[k].seconds;
   }
   Json out;
-  out["method"] = methodName(options.method);
+  out["method"] = solve_options::methodName(options.method);
   out["tolerance"] = bounded ? Json(options.tolerance) : Json(nullptr);
   out["budget"] = bounded ? Json(nullptr) : Json(options.budget);
   out["unit"] = irradianceUnit(scene.units);

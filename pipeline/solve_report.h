@@ -25,9 +25,6 @@ struct Phases {
   double read = 0, solve = 0, write = 0;  // s
 };
 
-// The method's name as the command line spells it.
-const char* methodName(DirectOptions::Method method);
-
 // The largest resident set size of this process so far, in bytes.
 long long peakMemoryBytes();
 

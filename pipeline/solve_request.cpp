@@ -5,76 +5,88 @@
 
 #include "core/error.h"
 #include "io/option_values.h"
+#include "io/solve_options.h"
 #include "pipeline/occlusion.h"
 #include "pipeline/solve_report.h"
+#include "solver/radiosity_visibility.h"
 
 namespace isolux {
 
 namespace {
 
-constexpr long long kMaxBudget = 1000000;  // samples per face
-
 [[noreturn]] void usage(const std::string& problem) {
   throw UsageError("solve: " + problem);
 }
 
-// The method and its parameters: the request, else the scene's settings.
-// Each option is refused where it has no meaning rather than silently
-// ignored; a setting that does not apply to the method asked for is left
-// unused.
+// --element-size and --unshot, for the structured solve's interreflection
+// and the element baseline alike.
+double elementSizeOption(const std::string& text) {
+  const double h = numberOption("solve", "element-size", text);
+  if (!(h >= 1e-3 && h <= 1e3)) usage("--element-size: must be from 0.001 to 1000 m, got " + text);
+  return h;
+}
+
+double unshotOption(const std::string& text) {
+  const double r = numberOption("solve", "unshot", text);
+  if (!(r > 0 && r < 1)) usage("--unshot: must be in (0, 1), got " + text);
+  return r;
+}
+
+std::string optionName(std::string_view key) {
+  std::string name = "--";
+  name += key;
+  return name;
+}
+
+// The method and its parameters: the request, else the scene's settings
+// (io/solve_options.h has the rules). Each option is refused where it has
+// no meaning rather than silently ignored; a setting that does not apply
+// to the method asked for is left unused.
 DirectOptions directOptions(const SolveRequest& request, const SceneSettings& settings) {
   DirectOptions options;
-  std::optional<std::string> method = request.method;
-  if (!method) method = settings.method;
-  if (!method || *method == "structured") {
-    options.method = DirectOptions::kStructured;
-  } else if (*method == "uniform-linear") {
-    options.method = DirectOptions::kUniformLinear;
-  } else if (*method == "uniform-quadratic") {
-    options.method = DirectOptions::kUniformQuadratic;
-  } else if (*method == "elements") {
+  const std::optional<std::string>& method = request.method ? request.method : settings.method;
+  if (method && *method == "elements") {
     usage(
         "--method elements (the element-meshing baseline) is solved by 'isolux solve' only; "
-        "expected structured, uniform-linear or uniform-quadratic");
-  } else {
-    usage("--method: expected structured, uniform-linear, uniform-quadratic or elements, got '" +
-          *method + "'");
+        "expected " +
+        std::string(solve_options::kMethods));
+  }
+  if (method) {
+    const auto known = solve_options::method(*method);
+    if (!known) {
+      usage("--method: expected " + std::string(solve_options::kMethods) + " or elements, got '" +
+            *method + "'");
+    }
+    options.method = *known;
   }
   const std::optional<std::string>& tolerance = request.tolerance;
   const std::optional<std::string>& budget = request.budget;
-  if (options.method == DirectOptions::kStructured) {
-    if (budget) {
-      usage(
-          "--budget applies only to the uniform methods: the structured method chooses its own "
-          "samples (report.json counts them)");
-    }
+  const bool structured = options.method == DirectOptions::kStructured;
+  solve_options::MethodParameters given;
+  given.tolerance = tolerance.has_value();
+  given.budget = budget.has_value() || (!structured && settings.budget);
+  if (budget) {
+    given.budgetValue = integerOption("solve", "budget", *budget);
+  } else if (!structured) {
+    given.budgetValue = settings.budget;
+  }
+  if (auto problem = solve_options::methodProblem(options.method, given, optionName))
+    usage(*problem);
+  if (structured) {
     if (tolerance) {
       options.tolerance = numberOption("solve", "tolerance", *tolerance);
-      if (!(options.tolerance > 0 && options.tolerance < 1))
-        usage("--tolerance: must be in (0, 1) (0.05 is 5%), got " + *tolerance);
+      if (!solve_options::validTolerance(options.tolerance))
+        usage("--tolerance: must be " + std::string(solve_options::kToleranceRule) + ", got " +
+              *tolerance);
     } else if (settings.tolerance) {
       options.tolerance = *settings.tolerance;
     }
     return options;
   }
-  if (tolerance) {
-    usage(
-        "--tolerance applies only to the structured method: the uniform methods take a fixed "
-        "--budget and claim no error bound");
-  }
-  const std::string name = methodName(options.method);
-  if (!budget && !settings.budget)
-    usage("--method " + name + " needs --budget N (or settings.budget), the samples per face");
-  const long long n = budget ? integerOption("solve", "budget", *budget) : *settings.budget;
-  const long long least = options.method == DirectOptions::kUniformLinear ? 4 : 9;
-  if (n < least) {
-    usage("--budget: " + name + " needs at least " + std::to_string(least) +
-          " samples per face (one cell), got " + std::to_string(n));
-  }
-  if (n > kMaxBudget)
-    usage("--budget: at most " + std::to_string(kMaxBudget) + " samples per face, got " +
-          std::to_string(n));
-  options.budget = static_cast<int>(n);
+  if (*given.budgetValue > solve_options::kMaxBudget)
+    usage("--budget: at most " + std::to_string(solve_options::kMaxBudget) +
+          " samples per face, got " + std::to_string(*given.budgetValue));
+  options.budget = static_cast<int>(*given.budgetValue);
   return options;
 }
 
@@ -83,11 +95,11 @@ DirectOptions directOptions(const SolveRequest& request, const SceneSettings& se
 std::optional<int> solveThreads(const std::optional<std::string>& threads, const Scene& scene) {
   if (!threads) return scene.settings.threads;
   const long long n = integerOption("solve", "threads", *threads);
-  if (n < 1 || n > 1024) usage("--threads: must be from 1 to 1024, got " + *threads);
+  if (n < 1 || n > solve_options::kMaxThreads)
+    usage("--threads: must be from 1 to " + std::to_string(solve_options::kMaxThreads) + ", got " +
+          *threads);
   return static_cast<int>(n);
 }
-
-namespace {}  // namespace
 
 std::vector<double> isoluxLevels(const std::string& text) {
   std::vector<double> levels;
@@ -110,6 +122,7 @@ std::vector<double> isoluxLevels(const std::string& text) {
 }
 
 SolvePlan solvePlan(const SolveRequest& request, const Scene& scene) {
+  if (request.elementVisibility) usage("--element-visibility applies only to --method elements");
   SolvePlan plan;
   plan.threads = solveThreads(request.threads, scene);
   if (request.isoluxLevels) plan.isoluxLevels = isoluxLevels(*request.isoluxLevels);
@@ -120,7 +133,7 @@ SolvePlan solvePlan(const SolveRequest& request, const Scene& scene) {
   options.visibility = !request.unoccluded;
   if (options.visibility && options.direct.method != DirectOptions::kStructured &&
       !isConvexEnclosure(scene)) {
-    usage("--method " + std::string(methodName(options.direct.method)) +
+    usage("--method " + std::string(solve_options::methodName(options.direct.method)) +
           ": the uniform baselines solve unshadowed scenes only (the scene is not a convex "
           "enclosure); pass --unoccluded to assert nothing blocks the light");
   }
@@ -129,15 +142,11 @@ SolvePlan solvePlan(const SolveRequest& request, const Scene& scene) {
   options.interreflection = request.interreflection;
   if (const auto& value = request.elementSize) {
     if (!options.interreflection) usage("--element-size does not apply with --no-interreflection");
-    options.elementSize = numberOption("solve", "element-size", *value);
-    if (!(*options.elementSize >= 1e-3 && *options.elementSize <= 1e3))
-      usage("--element-size: must be from 0.001 to 1000 m, got " + *value);
+    options.elementSize = elementSizeOption(*value);
   }
   if (const auto& value = request.unshot) {
     if (!options.interreflection) usage("--unshot does not apply with --no-interreflection");
-    options.unshot = numberOption("solve", "unshot", *value);
-    if (!(options.unshot > 0 && options.unshot < 1))
-      usage("--unshot: must be in (0, 1), got " + *value);
+    options.unshot = unshotOption(*value);
   }
   if (const auto& value = request.clusters) {
     if (!options.interreflection) usage("--clusters does not apply with --no-interreflection");
@@ -157,6 +166,54 @@ SolvePlan solvePlan(const SolveRequest& request, const Scene& scene) {
       usage("--zones: expected auto or one, got '" + *value + "'");
     options.zones = *value == "auto";
   }
+  return plan;
+}
+
+bool isElementSolve(const SolveRequest& request) {
+  return request.method == "elements";
+}
+
+ElementSolvePlan elementSolvePlan(const SolveRequest& request, const Scene& scene) {
+  if (!scene.calculationSurfaces.empty())
+    throw InputError(scene.path, scene.calculationSurfaces[0].place,
+                     "calculation surfaces are not solved by --method elements (yet); solve "
+                     "with the structured method");
+  const std::pair<const char*, const std::optional<std::string>*> structuredOnly[] = {
+      {"tolerance", &request.tolerance},
+      {"budget", &request.budget},
+      {"events", &request.events},
+      {"zones", &request.zones},
+      {"clusters", &request.clusters}};
+  for (const auto& [name, value] : structuredOnly)
+    if (*value)
+      usage("--" + std::string(name) +
+            " does not apply to --method elements (a uniform mesh of --element-size H; no "
+            "error bound)");
+  ElementSolvePlan plan;
+  plan.threads = solveThreads(request.threads, scene);
+  if (request.isoluxLevels) plan.isoluxLevels = isoluxLevels(*request.isoluxLevels);
+  ElementSolveOptions& options = plan.options;
+  const std::optional<std::string>& size = request.elementSize;
+  if (!size) usage("--method elements needs --element-size H, the elements' longest edge in m");
+  options.elementSize = elementSizeOption(*size);
+  const std::optional<std::string>& rule = request.elementVisibility;
+  if (rule && *rule != "rays" && *rule != "exact")
+    usage("--element-visibility: expected rays or exact, got '" + *rule + "'");
+  if (rule && request.unoccluded) usage("--element-visibility does not apply with --unoccluded");
+  using Rule = ElementDirectOptions::Visibility;
+  const bool blocking = !request.unoccluded && !isConvexEnclosure(scene);
+  options.direct.visibility = !blocking                  ? Rule::kNone
+                              : rule && *rule == "exact" ? Rule::kBackprojection
+                                                         : Rule::kRays;
+  plan.visibilityName = options.direct.visibility == Rule::kRays             ? "rays"
+                        : options.direct.visibility == Rule::kBackprojection ? "exact"
+                                                                             : "none needed";
+  options.interreflection = request.interreflection;
+  if (const auto& value = request.unshot) {
+    if (!options.interreflection) usage("--unshot does not apply with --no-interreflection");
+    options.radiosity.tolerance = unshotOption(*value);
+  }
+  if (request.unoccluded) options.radiosity.visibility = std::make_shared<UnoccludedVisibility>();
   return plan;
 }
 

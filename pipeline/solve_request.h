@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/scene.h"
+#include "pipeline/element_solve.h"
 #include "pipeline/scene_solve.h"
 
 namespace isolux {
@@ -20,7 +21,9 @@ struct SolveRequest {
   std::optional<std::string> tolerance, budget, threads;
   std::optional<std::string> elementSize, unshot, clusters;
   std::optional<std::string> events;  // all, extremal
-  std::optional<std::string> zones;   // auto, one
+  // The element baseline's visibility (rays, exact): --method elements only.
+  std::optional<std::string> elementVisibility;
+  std::optional<std::string> zones;  // auto, one
   // The isolux lines' levels (DIR/isolux.vtp), "V1,V2,...": finite, positive,
   // increasing, in the scene's irradiance unit.
   std::optional<std::string> isoluxLevels;
@@ -40,6 +43,21 @@ struct SolvePlan {
 // scene where something may block light, ...). The element baseline
 // (--method elements) is not a SceneSolveOptions method: refused here.
 SolvePlan solvePlan(const SolveRequest& request, const Scene& scene);
+
+// The element-meshing baseline's options (--method elements, which the
+// request must name): the element size required; the structured method's
+// options (tolerance, budget, events, zones, clusters) refused, as is
+// --element-visibility with --unoccluded. The same UsageErrors as
+// solvePlan's.
+struct ElementSolvePlan {
+  ElementSolveOptions options;
+  std::optional<int> threads;
+  std::vector<double> isoluxLevels;
+  // The visibility as report.json names it: rays, exact or "none needed".
+  const char* visibilityName = "none needed";
+};
+bool isElementSolve(const SolveRequest& request);
+ElementSolvePlan elementSolvePlan(const SolveRequest& request, const Scene& scene);
 
 // --threads (1 to 1024), else the scene's settings.threads; none: every
 // core. For the element baseline too.

@@ -19,22 +19,13 @@ set -euo pipefail
 
 cd "$(dirname "$0")/.."
 isolux=${ISOLUX:-build/release/app/isolux}
-python=/usr/bin/python3
 scene=${1:-data/scenes/office/office.json}
 out=${OUT:-docs/figures/isolux_lines.png}
 
-if [[ ! -x "$isolux" ]]; then
-  echo "$0: $isolux not found; build first (make build)" >&2
-  exit 2
-fi
-if ! "$python" -c 'import vtkmodules.vtkRenderingOpenGL2' 2>/dev/null; then
-  echo "$0: $python has no VTK (apt-get install python3-vtk9)" >&2
-  exit 2
-fi
-if ! command -v xvfb-run >/dev/null; then
-  echo "$0: xvfb-run not found (apt-get install xvfb)" >&2
-  exit 2
-fi
+source scripts/figure_tools.sh
+require_isolux "$isolux"
+require_vtk_python
+require_xvfb
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -45,7 +36,7 @@ else
 fi
 mkdir -p "$(dirname "$out")"
 LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1400x1024x24" \
-  "$python" scripts/field_view.py "$work/solve" "$scene" "$out.tmp.png" \
+  "$figure_python" scripts/field_view.py "$work/solve" "$scene" "$out.tmp.png" \
   --lines isolux.vtp --line-colour 0,0,0 --view top --size 1400,900
 mv "$out.tmp.png" "$out"
 echo "wrote $out"

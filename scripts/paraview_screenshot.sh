@@ -17,21 +17,12 @@ set -euo pipefail
 
 cd "$(dirname "$0")/.."
 isolux=${ISOLUX:-build/release/app/isolux}
-python=/usr/bin/python3  # Debian's, which has the vtk module (not a pyenv one)
 out=docs/figures/paraview_field.png
 
-if [[ ! -x "$isolux" ]]; then
-  echo "$0: $isolux not found; build first (make build)" >&2
-  exit 2
-fi
-if ! "$python" -c 'import vtkmodules.vtkRenderingOpenGL2' 2>/dev/null; then
-  echo "$0: $python has no VTK (apt-get install python3-vtk9)" >&2
-  exit 2
-fi
-if ! command -v xvfb-run >/dev/null; then
-  echo "$0: installing xvfb (for xvfb-run)" >&2
-  apt-get install -y xvfb >/dev/null || { apt-get update >/dev/null && apt-get install -y xvfb >/dev/null; }
-fi
+source scripts/figure_tools.sh
+require_isolux "$isolux"
+require_vtk_python
+require_xvfb
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -39,7 +30,7 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$(dirname "$out")"
 # Written next to the figure, then renamed: never a truncated PNG.
 xvfb-run -a -s "-screen 0 1280x1024x24" \
-  "$python" scripts/field_view.py "$work/room" data/scenes/room.json "$out.tmp.png" \
+  "$figure_python" scripts/field_view.py "$work/room" data/scenes/room.json "$out.tmp.png" \
   --lines discontinuities.vtp --view corner
 mv "$out.tmp.png" "$out"
 echo "wrote $out"

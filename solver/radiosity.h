@@ -100,8 +100,8 @@ struct RadiosityOptions {
   // for its later ones, up to this many bytes in all (8 per element per
   // shooter: the office's 2,300 shooters 42 MB; the corridor's 8,872
   // elements would need 630 MB and keep the rows of those that shoot
-  // first). The results are the same either way. Office: the progressive
-  // solve 12.0 s -> 2.5 s.
+  // first). The results are the same either way; a repeated shooter then
+  // costs a pass over its row instead of its factors' kernels and rays.
   std::size_t factorCacheBytes = std::size_t(384) << 20;
   // The gather's refinement; minEdge 0: elementSize / 32.
   IndirectRefinementOptions refinement{.minEdge = 0};

@@ -1,4 +1,4 @@
-// Direct light over one receiver in a scene with occluders (issue #6, seed
+// Direct light over one receiver in a scene with occluders (seed
 // Sec. 7): the discontinuity mesh of every emitter whose shaft to the
 // receiver holds an occluder, each face classified by backprojection, and
 // the irradiance reconstructed on the mesh's refined triangulation

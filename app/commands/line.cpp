@@ -18,6 +18,7 @@
 #include "io/atomic_file.h"
 #include "io/option_values.h"
 #include "io/scene.h"
+#include "io/solve_options.h"
 #include "pipeline/occlusion.h"
 #include "sampling/line_sampling.h"
 
@@ -75,11 +76,9 @@ constexpr OptionSpec kOptions[] = {{"from", true},   {"to", true},        {"norm
 constexpr long long kMaxBudget = 1000000;         // samples; the output grows with it
 constexpr double kPerpendicularTolerance = 1e-6;  // |cos| of the normal-segment angle
 
-enum class Method { kStructured, kUniformLinear, kUniformQuadratic };
-
 struct LineRequest {
   Vec3d from, to, normal;  // m; normal unit
-  Method method = Method::kStructured;
+  DirectOptions::Method method = DirectOptions::kStructured;
   LineOptions options;
   int budget = 0;  // samples, uniform methods only
 };
@@ -106,11 +105,10 @@ std::string shortNumber(double x) {
   return text;
 }
 
-Method parseMethod(const std::optional<std::string>& text) {
-  if (!text || *text == "structured") return Method::kStructured;
-  if (*text == "uniform-linear") return Method::kUniformLinear;
-  if (*text == "uniform-quadratic") return Method::kUniformQuadratic;
-  usage("--method: expected structured, uniform-linear or uniform-quadratic, got '" + *text + "'");
+DirectOptions::Method parseMethod(const std::optional<std::string>& text) {
+  if (!text) return DirectOptions::kStructured;
+  if (const auto method = solve_options::method(*text)) return *method;
+  usage("--method: expected " + std::string(solve_options::kMethods) + ", got '" + *text + "'");
 }
 
 // The segment and the receiver plane: distinct ends, a finite extent, a
@@ -143,7 +141,7 @@ void parseMethodOptions(const Arguments& arguments, LineRequest& request) {
   const std::optional<std::string> tolerance = arguments.value("tolerance");
   const std::optional<std::string> floor = arguments.value("floor");
   const std::optional<std::string> budget = arguments.value("budget");
-  if (request.method == Method::kStructured) {
+  if (request.method == DirectOptions::kStructured) {
     if (budget) {
       usage(
           "--budget applies only to the uniform methods: the structured method chooses its own "
@@ -151,8 +149,9 @@ void parseMethodOptions(const Arguments& arguments, LineRequest& request) {
     }
     if (tolerance) {
       request.options.tolerance = numberOption("line", "tolerance", *tolerance);
-      if (!(request.options.tolerance > 0 && request.options.tolerance < 1))
-        usage("--tolerance: must be in (0, 1) (0.05 is 5%), got " + *tolerance);
+      if (!solve_options::validTolerance(request.options.tolerance))
+        usage("--tolerance: must be " + std::string(solve_options::kToleranceRule) + ", got " +
+              *tolerance);
     }
     if (floor) {
       request.options.floor = numberOption("line", "floor", *floor);
@@ -162,7 +161,7 @@ void parseMethodOptions(const Arguments& arguments, LineRequest& request) {
     return;
   }
 
-  const bool quadratic = request.method == Method::kUniformQuadratic;
+  const bool quadratic = request.method == DirectOptions::kUniformQuadratic;
   const std::string name = quadratic ? "uniform-quadratic" : "uniform-linear";
   for (const char* option : {"tolerance", "floor"}) {
     if (arguments.value(option)) {
@@ -226,10 +225,8 @@ Json regionsJson(const std::vector<LineRegion>& regions) {
 // error bounds (structured); the uniform baselines do not.
 Json resultJson(const LineRequest& request, Units units, const LineFunction& f,
                 const LineReconstruction& r) {
-  const bool bounded = request.method == Method::kStructured;
-  const char* method = bounded                                    ? "structured"
-                       : request.method == Method::kUniformLinear ? "uniform-linear"
-                                                                  : "uniform-quadratic";
+  const bool bounded = request.method == DirectOptions::kStructured;
+  const char* method = solve_options::methodName(request.method);
   Json out;
   out["method"] = method;
   out["unit"] = irradianceUnit(units);
@@ -264,11 +261,11 @@ Json resultJson(const LineRequest& request, Units units, const LineFunction& f,
 
 LineReconstruction reconstruct(const LineRequest& request, LineFunction& f) {
   switch (request.method) {
-    case Method::kUniformLinear:
+    case DirectOptions::kUniformLinear:
       return uniformLinear(f, request.budget);
-    case Method::kUniformQuadratic:
+    case DirectOptions::kUniformQuadratic:
       return uniformQuadratic(f, request.budget);
-    case Method::kStructured:
+    case DirectOptions::kStructured:
       break;
   }
   return reconstructLine(f, request.options);

@@ -27,6 +27,7 @@
 #include "io/atomic_file.h"
 #include "io/option_values.h"
 #include "io/scene.h"
+#include "io/solve_options.h"
 
 namespace isolux {
 
@@ -129,8 +130,9 @@ Request parseRequest(const Arguments& arguments) {
   if (const auto data = arguments.value("data")) r.data = *data;
   if (const auto tolerance = arguments.value("tolerance")) {
     r.tolerance = numberOption("reproduce", "tolerance", *tolerance);
-    if (!(r.tolerance > 0 && r.tolerance < 1))
-      usage("--tolerance: must be in (0, 1) (0.05 is 5%), got " + *tolerance);
+    if (!solve_options::validTolerance(r.tolerance))
+      usage("--tolerance: must be " + std::string(solve_options::kToleranceRule) + ", got " +
+            *tolerance);
   }
   if (const auto suites = arguments.value("suites")) r.suites = parseSuites(*suites);
   if (const auto configs = arguments.value("configs")) {

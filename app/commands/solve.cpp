@@ -206,46 +206,10 @@ struct ElementFiles {
 // `--method elements`: the uniform element-meshing baseline
 // (pipeline/element_solve.h), everything read and checked but the output
 // directory; `phases.read` so far.
-int solveWithElements(const Arguments& arguments, const Scene& scene, const ElementFiles& files,
-                      Verbosity verbosity, std::optional<int> threads, Phases phases,
+int solveWithElements(const ElementSolvePlan& plan, const Scene& scene, const ElementFiles& files,
+                      Verbosity verbosity, Phases phases,
                       std::chrono::steady_clock::time_point readStart) {
-  if (!scene.calculationSurfaces.empty())
-    throw InputError(scene.path, scene.calculationSurfaces[0].place,
-                     "calculation surfaces are not solved by --method elements (yet); solve "
-                     "with the structured method");
-  for (const char* structuredOnly : {"tolerance", "budget", "events", "zones", "clusters"})
-    if (arguments.value(structuredOnly))
-      usage("--" + std::string(structuredOnly) +
-            " does not apply to --method elements (a uniform mesh of --element-size H; no "
-            "error bound)");
-  ElementSolveOptions options;
-  const std::optional<std::string> size = arguments.value("element-size");
-  if (!size) usage("--method elements needs --element-size H, the elements' longest edge in m");
-  options.elementSize = numberOption("solve", "element-size", *size);
-  if (!(options.elementSize >= 1e-3 && options.elementSize <= 1e3))
-    usage("--element-size: must be from 0.001 to 1000 m, got " + *size);
-  const std::optional<std::string> levelsText = arguments.value("isolux-levels");
-  const std::vector<double> levels = levelsText ? isoluxLevels(*levelsText) : std::vector<double>{};
-  const bool unoccluded = arguments.flag("unoccluded");
-  const bool blocking = !unoccluded && !isConvexEnclosure(scene);
-  const std::optional<std::string> rule = arguments.value("element-visibility");
-  if (rule && *rule != "rays" && *rule != "exact")
-    usage("--element-visibility: expected rays or exact, got '" + *rule + "'");
-  if (rule && unoccluded) usage("--element-visibility does not apply with --unoccluded");
-  using Rule = ElementDirectOptions::Visibility;
-  options.direct.visibility = !blocking                  ? Rule::kNone
-                              : rule && *rule == "exact" ? Rule::kBackprojection
-                                                         : Rule::kRays;
-  options.interreflection = !arguments.flag("no-interreflection");
-  if (!options.interreflection && arguments.flag("interreflection"))
-    usage("--interreflection and --no-interreflection contradict each other");
-  if (const auto value = arguments.value("unshot")) {
-    if (!options.interreflection) usage("--unshot does not apply with --no-interreflection");
-    options.radiosity.tolerance = numberOption("solve", "unshot", *value);
-    if (!(options.radiosity.tolerance > 0 && options.radiosity.tolerance < 1))
-      usage("--unshot: must be in (0, 1), got " + *value);
-  }
-  if (unoccluded) options.radiosity.visibility = std::make_shared<UnoccludedVisibility>();
+  const ElementSolveOptions& options = plan.options;
   const std::vector<Receiver> receivers = receiversOf(scene);
   phases.read = secondsSince(readStart);
   printPhase(verbosity, "isolux solve", "read", phases.read);
@@ -254,7 +218,8 @@ int solveWithElements(const Arguments& arguments, const Scene& scene, const Elem
   AtomicFile report(files.report);
   auto start = std::chrono::steady_clock::now();
   std::optional<tbb::global_control> threadLimit;
-  if (threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *threads);
+  if (plan.threads)
+    threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *plan.threads);
   const ElementSolve solved = solveElements(scene, receivers, options);
   printPhase(verbosity, "isolux solve", "direct", solved.directSeconds);
   if (solved.indirect)
@@ -281,7 +246,7 @@ int solveWithElements(const Arguments& arguments, const Scene& scene, const Elem
   const FieldGrid grid(surfaces, irradianceUnit(scene.units));
   grid.write(files.field);
   writeIsoluxLines((std::filesystem::path(files.dir) / "isolux.vtp").string(), grid.contents(),
-                   levels);
+                   plan.isoluxLevels);
   // No events in this method: a file left by an earlier solve would not
   // belong to this field.
   std::error_code ignored;
@@ -289,10 +254,7 @@ int solveWithElements(const Arguments& arguments, const Scene& scene, const Elem
   phases.write = secondsSince(start);
   printPhase(verbosity, "isolux solve", "write", phases.write);
 
-  const char* visibility = options.direct.visibility == Rule::kRays             ? "rays"
-                           : options.direct.visibility == Rule::kBackprojection ? "exact"
-                                                                                : "none needed";
-  Json json = elementReportJson(scene, options, receivers, solved, phases, visibility);
+  Json json = elementReportJson(scene, options, receivers, solved, phases, plan.visibilityName);
   json["interreflection"] =
       interreflectionJson(solved.indirect ? &*solved.indirect : nullptr, options.elementSize);
   json["peak_memory_bytes"] = peakMemoryBytes();
@@ -381,15 +343,14 @@ SceneSolution solveWithProgress(const Scene& scene, std::vector<Receiver> receiv
 
 // The solve's options as the command line gives them, checked in one place
 // (pipeline/solve_request.h) with the library's and the Python module's.
-SolvePlan solvePlanOf(const Arguments& arguments, const Scene& scene) {
-  if (arguments.value("element-visibility"))
-    usage("--element-visibility applies only to --method elements");
+SolveRequest solveRequestOf(const Arguments& arguments) {
   SolveRequest request;
   request.method = arguments.value("method");
   request.tolerance = arguments.value("tolerance");
   request.budget = arguments.value("budget");
   request.threads = arguments.value("threads");
   request.elementSize = arguments.value("element-size");
+  request.elementVisibility = arguments.value("element-visibility");
   request.unshot = arguments.value("unshot");
   request.clusters = arguments.value("clusters");
   request.events = arguments.value("events");
@@ -399,7 +360,7 @@ SolvePlan solvePlanOf(const Arguments& arguments, const Scene& scene) {
   request.interreflection = !arguments.flag("no-interreflection");
   if (!request.interreflection && arguments.flag("interreflection"))
     usage("--interreflection and --no-interreflection contradict each other");
-  return solvePlan(request, scene);
+  return request;
 }
 
 }  // namespace
@@ -432,13 +393,13 @@ int runSolve(std::span<const std::string> args) {
   Phases phases;
   auto start = std::chrono::steady_clock::now();
   const Scene scene = readCheckedScene(arguments.positional[0], render, paths);
-  const std::optional<int> threads = solveThreads(arguments.value("threads"), scene);
-  if (arguments.value("method") == std::optional<std::string>("elements")) {
-    return solveWithElements(arguments, scene,
+  const SolveRequest request = solveRequestOf(arguments);
+  if (isElementSolve(request)) {
+    return solveWithElements(elementSolvePlan(request, scene), scene,
                              {*outDir, paths.field, paths.report, render, paths.view}, verbosity,
-                             threads, phases, start);
+                             phases, start);
   }
-  const SolvePlan plan = solvePlanOf(arguments, scene);
+  const SolvePlan plan = solvePlan(request, scene);
   // Receivers are checked (a disc that does not emit cannot receive), and
   // the calculation surfaces' grids made, before anything is written. The
   // calculation surfaces are solved as receivers that block nothing, after
@@ -453,7 +414,8 @@ int runSolve(std::span<const std::string> args) {
 
   start = std::chrono::steady_clock::now();
   std::optional<tbb::global_control> threadLimit;
-  if (threads) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *threads);
+  if (plan.threads)
+    threadLimit.emplace(tbb::global_control::max_allowed_parallelism, *plan.threads);
   const SceneSolution solution =
       solveWithProgress(scene, receivers.receivers, plan.options, verbosity);
   phases.solve = secondsSince(start);

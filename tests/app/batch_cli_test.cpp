@@ -154,6 +154,27 @@ TEST_F(BatchCli, SolvesEveryItemAsSolveWouldIntoItsOwnFolder) {
   EXPECT_NE(r.out.find("isolux batch: 3 solved, 0 skipped, 0 failed"), std::string::npos) << r.out;
 }
 
+// Regression: the manifest refused an item that `isolux solve` accepts,
+// where the scene's settings choose the uniform method or give its budget.
+TEST_F(BatchCli, AnItemTakesItsMethodOrBudgetFromTheScenesSettingsAsSolveDoes) {
+  json scene = json::parse(read("runs/scenes/square_lamp.json"));
+  scene["isolux"] = 2;
+  scene["settings"] = {{"method", "uniform-linear"}, {"budget", 16}};
+  write("runs/scenes/uniform.json", scene.dump());
+  write("runs/m.json", R"({"isolux_batch": 1, "defaults": {"solve": {"unoccluded": true}},
+ "items": [{"name": "budget", "scene": "scenes/uniform.json", "solve": {"budget": 25}},
+           {"name": "method", "scene": "scenes/uniform.json",
+            "solve": {"method": "uniform-quadratic"}}]})");
+  const Result r = run("batch runs/m.json --out out --quiet");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const std::string solve = "solve runs/scenes/uniform.json --unoccluded --quiet --out by_hand/";
+  ASSERT_EQ(run(solve + "budget --budget 25").status, 0);
+  ASSERT_EQ(run(solve + "method --method uniform-quadratic").status, 0);
+  EXPECT_EQ(read("out/budget/field.vtu"), read("by_hand/budget/field.vtu"));
+  EXPECT_EQ(read("out/method/field.vtu"), read("by_hand/method/field.vtu"));
+  EXPECT_EQ(json::parse(read("out/method/report.json"))["budget"], 16);
+}
+
 TEST_F(BatchCli, AFailingItemIsReportedAndTheOthersAreSolved) {
   // A disc lamp that a panel shadows: solve refuses it (exit 2), since exact
   // occlusion needs polygon emitters.
@@ -291,8 +312,11 @@ TEST_F(BatchCli, AKilledBatchResumesSkippingFinishedItemsAndFramesAndRedoingTheR
 TEST_F(BatchCli, CtrlCStopsTheChildrenAndKeepsFinishedItemsAndFrames) {
   write("runs/m.json", manifest(40));
   BackgroundIsolux batch(dir, {"batch", "runs/m.json", "--out", "out", "--jobs", "2"});
+  // Two jobs finish frames out of order: wait for each of the first four.
   ASSERT_TRUE(BackgroundIsolux::waitFor([&] {
-    return exists("out/lamp/report.json") && exists("out/.sweep.partial/frame_003/report.json");
+    for (const char* frame : {"frame_000", "frame_001", "frame_002", "frame_003"})
+      if (!exists(std::string("out/.sweep.partial/") + frame + "/report.json")) return false;
+    return exists("out/lamp/report.json");
   }));
   batch.signal(SIGINT);
   const int status = batch.wait();

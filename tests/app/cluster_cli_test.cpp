@@ -75,6 +75,21 @@ class ClusterCli : public cli_testing::CliFixture {
     write("runs/m.json", kManifest);
   }
 
+  // Starts `mpirun -n RANKS isolux batch MANIFEST --out out --mpi --quiet`
+  // in dir, its output in dir/mpirun.out, and returns mpirun's pid (the
+  // shell execs it) for the test to signal and reap.
+  pid_t startMpiBatch(int ranks, const std::string& manifest) const {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const std::string line = "cd '" + dir.string() + "' && exec env " + kMpirun + "-n " +
+                               std::to_string(ranks) + " '" + ISOLUX_EXECUTABLE + "' batch '" +
+                               manifest + "' --out out --mpi --quiet >mpirun.out 2>&1";
+      ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    return pid;
+  }
+
   // Runs a shell command line in dir, `isolux` standing for the executable.
   Result shell(const std::string& line) const {
     std::string command = line;
@@ -336,14 +351,7 @@ TEST_F(ClusterCli, SigtermToMpirunStopsEveryRankCleanlyBeforeItsSigkill) {
       {"surfaces": ["lamp"], "keys": [{"frame": 0}, {"frame": 1999, "translate": [1, 0, 0]}]}]}},
     {"name": "lamp", "scene": "scenes/square_lamp.json"}]})");
   const std::string manifest = (dir / "runs/long.json").string();
-  const pid_t mpirun = ::fork();
-  if (mpirun == 0) {
-    const std::string line = "cd '" + dir.string() + "' && exec env " + kMpirun + "-n 2 '" +
-                             ISOLUX_EXECUTABLE + "' batch '" + manifest +
-                             "' --out out --mpi --quiet >mpirun.out 2>&1";
-    ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t mpirun = startMpiBatch(2, manifest);
   ASSERT_TRUE(BackgroundIsolux::waitFor([&] { return exists("out/.sweep.partial/frame_0010"); }))
       << read("mpirun.out");
   const auto start = std::chrono::steady_clock::now();
@@ -388,14 +396,7 @@ TEST_F(ClusterCli, ARankKilledWithSigkillEndsTheJobAndTheRerunEqualsASerialBatch
      "solve": {"method": "uniform-quadratic", "budget": 81}}]})");
   ASSERT_EQ(run("batch runs/k.json --out serial --quiet").status, 0);
   const std::string manifest = (dir / "runs/k.json").string();
-  const pid_t mpirun = ::fork();
-  if (mpirun == 0) {
-    const std::string line = "cd '" + dir.string() + "' && exec env " + kMpirun + "-n 3 '" +
-                             ISOLUX_EXECUTABLE + "' batch '" + manifest +
-                             "' --out out --mpi --quiet >mpirun.out 2>&1";
-    ::execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t mpirun = startMpiBatch(3, manifest);
   ASSERT_TRUE(BackgroundIsolux::waitFor([&] { return exists("out/.sweep.partial/frame_005"); }))
       << read("mpirun.out");
   // Rank 1, found by the rank its launcher gave it.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/polygon.h"
 #include "io/field_vtk.h"
 #include "io/isolux_vtp.h"
 #include "tests/app/cli_fixture.h"
@@ -28,15 +29,30 @@ class IsoluxCli : public cli_testing::CliFixture {
   }
 };
 
-// Crossing number of (0, 0) in the line's xy projection.
+// Whether the line's xy projection surrounds (0, 0).
 bool surroundsTheCentre(const Isoline& line) {
-  bool inside = false;
-  for (std::size_t i = 0, j = line.points.size() - 1; i < line.points.size(); j = i++) {
-    const Vec3d& a = line.points[i];
-    const Vec3d& b = line.points[j];
-    if ((a.y > 0) != (b.y > 0) && 0 < (b.x - a.x) * (0 - a.y) / (b.y - a.y) + a.x) inside = !inside;
-  }
-  return inside;
+  std::vector<Vec2d> xy;
+  for (const Vec3d& p : line.points)
+    xy.push_back({p.x, p.y});
+  return insideCrossing(xy, {0, 0});
+}
+
+// Every vertex of every line, probed on DIR/field.vtu (VTK's own shape
+// functions), is within 1e-6 of its line's level.
+void expectVerticesOnTheirLevels(const IsoluxFile& file, const std::string& field) {
+  std::vector<Vec3d> points, normals;
+  std::vector<double> want;
+  for (const Isoline& line : file.lines)
+    for (const Vec3d& p : line.points) {
+      points.push_back(p);
+      normals.push_back({0, 0, 1});
+      want.push_back(line.level);
+    }
+  const std::vector<double> probed = probeFieldVtu(field, points, normals);
+  ASSERT_EQ(probed.size(), want.size());
+  for (std::size_t k = 0; k < probed.size(); ++k)
+    ASSERT_LT(std::abs(probed[k] - want[k]), 1e-6 * want[k])
+        << points[k].x << " " << points[k].y << ": " << probed[k] << " for " << want[k];
 }
 
 TEST_F(IsoluxCli, EveryVertexProbesToItsLevelAndTheLampsContoursCloseRoundIt) {
@@ -54,20 +70,7 @@ TEST_F(IsoluxCli, EveryVertexProbesToItsLevelAndTheLampsContoursCloseRoundIt) {
   for (double level : levels)
     EXPECT_NEAR(level / step, std::round(level / step), 1e-9) << level;
 
-  std::vector<Vec3d> points, normals;
-  std::vector<double> want;
-  for (const Isoline& line : file.lines)
-    for (const Vec3d& p : line.points) {
-      points.push_back(p);
-      normals.push_back({0, 0, 1});
-      want.push_back(line.level);
-    }
-  const std::vector<double> probed =
-      probeFieldVtu((dir / "out/field.vtu").string(), points, normals);
-  ASSERT_EQ(probed.size(), want.size());
-  for (std::size_t k = 0; k < probed.size(); ++k)
-    ASSERT_LT(std::abs(probed[k] - want[k]), 1e-6 * want[k])
-        << points[k].x << " " << points[k].y << ": " << probed[k] << " for " << want[k];
+  expectVerticesOnTheirLevels(file, (dir / "out/field.vtu").string());
 
   // The field is near radially symmetric about the lamp's axis: a level in
   // the middle of the range is one closed line round the centre.
@@ -101,18 +104,7 @@ TEST_F(IsoluxCli, GivenLevelsAreDrawnAndAStaleFileGoes) {
 TEST_F(IsoluxCli, TheElementBaselineDrawsOnItsTriangles) {
   const IsoluxFile file = solve("--method elements --element-size 0.5 --isolux-levels 6,10");
   ASSERT_FALSE(file.lines.empty());
-  std::vector<Vec3d> points, normals;
-  std::vector<double> want;
-  for (const Isoline& line : file.lines)
-    for (const Vec3d& p : line.points) {
-      points.push_back(p);
-      normals.push_back({0, 0, 1});
-      want.push_back(line.level);
-    }
-  const std::vector<double> probed =
-      probeFieldVtu((dir / "out/field.vtu").string(), points, normals);
-  for (std::size_t k = 0; k < probed.size(); ++k)
-    ASSERT_LT(std::abs(probed[k] - want[k]), 1e-6 * want[k]) << points[k].x << " " << points[k].y;
+  expectVerticesOnTheirLevels(file, (dir / "out/field.vtu").string());
 }
 
 TEST_F(IsoluxCli, BadLevelsAreRefusedBeforeAnyWork) {

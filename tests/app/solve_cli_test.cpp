@@ -266,9 +266,9 @@ TEST_F(SolveCli, BadInputLeavesNoFiles) {
   expectRefused("solve " + kSquareLamp + " --out out --budget 10",
                 "solve: --budget applies only to the uniform methods");
   expectRefused("solve " + kSquareLamp + " --out out --method uniform-linear",
-                "solve: --method uniform-linear needs --budget N");
+                "solve: --method uniform-linear needs --budget, the samples per face");
   expectRefused("solve " + kSquareLamp + " --out out --method uniform-quadratic --budget 8",
-                "solve: --budget: uniform-quadratic needs at least 9");
+                "solve: --method uniform-quadratic needs a --budget of at least 9");
   expectRefused("solve " + kSquareLamp + " --out out --method uniform-linear --budget 1000001",
                 "solve: --budget: at most 1000000");
   expectRefused("solve " + kSquareLamp +

@@ -103,6 +103,21 @@ TEST(Manifest, DefaultsAreMergedKeyByKeyAndThenChecked) {
   expectRejected(text, R"({"name": "u")", "\"tolerance\" applies only to the structured method");
 }
 
+// An item that does not name its method is solved with its scene's
+// settings, which may choose a uniform method, and a uniform method's
+// budget may come from them too: the manifest leaves both to the solve
+// rather than refuse what `isolux solve` accepts.
+TEST(Manifest, LeavesToTheSolveWhatTheScenesSettingsMayDecide) {
+  const std::string text = R"({"isolux_batch": 1, "items": [
+  {"name": "a", "scene": "a.json", "solve": {"budget": 100}},
+  {"name": "b", "scene": "b.json", "solve": {"method": "uniform-linear"}}]})";
+  const Manifest m = parseManifest(text, "m.json", false);
+  ASSERT_EQ(m.items.size(), 2u);
+  EXPECT_EQ(m.items[0].solve.budget, 100);
+  EXPECT_EQ(m.items[1].solve.method, "uniform-linear");
+  EXPECT_FALSE(m.items[1].solve.budget);
+}
+
 TEST(Manifest, RejectsEachBrokenRuleAtTheLineAndColumnOfTheValue) {
   const std::string scene = R"(  {"name": "a", "scene": "a.json")";
   expectRejected("[1]", "[1]", "must be a JSON object");
@@ -124,14 +139,12 @@ TEST(Manifest, RejectsEachBrokenRuleAtTheLineAndColumnOfTheValue) {
                  "items[0].solve.tolerance must be in (0, 1)");
   expectRejected(withItems(scene + R"(, "solve": {"budget": 12.5}})"), "12.5",
                  "must be an integer");
-  expectRejected(withItems(scene + R"(, "solve": {"budget": 100}})"), R"({"name")",
-                 "\"budget\" applies only to the uniform methods");
-  expectRejected(withItems(scene + R"(, "solve": {"method": "uniform-linear"}})"), R"({"name")",
-                 "needs \"budget\"");
+  expectRejected(withItems(scene + R"(, "solve": {"method": "structured", "budget": 100}})"),
+                 R"({"name")", "\"budget\" applies only to the uniform methods");
   expectRejected(withItems(scene + R"(, "solve": {"method": "uniform-quadratic", "budget": 5}})"),
                  R"({"name")", "at least 9");
   expectRejected(withItems(scene + R"(, "solve": {"method": "adaptive"}})"), R"("adaptive")",
-                 "must be \"structured\"");
+                 "must be one of structured, uniform-linear or uniform-quadratic");
   expectRejected(withItems(scene + R"(, "solve": {"unoccluded": 1}})"), "1}}",
                  "must be true or false");
   expectRejected(withItems(scene + R"(, "animation": {"frames": 0, "tracks": []}})"), "0,",
