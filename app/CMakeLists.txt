@@ -5,7 +5,7 @@ add_executable(isolux main.cpp arguments.cpp batch_lock.cpp batch_summary.cpp ch
                       launcher_environment.cpp output.cpp path_trace_cli.cpp progress.cpp reference_points.cpp reproduce_animation.cpp
                       reproduce_images.cpp reproduce_tables.cpp commands/batch.cpp
                       commands/compare.cpp commands/export.cpp commands/info.cpp commands/irradiance.cpp
-                      commands/line.cpp commands/probe.cpp commands/reference.cpp
+                      commands/line.cpp commands/probe.cpp commands/reference.cpp commands/report.cpp
                       commands/render.cpp commands/reproduce.cpp commands/solve.cpp 
                       )
 find_package(TBB REQUIRED)

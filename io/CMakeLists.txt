@@ -13,7 +13,7 @@ find_package(PNG REQUIRED GLOBAL)
 find_package(tinyobjloader REQUIRED)
 
 add_library(isolux_io STATIC animation.cpp atomic_file.cpp option_values.cpp colour_map.cpp discontinuities_vtp.cpp
-                             element_mesh.cpp element_vtp.cpp eulumdat.cpp field_lookup.cpp field_vtk.cpp ies.cpp isolux_vtp.cpp
+                             element_mesh.cpp element_vtp.cpp eulumdat.cpp field_lookup.cpp field_vtk.cpp html_report.cpp ies.cpp isolux_vtp.cpp
                              image.cpp json_input.cpp json_position.cpp manifest.cpp obj.cpp ply.cpp
                              points.cpp raster_text.cpp read_file.cpp receivers.cpp reference_csv.cpp scene.cpp scene_calculation.cpp scene_include.cpp scene_luminaires.cpp
                              scene_settings.cpp solve_options.cpp)

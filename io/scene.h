@@ -107,12 +107,21 @@ struct SceneSettings {
 // planar area on which `isolux solve` reports the illuminance the way EN
 // 12464-1 asks for it (DIR/calculation.json). It receives light but is not
 // part of the scene's geometry: it blocks and reflects nothing.
+// What a design must achieve on a calculation surface (EN 12464-1's
+// maintained values for the task area), in the scene's irradiance unit.
+struct CalculationRequirements {
+  std::optional<double> averageAtLeast;     // "E_avg": positive
+  std::optional<double> minimumAtLeast;     // "E_min": positive
+  std::optional<double> uniformityAtLeast;  // "U0" (E_min / E_avg): in (0, 1]
+};
+
 struct CalculationSurface {
   std::string name;               // unique among calculation surfaces
   std::vector<Vec3d> polygon;     // a valid simple planar polygon, counter-clockwise seen from
                                   // the front (the side `normal` points to), m
   Vec3d normal;                   // unit front normal
   std::optional<double> spacing;  // the grid's largest cell size, m; none: EN 12464-1's rule
+  std::optional<CalculationRequirements> requirements;  // none: nothing required
   // How messages name it: "calculation surface 'desk' (calculation_surfaces[0])".
   std::string place;
 };

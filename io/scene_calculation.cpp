@@ -64,6 +64,31 @@ std::vector<Vec3d> readPolygon(const JsonObject& object, const Vec3d& normal) {
   return polygon;
 }
 
+// "requirements": {"E_avg": 500, "E_min": 300, "U0": 0.6}, any of them.
+CalculationRequirements readRequirements(const JsonObject& surface) {
+  const JsonObject object(surface.required("requirements"), surface.file(), surface.place(),
+                          {"E_avg", "E_min", "U0"}, "requirements.");
+  CalculationRequirements r;
+  for (const auto& [key, value] :
+       {std::pair{"E_avg", &r.averageAtLeast}, std::pair{"E_min", &r.minimumAtLeast}}) {
+    if (!object.has(key)) continue;
+    const double v = object.number(key);
+    if (!(v > 0))
+      object.fail(object.keyName(key) + " must be positive (in the scene's unit), not " +
+                  shortest(v));
+    *value = v;
+  }
+  if (object.has("U0")) {
+    const double u0 = object.number("U0");
+    if (!(u0 > 0 && u0 <= 1))
+      object.fail(object.keyName("U0") + " must be in (0, 1] (E_min / E_avg), not " + shortest(u0));
+    r.uniformityAtLeast = u0;
+  }
+  if (!r.averageAtLeast && !r.minimumAtLeast && !r.uniformityAtLeast)
+    object.fail("requirements must give at least one of E_avg, E_min, U0");
+  return r;
+}
+
 CalculationSurface readCalculationSurface(const json& value, const std::string& file,
                                           std::size_t index) {
   const std::string at = "calculation_surfaces[" + std::to_string(index) + "]";
@@ -74,7 +99,7 @@ CalculationSurface readCalculationSurface(const json& value, const std::string& 
       !value["name"].get<std::string>().empty())
     surface.place = "calculation surface '" + value["name"].get<std::string>() + "' (" + at + ")";
   const JsonObject object(value, file, surface.place,
-                          {"name", "polygon", "height", "normal", "spacing"});
+                          {"name", "polygon", "height", "normal", "spacing", "requirements"});
   surface.name = object.string("name");
   if (surface.name.empty()) object.fail("name must not be empty");
   surface.normal = Vec3d{0, 0, 1};
@@ -95,6 +120,7 @@ CalculationSurface readCalculationSurface(const json& value, const std::string& 
                   " grid cells; use a larger one");
     surface.spacing = spacing;
   }
+  if (object.has("requirements")) surface.requirements = readRequirements(object);
   return surface;
 }
 

@@ -168,6 +168,7 @@ std::vector<CalculationResult> calculationResults(const Scene& scene, const Scen
     r.name = scene.calculationSurfaces[c].name;
     r.area = polygonArea(scene.calculationSurfaces[c].polygon);
     r.grid = grids[c];
+    r.requirements = scene.calculationSurfaces[c].requirements;
     r.values = receiverIlluminance(solution, k, r.grid.points);
     double sum = 0;
     r.minimum = std::numeric_limits<double>::infinity();
@@ -213,6 +214,34 @@ std::vector<CalculationResult> calculationResults(const Scene& scene, const Scen
                                      reflected, &exact, refinement);
     }
     out.push_back(std::move(r));
+  }
+  return out;
+}
+
+bool RequirementsCheck::met() const {
+  for (const std::optional<RequirementCheck>* c : {&average, &minimum, &uniformity})
+    if (*c && !(*c)->met) return false;
+  return true;
+}
+
+std::optional<RequirementsCheck> checkRequirements(const CalculationResult& result) {
+  if (!result.requirements) return std::nullopt;
+  const CalculationRequirements& want = *result.requirements;
+  RequirementsCheck out;
+  // A NaN statistic (a grid with no light) meets nothing.
+  const auto check = [](double required, double achieved) {
+    return RequirementCheck{required, achieved, achieved >= required};
+  };
+  if (want.averageAtLeast) out.average = check(*want.averageAtLeast, result.average);
+  if (want.uniformityAtLeast) out.uniformity = check(*want.uniformityAtLeast, result.uniformity());
+  if (want.minimumAtLeast) {
+    out.minimum = check(*want.minimumAtLeast, result.minimum);
+    if (result.certified) {
+      using E = RequirementsCheck::Everywhere;
+      out.minimumEverywhere = result.certified->lower >= *want.minimumAtLeast  ? E::kMet
+                              : result.certified->upper < *want.minimumAtLeast ? E::kNotMet
+                                                                               : E::kUndecided;
+    }
   }
   return out;
 }

@@ -36,7 +36,29 @@ struct CalculationResult {
   // Over the whole polygon; none where the cells carry no bound (the
   // uniform baselines).
   std::optional<CertifiedMinimum> certified;
+  std::optional<CalculationRequirements> requirements;  // the scene's, if any
 };
+
+// A requirement against what the solve achieved on the grid (EN 12464-1's
+// reading: the statistics over the grid's points).
+struct RequirementCheck {
+  double required = 0, achieved = 0;
+  bool met = false;  // achieved >= required
+};
+
+struct RequirementsCheck {
+  std::optional<RequirementCheck> average, minimum, uniformity;
+  // The required minimum against the certified one over the whole polygon
+  // (none without a requirement on E_min or a certified interval): met
+  // everywhere when the interval's lower end reaches it, not met somewhere
+  // when its upper end falls below it, else undecided at this tolerance.
+  enum class Everywhere { kMet, kNotMet, kUndecided };
+  std::optional<Everywhere> minimumEverywhere;
+  bool met() const;  // every requirement given is met on the grid
+};
+
+// The result's requirements checked; none without requirements.
+std::optional<RequirementsCheck> checkRequirements(const CalculationResult& result);
 
 // The grid of each of scene.calculationSurfaces, in order; throws InputError
 // naming the surface when its grid would have too many cells or no point.

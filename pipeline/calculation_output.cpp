@@ -28,6 +28,30 @@ std::string csvField(const std::string& s) {
   return out + "\"";
 }
 
+Json requirementJson(const std::optional<RequirementCheck>& c) {
+  if (!c) return nullptr;
+  return {{"required", c->required}, {"achieved", number(c->achieved)}, {"met", c->met}};
+}
+
+// {"met", "E_avg", "E_min", "U0"}: each {"required", "achieved", "met"} or
+// null where not required; E_min also "everywhere".
+Json requirementsJson(const CalculationResult& r) {
+  const std::optional<RequirementsCheck> check = checkRequirements(r);
+  if (!check) return nullptr;
+  Json minimum = requirementJson(check->minimum);
+  if (check->minimum) {
+    using E = RequirementsCheck::Everywhere;
+    minimum["everywhere"] = !check->minimumEverywhere                 ? Json(nullptr)
+                            : *check->minimumEverywhere == E::kMet    ? Json("met")
+                            : *check->minimumEverywhere == E::kNotMet ? Json("not met")
+                                                                      : Json("undecided");
+  }
+  return {{"met", check->met()},
+          {"E_avg", requirementJson(check->average)},
+          {"E_min", std::move(minimum)},
+          {"U0", requirementJson(check->uniformity)}};
+}
+
 }  // namespace
 
 Json calculationJson(std::span<const CalculationResult> results, std::string_view unit,
@@ -55,6 +79,7 @@ Json calculationJson(std::span<const CalculationResult> results, std::string_vie
                         {"U0", number(r.uniformity())},
                         {"E_min_over_E_max", number(r.minOverMax())},
                         {"E_min_certified", std::move(certified)},
+                        {"requirements", requirementsJson(r)},
                         {"plan", plans[c]}});
   }
   return {{"unit", unit}, {"surfaces", std::move(surfaces)}};

@@ -13,8 +13,8 @@
 namespace isolux {
 
 // {"unit", "surfaces": [{"name", "area", "grid", "E_avg", "E_min", "E_max",
-// "U0", "E_min_over_E_max", "E_min_certified", "plan"}]}; `plans[c]` the
-// file name of surface c's plan (app/calculation_plan.h).
+// "U0", "E_min_over_E_max", "E_min_certified", "requirements", "plan"}]};
+// `plans[c]` the file name of surface c's plan (pipeline/calculation_plan.h).
 nlohmann::json calculationJson(std::span<const CalculationResult> results, std::string_view unit,
                                std::span<const std::string> plans);
 

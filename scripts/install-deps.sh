@@ -13,7 +13,7 @@ packages=(
   libvtk9-dev
   nlohmann-json3-dev libtinyobjloader-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-html5lib
   dpkg-dev
   libopenmpi-dev openmpi-bin
   clang-format

@@ -26,6 +26,7 @@ int runExport(std::span<const std::string> args);
 int runBatch(std::span<const std::string> args);
 int runReference(std::span<const std::string> args);
 int runCompare(std::span<const std::string> args);
+int runReport(std::span<const std::string> args);
 
 inline constexpr Command kCommands[] = {
     {"irradiance", "direct irradiance at receiver points (exact, per emitter)", &runIrradiance},
@@ -45,6 +46,8 @@ inline constexpr Command kCommands[] = {
     {"reference", "a path-traced reference (direct + interreflected) at points on every receiver",
      &runReference},
     {"compare", "a solved field against a reference: per-surface relative errors", &runCompare},
+    {"report", "a solve's results as one printable HTML page: statistics, requirements, plans",
+     &runReport},
 };
 
 }  // namespace isolux

@@ -116,6 +116,54 @@ TEST_F(CalculationCli, WritesStatisticsAndGridPoints) {
   EXPECT_EQ(isolux::testing::listDirectory(dir / "out"), "field.vtu isolux.vtp report.json");
 }
 
+// Requirements reach calculation.json with their verdicts, and `isolux
+// report` turns the solve into one page that a strict HTML5 parser accepts
+// (html5lib, Debian's python3-html5lib: scripts/install-deps.sh).
+TEST_F(CalculationCli, RequirementsAreJudgedAndTheReportIsValidHtml) {
+  write("scene.json",
+        scene(R"({"name": "desk, east", "polygon": [[0,0],[0,1],[1.6,1],[1.6,0]], "height": 0.8,
+                  "requirements": {"E_avg": 1, "E_min": 1, "U0": 0.1}},
+                 {"name": "far <corner>", "polygon": [[1,-2],[2,-2],[2,-1],[1,-1]], "height": 0,
+                  "requirements": {"E_avg": 1e6, "E_min": 1e6}})"));
+  Result r = run("solve scene.json --out out --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json calc = json::parse(read("out/calculation.json"));
+  const json& desk = calc["surfaces"][0]["requirements"];
+  EXPECT_TRUE(desk["met"].get<bool>());
+  EXPECT_EQ(desk["E_avg"]["achieved"], calc["surfaces"][0]["E_avg"]);
+  EXPECT_EQ(desk["E_min"]["everywhere"], "met");  // 1 lx is far below the certified interval
+  const json& far = calc["surfaces"][1]["requirements"];
+  EXPECT_FALSE(far["met"].get<bool>());
+  EXPECT_FALSE(far["E_avg"]["met"].get<bool>());
+  EXPECT_EQ(far["E_min"]["everywhere"], "not met");
+  EXPECT_TRUE(far["U0"].is_null());
+
+  r = run("report out");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "isolux report: wrote out/report.html\n");
+  const std::string html = read("out/report.html");
+  EXPECT_NE(html.find("<h2>far &lt;corner&gt;</h2>"), std::string::npos);
+  EXPECT_NE(html.find("Some requirements are not met"), std::string::npos);
+  const std::string check =
+      "/usr/bin/python3 -c 'import html5lib, sys; "
+      "html5lib.HTMLParser(strict=True).parse(open(sys.argv[1], \"rb\"))' '" +
+      (dir / "out/report.html").string() + "' 2>&1";
+  EXPECT_EQ(std::system(check.c_str()), 0) << "html5lib refuses out/report.html";
+
+  // Elsewhere with --out; a directory that is not a solve's: exit 2, nothing written.
+  r = run("report out --out page.html");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read("page.html"), html);
+  std::filesystem::create_directory(dir / "empty");
+  r = run("report empty --out empty.html");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("empty/report.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "empty.html"));
+  r = run("report missing");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("missing: not a directory"), std::string::npos) << r.err;
+}
+
 TEST_F(CalculationCli, UniformBaselinesCertifyNothing) {
   // Their cells claim no bound (0): a certified minimum from them would be
   // a false claim.

@@ -115,6 +115,34 @@ TEST(SceneCalculation, MistakesNameTheSurface) {
                  "calculation surface 'desk' (calculation_surfaces[1])", "duplicate name");
 }
 
+TEST(SceneCalculation, RequirementsAreReadAndCheckedAtTheirKey) {
+  const std::string desk = R"({"name": "desk", "polygon": [[0,0],[0,2],[3,2],[3,0]], )"
+                           R"("height": 0.8, "requirements": )";
+  const Scene s = parseScene(withSurfaces(desk + R"({"E_avg": 500, "U0": 0.6}})"), kFile);
+  ASSERT_TRUE(s.calculationSurfaces[0].requirements);
+  const CalculationRequirements& r = *s.calculationSurfaces[0].requirements;
+  EXPECT_EQ(r.averageAtLeast, 500);
+  EXPECT_EQ(r.uniformityAtLeast, 0.6);
+  EXPECT_FALSE(r.minimumAtLeast);
+  EXPECT_EQ(parseScene(withSurfaces(desk + R"({"E_min": 1e-3}})"), kFile)
+                .calculationSurfaces[0]
+                .requirements->minimumAtLeast,
+            1e-3);
+  EXPECT_FALSE(parseScene(withSurfaces(R"({"name": "desk", "polygon": [[0,0],[0,2],[3,2]], )"
+                                       R"("height": 0.8})"),
+                          kFile)
+                   .calculationSurfaces[0]
+                   .requirements);
+  expectRejected(desk + R"({"E_avg": 0}})", kDesk, "requirements.E_avg must be positive");
+  expectRejected(desk + R"({"E_min": -5}})", kDesk, "requirements.E_min must be positive");
+  expectRejected(desk + R"({"U0": 1.5}})", kDesk, "requirements.U0 must be in (0, 1]");
+  expectRejected(desk + R"({"U0": 0}})", kDesk, "requirements.U0 must be in (0, 1]");
+  expectRejected(desk + R"({"UGR": 19}})", kDesk, "unknown key \"requirements.UGR\"");
+  expectRejected(desk + R"({}})", kDesk, "at least one of E_avg, E_min, U0");
+  expectRejected(desk + R"(500})", kDesk, "requirements must be a JSON object");
+  expectRejected(desk + R"({"E_avg": "500"}})", kDesk, "requirements.E_avg must be a number");
+}
+
 TEST(SceneCalculation, NaNIsNotJsonAndVersionOneRefusesTheKey) {
   // JSON has no NaN: the parser stops at its line and column.
   try {
