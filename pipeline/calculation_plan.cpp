@@ -1,13 +1,18 @@
 #include "pipeline/calculation_plan.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/polygon.h"
 #include "io/colour_map.h"
+#include "io/field_vtk.h"
 #include "io/image.h"
+#include "io/isolux_vtp.h"
 #include "io/raster_text.h"
+#include "pipeline/solve_files.h"
 
 namespace isolux {
 
@@ -61,6 +66,16 @@ void drawLine(RgbCanvas& canvas, double x0, double y0, double x1, double y1, con
   }
 }
 
+// One pixel wide, for the isolux lines.
+void drawThinLine(RgbCanvas& canvas, double x0, double y0, double x1, double y1, const Rgb8& c) {
+  const int steps = static_cast<int>(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))) + 1;
+  for (int i = 0; i <= steps; ++i) {
+    const double f = static_cast<double>(i) / steps;
+    canvas.set(static_cast<int>(std::lround(x0 + f * (x1 - x0))),
+               static_cast<int>(std::lround(y0 + f * (y1 - y0))), c);
+  }
+}
+
 }  // namespace
 
 PlanSize planSize(const CalculationGrid& grid) {
@@ -70,9 +85,29 @@ PlanSize planSize(const CalculationGrid& grid) {
           std::max(1, static_cast<int>(std::lround(h * scale)))};
 }
 
+std::vector<Isoline> planIsolines(const SceneSolution& solution, std::size_t k,
+                                  const CalculationResult& result, std::string_view unit) {
+  if (!(result.maximum > result.minimum)) return {};
+  const std::vector<FieldSurface> surfaces = fieldSurfaces(solution, k, k + 1);
+  const FieldGrid grid(surfaces, unit);
+  // Fewer lines than isolux.vtp draws, so that a plan stays readable:
+  // every other level until at most 8 are left (each then a multiple of
+  // twice the step, still round).
+  std::vector<double> levels = roundLevels(result.minimum, result.maximum);
+  while (levels.size() > 8) {
+    const double step = 2 * (levels[1] - levels[0]);
+    std::vector<double> kept;
+    for (double v : levels)
+      if (std::abs(v / step - std::round(v / step)) < 1e-6) kept.push_back(v);
+    if (kept.size() == levels.size() || kept.empty()) break;
+    levels = std::move(kept);
+  }
+  return fieldIsolines(grid.contents(), levels);
+}
+
 void writeCalculationPlan(const std::string& path, const CalculationResult& result,
                           std::span<const Vec3d> polygon, std::span<const double> raster,
-                          std::string_view unit) {
+                          std::string_view unit, std::span<const Isoline> isolines) {
   const PlanSize map = planSize(result.grid);
   ISOLUX_CHECK_EQ(raster.size(), static_cast<std::size_t>(map.width) * map.height);
   const std::string unitLabel = unit == "W/m^2" ? "W/M^2" : std::string(unit);
@@ -124,7 +159,9 @@ void writeCalculationPlan(const std::string& path, const CalculationResult& resu
   const std::string far = corner(frame.point(1, 1));
   drawText(canvas, mapX + map.width - textWidth(far), mapY - 10, far, kInk);
 
-  // The grid points, and their values where a cell has room for them.
+  // The grid points, and their values where a cell has room for them
+  // (their places kept: no isolux label covers one).
+  std::vector<std::array<int, 4>> values;  // x0, y0, x1, y1
   const double cellPixels = std::min(result.grid.cellU / frame.width * map.width,
                                      result.grid.cellV / frame.height * map.height);
   for (std::size_t i = 0; i < result.grid.points.size(); ++i) {
@@ -135,8 +172,75 @@ void writeCalculationPlan(const std::string& path, const CalculationResult& resu
     const Rgb8 ink = inkOn(under);
     canvas.fill(px - 1, py - 1, px + 2, py + 2, ink);
     const std::string text = label(result.values[i]);
-    if (cellPixels >= textWidth(text) + 6 && cellPixels >= 2 * kGlyphHeight + 8)
+    if (cellPixels >= textWidth(text) + 6 && cellPixels >= 2 * kGlyphHeight + 8) {
       drawText(canvas, px - textWidth(text) / 2, py + 4, text, ink);
+      values.push_back(
+          {px - textWidth(text) / 2, py - 2, px + textWidth(text) / 2, py + 4 + kGlyphHeight});
+    }
+  }
+
+  // The isolux lines, inside the polygon (a cell the polygon cuts carries
+  // its line past the outline), each labelled at its middle where it runs
+  // long enough on the map to carry the label.
+  std::vector<Vec2d> outline;
+  for (const Vec3d& p : polygon) {
+    double x, y;
+    toMap(p, x, y);
+    outline.push_back({x, y});
+  }
+  struct Placed {
+    int x0, y0, x1, y1;
+    double level;
+  };
+  std::vector<Placed> labels;
+  // The same level's labels a third of the map apart at least: a level
+  // the regions of a face cut into pieces needs no label on each.
+  const int sameLevelGap = std::max(map.width, map.height) / 3;
+  for (const Isoline& line : isolines) {
+    std::vector<Vec2d> points;
+    for (const Vec3d& p : line.points) {
+      double x, y;
+      toMap(p, x, y);
+      points.push_back({x, y});
+    }
+    double length = 0;
+    for (std::size_t k = 1; k < points.size(); ++k) {
+      const Vec2d& a = points[k - 1];
+      const Vec2d& b = points[k];
+      if (!insideCrossing(outline, a) || !insideCrossing(outline, b)) continue;
+      drawThinLine(canvas, a.x, a.y, b.x, b.y, kInk);
+      length += std::hypot(b.x - a.x, b.y - a.y);
+    }
+    const std::string text = label(line.level);
+    const int w = textWidth(text) + 4, h = kGlyphHeight + 4;
+    if (length < 3 * w) continue;
+    // The middle of the line, else a place nearer its ends, where the
+    // label covers no other label (a line cut into pieces by the cells'
+    // regions would otherwise print its level at every piece) nor a
+    // grid value.
+    for (const double f : {0.5, 0.35, 0.65, 0.2, 0.8}) {
+      const Vec2d& at =
+          points[static_cast<std::size_t>(f * static_cast<double>(points.size() - 1))];
+      if (!insideCrossing(outline, at)) continue;
+      const int x = static_cast<int>(std::lround(at.x)) - w / 2;
+      const int y = static_cast<int>(std::lround(at.y)) - h / 2;
+      const auto apart = [&](int x0, int y0, int x1, int y1, int gap) {
+        return x0 > x + w + gap || x > x1 + gap || y0 > y + h + gap || y > y1 + gap;
+      };
+      const bool free = std::all_of(labels.begin(), labels.end(),
+                                    [&](const Placed& p) {
+                                      return apart(p.x0, p.y0, p.x1, p.y1,
+                                                   p.level == line.level ? sameLevelGap : 2 * w);
+                                    }) &&
+                        std::all_of(values.begin(), values.end(), [&](const auto& r) {
+                          return apart(r[0], r[1], r[2], r[3], 1);
+                        });
+      if (!free) continue;
+      labels.push_back({x, y, x + w, y + h, line.level});
+      canvas.fill(x, y, x + w, y + h, kWhite);
+      drawText(canvas, x + 2, y + 2, text, kInk);
+      break;
+    }
   }
 
   // The legend: the colour bar from 0 to its top, five labels, the unit.

@@ -2,7 +2,8 @@
 // (docs/outputs.md): the surface in false colour (viridis, io/colour_map.h)
 // seen from its front with the grid's long edge across, its outline, the
 // grid points with their values where the cells are large enough to print
-// them, a legend in the scene's unit and the statistics in a box below.
+// them, the isolux lines labelled with their levels, a legend in the
+// scene's unit and the statistics in a box below.
 #pragma once
 
 #include <span>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "pipeline/calculation.h"
+#include "solver/isolines.h"
 
 namespace isolux {
 
@@ -23,9 +25,18 @@ PlanSize planSize(const CalculationGrid& grid);
 
 // Writes the PNG (io/image.h, atomically). `raster`: E at the map's pixel
 // centres, planSize's width x height, NaN outside the polygon
-// (receiverRaster over result.grid.frame).
+// (receiverRaster over result.grid.frame). `isolines`: the surface's
+// isolux lines (planIsolines), drawn inside the polygon, each long enough
+// labelled with its level.
 void writeCalculationPlan(const std::string& path, const CalculationResult& result,
                           std::span<const Vec3d> polygon, std::span<const double> raster,
-                          std::string_view unit);
+                          std::string_view unit, std::span<const Isoline> isolines = {});
+
+// The isolux lines of a plan: round levels over the grid's range
+// (roundLevels(E_min, E_max)) traced exactly on the surface's own cells
+// (solver/isolines.h), receiver k of `solution`, as isolux.vtp traces the
+// scene's.
+std::vector<Isoline> planIsolines(const SceneSolution& solution, std::size_t k,
+                                  const CalculationResult& result, std::string_view unit);
 
 }  // namespace isolux

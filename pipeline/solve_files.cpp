@@ -40,11 +40,16 @@ SolveReceivers solveReceivers(const Scene& scene) {
 }
 
 std::vector<FieldSurface> fieldSurfaces(const SceneSolution& solution, std::size_t own) {
+  return fieldSurfaces(solution, 0, own);
+}
+
+std::vector<FieldSurface> fieldSurfaces(const SceneSolution& solution, std::size_t begin,
+                                        std::size_t end) {
   const std::vector<SurfaceSolution>& solved = solution.direct;
   const std::optional<SolveShadows>& shadows = solution.shadows;
   std::vector<FieldSurface> surfaces;
-  surfaces.reserve(own);
-  for (std::size_t k = 0; k < own; ++k) {
+  surfaces.reserve(end - begin);
+  for (std::size_t k = begin; k < end; ++k) {
     const Receiver& r = solution.receivers[k];
     const TriangleMesh* triangles = shadows && shadows->meshes[k] ? &*shadows->meshes[k] : nullptr;
     std::function<Rgb(const Vec3d&)> reflected;
@@ -130,9 +135,11 @@ void SolveFiles::writeFields(const Scene& scene, const SceneSolution& solution,
       const std::vector<double> raster =
           receiverRaster(solution, receivers.own + c, calculation[c].grid.frame,
                          scene.calculationSurfaces[c].polygon, size.width, size.height);
+      const std::vector<Isoline> isolines =
+          planIsolines(solution, receivers.own + c, calculation[c], irradianceUnit(scene.units));
       writeCalculationPlan((std::filesystem::path(paths_.dir) / plans.back()).string(),
                            calculation[c], scene.calculationSurfaces[c].polygon, raster,
-                           irradianceUnit(scene.units));
+                           irradianceUnit(scene.units), isolines);
     }
     calculationJson_->write(
         calculationJson(calculation, irradianceUnit(scene.units), plans).dump(2) + "\n");

@@ -37,6 +37,9 @@ SolveReceivers solveReceivers(const Scene& scene);
 // The field file's surfaces: solution's first `own` receivers (the scene's
 // own), pointing into `solution`, which must outlive them.
 std::vector<FieldSurface> fieldSurfaces(const SceneSolution& solution, std::size_t own);
+// The same of receivers begin to end - 1 (a calculation surface's plan).
+std::vector<FieldSurface> fieldSurfaces(const SceneSolution& solution, std::size_t begin,
+                                        std::size_t end);
 
 struct SolvePaths {
   explicit SolvePaths(const std::string& dir);

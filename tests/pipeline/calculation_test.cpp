@@ -13,6 +13,7 @@
 
 #include "core/polygon.h"
 #include "io/receivers.h"
+#include "pipeline/calculation_plan.h"
 #include "pipeline/occlusion.h"
 #include "pipeline/scene_solve.h"
 #include "sampling/irradiance.h"
@@ -121,6 +122,43 @@ TEST(Calculation, SquareSourceOverAPlaneMatchesTheClosedForms) {
   EXPECT_LE(r.certified->lower, corner);
   EXPECT_GE(r.certified->upper, corner);
   EXPECT_LT(r.certified->upper - r.certified->lower, tolerance * corner);
+}
+
+// The plan's isolux lines: at most 8 round levels within the grid's range,
+// each vertex on its level of the surface's own field (what the grid's
+// values are read from), and so within the tolerance of the exact light.
+TEST(Calculation, ThePlansIsoluxLinesLieOnTheirLevels) {
+  const double L = 100, tolerance = 0.05;
+  Scene scene;
+  scene.surfaces.push_back(polygon("lamp", down(0, 0, 1, 1, 2), 0, L));
+  scene.surfaces.push_back(polygon("floor", up(-3, -3, 4, 4, 0), 0));
+  addCalculation(scene, "wide", up(-1.5, -1.5, 2.5, 2.5, 1));
+  SceneSolveOptions options;
+  options.direct.tolerance = tolerance;
+  const Solved run = solve(scene, options);
+  const CalculationResult& r = run.results[0];
+  const std::vector<Isoline> lines = planIsolines(run.solution, run.first, r, "W/m^2");
+  ASSERT_FALSE(lines.empty());
+  std::vector<double> levels;
+  for (const Isoline& line : lines)
+    if (levels.empty() || line.level != levels.back()) levels.push_back(line.level);
+  EXPECT_LE(levels.size(), 8u);
+  EXPECT_GE(levels.size(), 4u);
+  const double step = levels[1] - levels[0];
+  for (double level : levels) {
+    EXPECT_GT(level, r.minimum);
+    EXPECT_LT(level, r.maximum);
+    EXPECT_NEAR(level / step, std::round(level / step), 1e-9) << level;
+  }
+  const std::vector<Vec3d> lamp = down(0, 0, 1, 1, 2);
+  for (const Isoline& line : lines) {
+    const std::vector<double> field = receiverIlluminance(run.solution, run.first, line.points);
+    for (std::size_t k = 0; k < line.points.size(); ++k) {
+      ASSERT_NEAR(field[k], line.level, 1e-6 * line.level) << line.points[k].x;
+      const double exact = L * polygonFactor(lamp, {0, 0, -1}, line.points[k], {0, 0, 1});
+      ASSERT_NEAR(exact, line.level, tolerance * line.level) << line.points[k].x;
+    }
+  }
 }
 
 // An open room: a floor, a desk whose top shadows the floor (so the zone
