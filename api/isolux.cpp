@@ -277,8 +277,8 @@ Field solve(const Scene& scene, const SolveOptions& options) {
     SolvePlan plan = solvePlan(request, s);
     if (!s.luminaires.empty())
       throw InputError(s.path, s.luminaires.front().place,
-                       "luminaires are not solved yet (only `isolux irradiance --unoccluded` "
-                       "evaluates them)");
+                       "luminaires are not solved yet (`isolux irradiance` evaluates them at "
+                       "points, `isolux reference` path-traces them)");
 
     auto impl = std::make_shared<Field::Impl>();
     impl->scene = std::shared_ptr<const Scene::Impl>(scene.impl_);

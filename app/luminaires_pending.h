@@ -14,8 +14,8 @@ inline void refuseLuminaires(const Scene& scene, const std::string& command) {
   if (scene.luminaires.empty()) return;
   throw InputError(scene.path, scene.luminaires.front().place,
                    "'isolux " + command +
-                       "' does not yet include luminaires' light; 'isolux irradiance "
-                       "--unoccluded' evaluates it at points");
+                       "' does not yet include luminaires' light; 'isolux irradiance' evaluates "
+                       "it at points, 'isolux reference' path-traces it");
 }
 
 }  // namespace isolux

@@ -67,3 +67,9 @@ isolux_warnings(isolux_bench_indirect_accuracy)
 add_executable(isolux_bench_luminaire luminaire_bench.cpp)
 target_link_libraries(isolux_bench_luminaire PRIVATE isolux_sampling)
 isolux_warnings(isolux_bench_luminaire)
+
+# A luminaire's shadow: the bounded light of a half-covered opening against
+# the unoccluded one, cells and time (issue #20).
+add_executable(isolux_bench_luminaire_shadow luminaire_shadow_bench.cpp)
+target_link_libraries(isolux_bench_luminaire_shadow PRIVATE isolux_solver)
+isolux_warnings(isolux_bench_luminaire_shadow)

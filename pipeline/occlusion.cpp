@@ -3,12 +3,15 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/quadrature.h"
 #include "core/vecmath.h"
 #include "sampling/irradiance.h"
 #include "solver/enclosure.h"
+#include "solver/luminaire_light.h"
 
 namespace isolux {
 
@@ -52,7 +55,10 @@ PathTracer pathTracerOf(const Scene& scene) {
   std::vector<PathEmitter> emitters;
   for (std::size_t e = 0; e < shapes.size(); ++e)
     emitters.push_back({shapes[e], radiances[e]});
-  return PathTracer(std::move(emitters), surfaces);
+  std::vector<LuminaireEmitter> luminaires;
+  for (const SceneLuminaire& l : scene.luminaires)
+    luminaires.push_back(l.emitter());
+  return PathTracer(std::move(emitters), surfaces, std::move(luminaires));
 }
 
 void refuseShadowedSegment(const Scene& scene, const Vec3d& from, const Vec3d& to) {
@@ -111,6 +117,34 @@ std::vector<double> sceneIrradiance(const Scene& scene, std::span<const Vec3d> p
       total[i] += one[i];
   }
   return total;
+}
+
+std::vector<std::vector<LuminaireIrradiance>> luminaireIrradiances(
+    const Scene& scene, std::span<const Vec3d> positions, std::span<const Vec3d> normals,
+    const LuminaireSettings& settings, bool unoccluded) {
+  ISOLUX_CHECK_EQ(positions.size(), normals.size());
+  std::vector<std::vector<LuminaireIrradiance>> out(scene.luminaires.size());
+  if (scene.luminaires.empty()) return out;
+  std::optional<DirectLight> light;
+  if (!unoccluded) light.emplace(directLightOf(scene));
+  for (std::size_t l = 0; l < scene.luminaires.size(); ++l) {
+    const LuminaireEmitter luminaire = scene.luminaires[l].emitter();
+    out[l].resize(positions.size());
+    if (unoccluded) {
+      luminaireIrradianceBatch(luminaire, positions, normals, settings, out[l]);
+      continue;
+    }
+    try {
+      parallelFor(std::size_t(0), positions.size(), [&](std::size_t i) {
+        out[l][i] = occludedLuminaireIrradiance(luminaire, positions[i], normals[i],
+                                                light->occluders(), settings, static_cast<int>(l))
+                        .light;
+      });
+    } catch (const UnsupportedOcclusion& e) {
+      throw InputError(scene.path, scene.luminaires[l].place, e.what());
+    }
+  }
+  return out;
 }
 
 namespace {

@@ -26,9 +26,21 @@ DirectLight directLightOf(const Scene& scene, std::vector<int>* emitterSurfaces 
 // each emitter's exact closed form with `unoccluded` (the user's word that
 // nothing blocks light), else each point seeing exactly the visible part
 // of each emitter (directLightOf; InputErrors as withSceneErrors below).
-// The scene's luminaires are not included.
+// The scene's luminaires are not included (luminaireIrradiances below).
 std::vector<double> sceneIrradiance(const Scene& scene, std::span<const Vec3d> positions,
                                     std::span<const Vec3d> normals, bool unoccluded);
+
+// The direct light of each of the scene's luminaires (tabulated
+// photometry) at each point, out[luminaire][point], each within `settings`'
+// bound (sampling/luminaire.h; a point whose bound did not converge has
+// `converged` false): with `unoccluded` the kernel alone, else past every
+// polygon surface as sceneIrradiance's emitters are (solver/
+// luminaire_light.h: the visible part of the opening by backprojection, a
+// point opening's hard shadow), InputErrors as directLightOf's, and one
+// naming the luminaire for a point it lights edge-on past an occluder.
+std::vector<std::vector<LuminaireIrradiance>> luminaireIrradiances(
+    const Scene& scene, std::span<const Vec3d> positions, std::span<const Vec3d> normals,
+    const LuminaireSettings& settings, bool unoccluded);
 
 // The cylindrical irradiance at each point (EN 12464-1's cylindrical
 // illuminance for a photometric scene): the mean of the direct irradiance
@@ -59,7 +71,8 @@ MonteCarloDirect monteCarloOf(const Scene& scene);
 // The path tracer over the scene (solver/path_tracer.h): every surface a
 // polygon that paths hit and shadow rays are blocked by (a disc as the
 // 256-gon above), with its reflectance per channel; every emitter sampled
-// (discs exactly) with its emission per channel.
+// (discs exactly) with its emission per channel, and every luminaire's
+// opening (its light grey, lx in every channel).
 PathTracer pathTracerOf(const Scene& scene);
 
 // Structured sampling along a segment assumes the segment is in full light

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/clip.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "sampling/inverse_square_factor.h"
@@ -49,12 +50,78 @@ double polygonArea(const std::vector<Vec3d>& p) {
   return 0.5 * sum;
 }
 
+// A convex piece of the visible region, counter-clockwise about +z, with
+// the half-planes of its edges (inward normals) and its box.
+struct VisiblePiece {
+  std::vector<Vec3d> vertices;
+  std::vector<Plane> edges;
+  double x0 = kInfinity, x1 = -kInfinity, y0 = kInfinity, y1 = -kInfinity;
+};
+
+std::vector<VisiblePiece> visiblePieces(std::span<const std::vector<Vec3d>> polygons) {
+  std::vector<VisiblePiece> out;
+  for (const std::vector<Vec3d>& polygon : polygons) {
+    if (polygon.size() < 3) continue;
+    VisiblePiece piece;
+    for (const Vec3d& v : polygon)
+      piece.vertices.push_back({v.x, v.y, 0});
+    const double area = polygonArea(piece.vertices);
+    if (!(area != 0)) continue;
+    if (area < 0) std::reverse(piece.vertices.begin(), piece.vertices.end());
+    for (std::size_t i = 0; i < piece.vertices.size(); ++i) {
+      const Vec3d& a = piece.vertices[i];
+      const Vec3d& b = piece.vertices[i + 1 == piece.vertices.size() ? 0 : i + 1];
+      const Vec3d inward{a.y - b.y, b.x - a.x, 0};
+      piece.edges.push_back({inward, dot(inward, a)});
+      piece.x0 = std::min(piece.x0, a.x);
+      piece.x1 = std::max(piece.x1, a.x);
+      piece.y0 = std::min(piece.y0, a.y);
+      piece.y1 = std::max(piece.y1, a.y);
+    }
+    out.push_back(std::move(piece));
+  }
+  return out;
+}
+
+// The parts of a convex polygon (z = 0) inside each piece (empty ones left
+// out): the pieces are disjoint, so the parts tile its visible part.
+std::vector<std::vector<Vec3d>> clippedParts(const std::vector<Vec3d>& polygon,
+                                             std::span<const VisiblePiece> pieces) {
+  double x0 = kInfinity, x1 = -kInfinity, y0 = kInfinity, y1 = -kInfinity;
+  for (const Vec3d& v : polygon) {
+    x0 = std::min(x0, v.x);
+    x1 = std::max(x1, v.x);
+    y0 = std::min(y0, v.y);
+    y1 = std::max(y1, v.y);
+  }
+  std::vector<std::vector<Vec3d>> out;
+  for (const VisiblePiece& piece : pieces) {
+    if (piece.x0 >= x1 || piece.x1 <= x0 || piece.y0 >= y1 || piece.y1 <= y0) continue;
+    std::vector<Vec3d> part = polygon;
+    for (const Plane& edge : piece.edges) {
+      part = clipConvexPolygon(part, edge);
+      if (part.size() < 3) break;
+    }
+    if (part.size() >= 3 && polygonArea(part) > 0) out.push_back(std::move(part));
+  }
+  return out;
+}
+
 // The opening's cells and their bounds for one receiver point, all in the
-// luminaire's frame (the opening in the plane z = 0).
+// luminaire's frame (the opening in the plane z = 0). With `visible`, only
+// the part of the opening inside those pieces emits: each cell's factors
+// are those of its polygons' parts inside them (the integrands are >= 0, so
+// the inner polygon's visible part still bounds from below and the outer's
+// from above), and its cone of directions is still the whole cell's.
 class OpeningCubature {
  public:
-  OpeningCubature(const LuminaireEmitter& luminaire, const Vec3d& x, const Vec3d& n)
-      : distribution_(*luminaire.distribution), opening_(luminaire.opening), x_(x), n_(n) {
+  OpeningCubature(const LuminaireEmitter& luminaire, const Vec3d& x, const Vec3d& n,
+                  const std::vector<VisiblePiece>* visible = nullptr)
+      : distribution_(*luminaire.distribution),
+        opening_(luminaire.opening),
+        x_(x),
+        n_(n),
+        visible_(visible) {
     // The face x sees: the front (normal -z) from below, the back from above.
     faceNormal_ = {0, 0, x.z < 0 ? -1.0 : 1.0};
   }
@@ -135,10 +202,33 @@ class OpeningCubature {
       radiance = {0, 0};  // types A and B emit nothing upwards
     }
 
-    // The two bounds, from the exact factors of the inner and outer polygons.
+    // The two bounds, from the exact factors of the inner and outer polygons
+    // (of their visible parts when only a part of the opening is seen).
     const Vec3d up{0, 0, 1};
-    const double kInner = factorK(inner, up), kOuter = inner == outer ? kInner : factorK(outer, up);
-    const double gInner = factorG(inner), gOuter = inner == outer ? gInner : factorG(outer);
+    const double innerArea = polygonArea(inner), outerArea = polygonArea(outer);
+    const double s = outerArea > innerArea ? (area - innerArea) / (outerArea - innerArea) : 0;
+    double kInner = 0, kOuter = 0, gInner = 0, gOuter = 0;
+    Vec3d estimateAxis = axis;
+    if (visible_) {
+      Vec3d innerPoint = centre, outerPoint = centre;
+      const Factors fi = visibleFactors(inner, up, &innerPoint);
+      const Factors fo = inner == outer ? fi : visibleFactors(outer, up, &outerPoint);
+      if (!(fo.area > 0)) {
+        c.lower = c.upper = c.estimate = 0;  // wholly hidden
+        c.gapDominates = false;
+        return;
+      }
+      kInner = fi.k;
+      kOuter = fo.k;
+      gInner = fi.g;
+      gOuter = fo.g;
+      estimateAxis = normalize(x_ - (fi.area > 0 ? innerPoint : outerPoint));
+    } else {
+      kInner = factorK(inner, up);
+      kOuter = inner == outer ? kInner : factorK(outer, up);
+      gInner = factorG(inner);
+      gOuter = inner == outer ? gInner : factorG(outer);
+    }
     const double lowerK = intensity.least * kInner, upperK = intensity.greatest * kOuter;
     const double lowerG = radiance.least * gInner;
     const double upperG = std::isfinite(radiance.greatest) ? radiance.greatest * gOuter : kInfinity;
@@ -154,10 +244,8 @@ class OpeningCubature {
     // The estimate: the integrand's value in the cell's direction times the
     // cell's factor (interpolated by area between the two polygons), in the
     // basis whose interval is the narrower; clamped into the interval.
-    const double innerArea = polygonArea(inner), outerArea = polygonArea(outer);
-    const double s = outerArea > innerArea ? (area - innerArea) / (outerArea - innerArea) : 0;
-    const double iAxis = distribution_.intensity(axis);
-    const double cosAxis = std::abs(axis.z);
+    const double iAxis = distribution_.intensity(estimateAxis);
+    const double cosAxis = std::abs(estimateAxis.z);
     double estimate = iAxis * (kInner + s * (kOuter - kInner));
     if (upperG - lowerG < upperK - lowerK && cosAxis > 0)
       estimate = iAxis / cosAxis * (gInner + s * (gOuter - gInner));
@@ -211,9 +299,34 @@ class OpeningCubature {
     return polygonFactor(reversed, faceNormal_, x_, n_);
   }
 
+  // The polygon's part inside the visible pieces: its factors K and G, its
+  // area, and a point of it for the estimate's direction (the parts' vertex
+  // means weighted by their areas), through `centroid`.
+  struct Factors {
+    double k = 0, g = 0, area = 0;
+  };
+  Factors visibleFactors(const std::vector<Vec3d>& polygon, const Vec3d& up,
+                         Vec3d* centroid) const {
+    Factors f;
+    Vec3d moment{0, 0, 0};
+    for (const std::vector<Vec3d>& part : clippedParts(polygon, *visible_)) {
+      f.k += factorK(part, up);
+      f.g += factorG(part);
+      const double a = polygonArea(part);
+      Vec3d c{0, 0, 0};
+      for (const Vec3d& v : part)
+        c = c + v;
+      f.area += a;
+      moment = moment + (a / static_cast<double>(part.size())) * c;
+    }
+    if (centroid && f.area > 0) *centroid = moment / f.area;
+    return f;
+  }
+
   const PhotometricDistribution& distribution_;
   LuminousOpening opening_;
   Vec3d x_, n_, faceNormal_;
+  const std::vector<VisiblePiece>* visible_ = nullptr;
 };
 
 bool onOpening(const LuminousOpening& o, const Vec3d& x) {
@@ -281,8 +394,13 @@ double pointModelIrradiance(const LuminaireEmitter& luminaire, const Vec3d& x, c
          (d2 * std::sqrt(d2));
 }
 
-LuminaireIrradiance luminaireIrradiance(const LuminaireEmitter& luminaire, const Vec3d& x,
-                                        const Vec3d& n, const LuminaireSettings& settings) {
+namespace {
+
+// The cubature of sampling/luminaire.h, over the whole opening or over its
+// part inside `visible` (then never the point model).
+LuminaireIrradiance integrateOpening(const LuminaireEmitter& luminaire, const Vec3d& x,
+                                     const Vec3d& n, const LuminaireSettings& settings,
+                                     const std::vector<VisiblePiece>* visible) {
   ISOLUX_CHECK(luminaire.distribution != nullptr);
   ISOLUX_CHECK(settings.tolerance > 0 && settings.tolerance < 1);
   LuminaireIrradiance result;
@@ -294,7 +412,7 @@ LuminaireIrradiance luminaireIrradiance(const LuminaireEmitter& luminaire, const
   const Vec3d local = luminaire.frame.toLocal(x);
   if (onOpening(luminaire.opening, local)) return result;  // on the emitter: nothing
   const Vec3d normal = normalize(toLocalDirection(luminaire.frame, n));
-  const OpeningCubature cubature(luminaire, local, normal);
+  const OpeningCubature cubature(luminaire, local, normal, visible);
   const double perArea = luminaire.scale / luminaire.opening.area();
 
   // The first cells, then the widest cell halved until the widths sum to
@@ -315,7 +433,7 @@ LuminaireIrradiance luminaireIrradiance(const LuminaireEmitter& luminaire, const
   };
 
   // The far-field point model, where the first bound allows it.
-  if (settings.allowPointModel && met()) {
+  if (settings.allowPointModel && !visible && met()) {
     const double pointValue = pointModelIrradiance(luminaire, x, n);
     const double point = pointValue / perArea;
     if (point >= lower && point <= upper) {
@@ -355,6 +473,23 @@ LuminaireIrradiance luminaireIrradiance(const LuminaireEmitter& luminaire, const
   result.upper = upper * perArea;
   result.converged = met();
   return result;
+}
+
+}  // namespace
+
+LuminaireIrradiance luminaireIrradiance(const LuminaireEmitter& luminaire, const Vec3d& x,
+                                        const Vec3d& n, const LuminaireSettings& settings) {
+  return integrateOpening(luminaire, x, n, settings, nullptr);
+}
+
+LuminaireIrradiance visibleLuminaireIrradiance(const LuminaireEmitter& luminaire, const Vec3d& x,
+                                               const Vec3d& n,
+                                               std::span<const std::vector<Vec3d>> visible,
+                                               const LuminaireSettings& settings) {
+  ISOLUX_CHECK(luminaire.opening.shape != LuminousOpening::Shape::kPoint);
+  const std::vector<VisiblePiece> pieces = visiblePieces(visible);
+  if (pieces.empty()) return {};
+  return integrateOpening(luminaire, x, n, settings, &pieces);
 }
 
 void luminaireIrradianceBatch(const LuminaireEmitter& luminaire, std::span<const Vec3d> points,

@@ -61,6 +61,7 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "core/geometry.h"
 #include "core/vecmath.h"
@@ -109,6 +110,21 @@ struct LuminaireIrradiance {
 // E at x (normal n, unit) from the luminaire, unoccluded.
 LuminaireIrradiance luminaireIrradiance(const LuminaireEmitter& luminaire, const Vec3d& x,
                                         const Vec3d& n, const LuminaireSettings& settings = {});
+
+// E at x from the part of the opening inside `visible` alone: disjoint
+// convex polygons on the opening's plane, in the luminaire's frame (their z
+// is ignored), either orientation; they may reach beyond the opening (only
+// their part on it counts), e.g. the triangles of the visible region that
+// backprojection gives (solver/luminaire_light.h). The same cubature and
+// bound: each cell's exact factors K and G are those of its inner and outer
+// polygons' parts inside the pieces (the integrands are >= 0, so these
+// still bound the cell's visible part from below and above), its range of
+// directions the whole cell's. Never the point model. Not for a point
+// opening (CHECKed).
+LuminaireIrradiance visibleLuminaireIrradiance(const LuminaireEmitter& luminaire, const Vec3d& x,
+                                               const Vec3d& n,
+                                               std::span<const std::vector<Vec3d>> visible,
+                                               const LuminaireSettings& settings = {});
 
 // The same at many points, in parallel (TBB): out[i] at points[i], normals[i].
 void luminaireIrradianceBatch(const LuminaireEmitter& luminaire, std::span<const Vec3d> points,

@@ -14,7 +14,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(isolux_solver STATIC calculation_grid.cpp certified_minimum.cpp closed_shells.cpp direct.cpp direct_light.cpp element_direct.cpp
                                  element_footprints.cpp emitter_split.cpp enclosure.cpp face_mesh.cpp final_gather.cpp
-                                 indirect_field.cpp indirect_gather.cpp isolines.cpp indirect_refinement.cpp monte_carlo.cpp path_tracer.cpp progressive_shooting.cpp radiosity.cpp
+                                 indirect_field.cpp indirect_gather.cpp isolines.cpp indirect_refinement.cpp luminaire_light.cpp monte_carlo.cpp path_tracer.cpp progressive_shooting.cpp radiosity.cpp
                                  radiosity_dense.cpp radiosity_elements.cpp
                                  radiosity_visibility.cpp ray_scene.cpp refined_mesh.cpp ray_visibility.cpp
                                  shadow_segment.cpp shadowed_direct.cpp shot_occluders.cpp zones.cpp)

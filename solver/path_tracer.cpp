@@ -44,6 +44,24 @@ Vec3d cosineDirection(const Vec3d& n, double u1, double u2, double& cosine) {
   return r * std::cos(phi) * u + r * std::sin(phi) * v + cosine * n;
 }
 
+// A point uniform by area on a luminaire's opening, for two uniforms in
+// [0, 1): the rectangle's (u, v) directly, a disc's polar (r = R sqrt(u1));
+// a point opening is its centre.
+Vec3d openingPoint(const LuminaireEmitter& luminaire, double u1, double u2) {
+  const LuminousOpening& o = luminaire.opening;
+  switch (o.shape) {
+    case LuminousOpening::Shape::kRectangle:
+      return luminaire.frame.toWorld({(u1 - 0.5) * o.length, (u2 - 0.5) * o.width, 0});
+    case LuminousOpening::Shape::kDisc: {
+      const double r = 0.5 * o.length * std::sqrt(u1), phi = 2 * std::numbers::pi * u2;
+      return luminaire.frame.toWorld({r * std::cos(phi), r * std::sin(phi), 0});
+    }
+    case LuminousOpening::Shape::kPoint:
+      break;
+  }
+  return luminaire.frame.origin;
+}
+
 void addLight(std::array<double, 4>& to, const Rgb& light) {
   to[0] += light.r;
   to[1] += light.g;
@@ -86,8 +104,9 @@ struct PathTracer::Moments {
   }
 };
 
-PathTracer::PathTracer(std::vector<PathEmitter> emitters, std::span<const PathSurface> surfaces)
-    : rays_(buildScene(surfaces)) {
+PathTracer::PathTracer(std::vector<PathEmitter> emitters, std::span<const PathSurface> surfaces,
+                       std::vector<LuminaireEmitter> luminaires)
+    : luminaires_(std::move(luminaires)), rays_(buildScene(surfaces)) {
   for (const PathEmitter& e : emitters) {
     samplers_.emplace_back(e.shape);
     emitters_.push_back(e.radiance);
@@ -96,6 +115,11 @@ PathTracer::PathTracer(std::vector<PathEmitter> emitters, std::span<const PathSu
     reflectance_.push_back(s.reflectance);
     for (const Vec3d& p : s.vertices)
       sceneScale_ = std::max(sceneScale_, maxAbsComponent(p));
+  }
+  for (const LuminaireEmitter& l : luminaires_) {
+    ISOLUX_CHECK(l.distribution != nullptr);
+    const double extent = 0.5 * std::hypot(l.opening.length, l.opening.width);
+    sceneScale_ = std::max(sceneScale_, maxAbsComponent(l.frame.origin) + extent);
   }
 }
 
@@ -116,9 +140,11 @@ PathTracer::Moments PathTracer::traceChunk(const Vec3d& x0, const Vec3d& n0,
     paths.push_back({CounterRandom(settings.seed, pointIndex, first + k), x0, n0, grey(1)});
 
   // Each vertex uses 3 numbers per emitter, 2 for the bounce, 1 for the
-  // roulette, at counters of its own.
+  // roulette, then 2 per luminaire, at counters of its own (a scene without
+  // luminaires draws what it drew before they were sampled).
   const std::uint64_t emitters = samplers_.size();
-  const std::uint64_t perVertex = 3 * emitters + 3;
+  const std::uint64_t luminaires = luminaires_.size();
+  const std::uint64_t perVertex = 3 * emitters + 3 + 2 * luminaires;
   std::vector<ShadowRay> shadows;
   std::vector<std::uint8_t> blocked;
   struct Light {
@@ -153,6 +179,24 @@ PathTracer::Moments PathTracer::traceChunk(const Vec3d& x0, const Vec3d& n0,
         const double geometry = sampler.area() * cosX * cosY / r2;
         lights.push_back({p, path.throughput * emitters_[e] * geometry});
         shadows.push_back(cutShadowSegment(path.x, y, cosX, cosY, tolerance));
+      }
+      // Each luminaire: a point of its opening, I(w) cos(theta_x) / r^2
+      // (the header's estimator; the opening's pdf 1 / A cancels its area).
+      for (std::uint64_t l = 0; l < luminaires; ++l) {
+        const LuminaireEmitter& luminaire = luminaires_[l];
+        const std::uint64_t c = base + 3 * emitters + 3 + 2 * l;
+        const Vec3d y = openingPoint(luminaire, path.random.unit(c), path.random.unit(c + 1));
+        const Vec3d d = y - path.x;
+        const double r2 = lengthSquared(d), r = std::sqrt(r2);
+        const double cosX = dot(path.n, d) / r;
+        if (!(r2 > 0 && cosX > 0)) continue;
+        const Frame& f = luminaire.frame;
+        const Vec3d emitted{-dot(d, f.u), -dot(d, f.v), -dot(d, f.w)};
+        const double intensity = luminaire.scale * luminaire.distribution->intensity(emitted);
+        if (!(intensity > 0)) continue;
+        const double cosE = std::abs(dot(f.w, d)) / r;
+        lights.push_back({p, path.throughput * (intensity * cosX / r2)});
+        shadows.push_back(cutShadowSegment(path.x, y, cosX, cosE, tolerance));
       }
     }
     blocked.assign(shadows.size(), 0);

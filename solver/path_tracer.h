@@ -32,6 +32,20 @@
 // traced in fixed chunks whose sums are combined in chunk order, so results
 // do not depend on the number of threads.
 //
+// Luminaires (tabulated photometry, sampling/luminaire.h) are sampled by
+// next-event estimation too, once per vertex each: a point y uniform on the
+// luminous opening (area A; a point opening is a point light), whose
+// radiance towards x is L(w) = I(w) / (A |cos theta_e|), so that
+//   L A cos(theta_x) |cos theta_e| / r^2 = I(w) cos(theta_x) / r^2,
+// w the direction from y to x in the luminaire's frame, times the
+// luminaire's scale (multiplier x light loss factor), grey (the same in
+// every channel: the photometric scene's lx). The front face lights the
+// half-space below the opening, the back face the one above, as the
+// kernel's model says; the opening is not a surface: paths do not hit it
+// and it blocks nothing (a housing is the scene's geometry). Its shadow
+// ray is cut at y as at an emitter, with |cos theta_e| against the
+// opening's plane (a recessed opening lies in its ceiling's plane).
+//
 // Rays start on surfaces; Embree is single precision. Shadow rays follow
 // the direct reference's rule (shadowSegment). A bounce ray starts at
 // t = tolerance / max(cos, 1/16): off its own plane by the tolerance (1/16
@@ -45,6 +59,7 @@
 #include "core/colour.h"
 #include "core/vecmath.h"
 #include "sampling/emitter.h"
+#include "sampling/luminaire.h"
 #include "solver/monte_carlo.h"
 #include "solver/ray_scene.h"
 
@@ -87,9 +102,10 @@ struct PathEstimate {
 class PathTracer {
  public:
   // `surfaces` are everything a path can hit or a shadow ray be blocked by
-  // (emitters included, with their reflectance); `emitters` are sampled.
-  // Builds the Embree scene once.
-  PathTracer(std::vector<PathEmitter> emitters, std::span<const PathSurface> surfaces);
+  // (emitters included, with their reflectance); `emitters` and
+  // `luminaires` are sampled. Builds the Embree scene once.
+  PathTracer(std::vector<PathEmitter> emitters, std::span<const PathSurface> surfaces,
+             std::vector<LuminaireEmitter> luminaires = {});
 
   // The estimate at each point (normals.size() is points.size() or 1, unit
   // front normals). Point i uses the random streams of index i. In
@@ -99,6 +115,7 @@ class PathTracer {
                                        const PathTracerSettings& settings) const;
 
   std::size_t emitterCount() const { return emitters_.size(); }
+  std::size_t luminaireCount() const { return luminaires_.size(); }
 
  private:
   struct Moments;
@@ -107,7 +124,8 @@ class PathTracer {
                      std::uint64_t count, const PathTracerSettings& settings) const;
 
   std::vector<EmitterAreaSampler> samplers_;
-  std::vector<Rgb> emitters_;     // radiance per channel, one per sampler
+  std::vector<Rgb> emitters_;  // radiance per channel, one per sampler
+  std::vector<LuminaireEmitter> luminaires_;
   std::vector<Rgb> reflectance_;  // per surface
   RayScene rays_;
   double sceneScale_ = 0;  // m: the largest absolute coordinate of any surface

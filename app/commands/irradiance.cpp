@@ -68,8 +68,10 @@ plus interreflected), path traced.
                        within max(T E, F) of the exact field of its
                        interpolated table (a point where that takes more
                        than 1000000 cells of the opening is refused).
-                       Luminaires are evaluated only with --unoccluded for
-                       now (their shadows are not yet computed).
+                       Their shadows are exact as the emitters' (the
+                       visible part of the opening by backprojection, a
+                       point opening's hard shadow); --reference pathtrace
+                       samples them, --reference montecarlo refuses them.
   --floor F            the absolute allowance of that bound, lx, >= 0
                        (default 0.001): for points barely lit (the edge of
                        a beam), where a relative bound is costly
@@ -178,26 +180,28 @@ std::string formatTwoColumnCsv(const ReceiverPoints& points, const char* extra, 
   return out;
 }
 
-// The unoccluded light of the scene's luminaires, added to `total`, each
-// within `tolerance` (sampling/luminaire.h); a point where a luminaire's
+// The light of the scene's luminaires, added to `total`, each within
+// `tolerance` (sampling/luminaire.h), past the scene's surfaces unless
+// `unoccluded` (solver/luminaire_light.h); a point where a luminaire's
 // bound does not converge is refused, naming both.
 void addLuminaires(const Scene& scene, const ReceiverPoints& points, const std::string& pointsPath,
-                   double tolerance, double floor, std::vector<double>& total) {
+                   double tolerance, double floor, bool unoccluded, std::vector<double>& total) {
   LuminaireSettings settings;
   settings.tolerance = tolerance;
   settings.floor = floor;
   settings.maxCells = 1000000;
-  std::vector<LuminaireIrradiance> one(points.size());
-  for (const SceneLuminaire& luminaire : scene.luminaires) {
-    luminaireIrradianceBatch(luminaire.emitter(), points.positions, points.normals, settings, one);
+  const std::vector<std::vector<LuminaireIrradiance>> light =
+      luminaireIrradiances(scene, points.positions, points.normals, settings, unoccluded);
+  for (std::size_t l = 0; l < light.size(); ++l) {
     for (std::size_t i = 0; i < total.size(); ++i) {
-      if (!one[i].converged)
+      const LuminaireIrradiance& one = light[l][i];
+      if (!one.converged)
         throw InputError(pointsPath, "point " + std::to_string(i + 1),
-                         "the light of " + luminaire.place + " (" + scene.path +
+                         "the light of " + scene.luminaires[l].place + " (" + scene.path +
                              ") is not bounded within --tolerance " + std::to_string(tolerance) +
-                             " after " + std::to_string(one[i].cells) +
+                             " after " + std::to_string(one.cells) +
                              " cells of its opening (the point is too close to it?)");
-      total[i] += one[i].value;
+      total[i] += one.value;
     }
   }
 }
@@ -240,11 +244,10 @@ int runIrradiance(std::span<const std::string> args) {
   if (cylindrical && !scene.luminaires.empty())
     throw InputError(scenePath, scene.luminaires.front().place,
                      "luminaires are not included in --cylindrical yet");
-  if (!scene.luminaires.empty() &&
-      (reference.kind != ReferenceChoice::Kind::kNone || !arguments.flag("unoccluded")))
+  if (!scene.luminaires.empty() && reference.kind == ReferenceChoice::Kind::kMonteCarlo)
     throw InputError(scenePath, scene.luminaires.front().place,
-                     "luminaires are evaluated only by 'isolux irradiance --unoccluded', "
-                     "without --reference: they cast no shadows and are not path-traced");
+                     "luminaires are not sampled by --reference montecarlo; --reference "
+                     "pathtrace includes them (with --bounces 0: direct light only)");
   for (const char* option : {"tolerance", "floor"})
     if (scene.luminaires.empty() && arguments.value(option))
       throw UsageError(std::string("irradiance: --") + option +
@@ -279,7 +282,7 @@ int runIrradiance(std::span<const std::string> args) {
     return 0;
   }
   std::vector<double> values = sceneIrradiance(scene, points.positions, points.normals, unoccluded);
-  if (unoccluded) addLuminaires(scene, points, *pointsPath, tolerance, floor, values);
+  addLuminaires(scene, points, *pointsPath, tolerance, floor, unoccluded, values);
   output.write(formatIrradianceCsv(points, values));
   return 0;
 }

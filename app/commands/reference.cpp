@@ -11,7 +11,6 @@
 
 #include "app/arguments.h"
 #include "app/commands/commands.h"
-#include "app/luminaires_pending.h"
 #include "app/output.h"
 #include "app/path_trace_cli.h"
 #include "app/reference_points.h"
@@ -34,7 +33,9 @@ A reference for 'isolux compare': the total irradiance (direct plus
 diffusely interreflected light), path traced as 'isolux irradiance
 --reference pathtrace' does, at K deterministic stratified points on every
 receiver of the scene (the receivers of 'isolux solve': coplanar OBJ faces
-of one object and material merged), each with its receiver's id.
+of one object and material merged), each with its receiver's id. The
+scene's luminaires (tabulated photometry) are sampled on their luminous
+openings, with the direction-dependent radiance of docs/luminaires.md.
 
   SCENE.json                the scene (see docs/scene-format.md)
   --out REFERENCE.csv       the table, written atomically (required)
@@ -98,7 +99,6 @@ int runReference(std::span<const std::string> args) {
   const std::string inputs[] = {scenePath};
   checkNotAnInput(*outPath, inputs);
   const Scene scene = readScene(scenePath);
-  refuseLuminaires(scene, "reference");
   const std::vector<Receiver> receivers = receiversOf(scene);
   CommandOutput output(outPath);
 

@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/app/cli_fixture.h"
 #include "tests/io/photometry_files.h"
@@ -74,10 +77,10 @@ TEST_F(LuminaireCli, CommandsWithoutLuminairesRefuseThem) {
   write("scene.json", kScene);
   write("points.csv", "x,y,z,nx,ny,nz\n1,2,0,0,0,1\n");
   const std::string place = "scene.json: luminaire 'L1' (luminaires[0]): ";
-  expectRefused("irradiance scene.json --points points.csv",
-                place + "luminaires are evaluated only by 'isolux irradiance --unoccluded'");
   expectRefused("irradiance scene.json --points points.csv --reference montecarlo",
-                place + "luminaires are evaluated only");
+                place +
+                    "luminaires are not sampled by --reference montecarlo; --reference "
+                    "pathtrace includes them");
   expectRefused("solve scene.json --out out", place + "'isolux solve' does not yet include");
   expectRefused("line scene.json --from 0,0,0 --to 1,0,0 --normal 0,0,1 --unoccluded",
                 place + "'isolux line' does not yet include");
@@ -90,6 +93,73 @@ TEST_F(LuminaireCli, CommandsWithoutLuminairesRefuseThem) {
     "photometry": "files/lambert.ies", "position": [0, 0, 2]}]})");
   expectRefused("irradiance radiometric.json --points points.csv --unoccluded",
                 "radiometric.json: top level: luminaires need \"units\": \"photometric\"");
+}
+
+// Without --unoccluded: a plate under half the opening darkens the point
+// under it, and leaves a point it does not shadow as --unoccluded gives it
+// (the floor through the points blocks nothing).
+TEST_F(LuminaireCli, IrradianceCastsTheLuminairesShadows) {
+  write("scene.json", R"({"isolux": 2, "units": "photometric",
+  "surfaces": [{"name": "floor", "vertices": [[-5,-5,0],[5,-5,0],[5,5,0],[-5,5,0]]},
+               {"name": "plate", "vertices": [[0,0,2],[1,0,2],[1,4,2],[0,4,2]]}],
+  "luminaires": [{"name": "L1", "photometry": "files/lambert.ies", "position": [1, 2, 2.5]}]})");
+  write("points.csv", "x,y,z,nx,ny,nz\n1,2,0,0,0,1\n4,2,0,0,0,1\n");
+  const Result shadowed = run("irradiance scene.json --points points.csv --tolerance 1e-4");
+  const Result open =
+      run("irradiance scene.json --points points.csv --unoccluded --tolerance 1e-4");
+  ASSERT_EQ(shadowed.status, 0) << shadowed.err;
+  ASSERT_EQ(open.status, 0) << open.err;
+  const auto s = cli_testing::parseResultCsv(false, shadowed.out);
+  const auto o = cli_testing::parseResultCsv(false, open.out);
+  // Under the opening's middle: the plate x in [0, 1] hides the half x < 1
+  // of the (Lambertian, symmetric) opening, and half the light.
+  EXPECT_NEAR(s[0][6], 0.5 * o[0][6], 1e-3 * o[0][6]);
+  EXPECT_EQ(s[1][6], o[1][6]);
+}
+
+// `isolux reference` path-traces the luminaires: on the floor under the
+// Lambertian opening, the reference's direct part agrees with the exact
+// value within 4 standard errors.
+TEST_F(LuminaireCli, ReferenceTracesTheLuminaires) {
+  write("scene.json", kScene);
+  const Result r = run("reference scene.json --out ref.csv --points-per-surface 4 --samples 4000");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // surface_id,x,y,z,nx,ny,nz,E,E_standard_error,E_direct,E_direct_standard_error,...
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(read("ref.csv"));
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      EXPECT_EQ(line.rfind("surface_id,x,y,z,nx,ny,nz,E,E_standard_error,E_direct,", 0), 0u);
+      header = false;
+      continue;
+    }
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ','))
+      row.push_back(std::stod(field));
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 4u);
+  std::string points = "x,y,z,nx,ny,nz\n";
+  for (const auto& row : rows) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", row[1], row[2],
+                  row[3], row[4], row[5], row[6]);
+    points += buffer;
+  }
+  write("points.csv", points);
+  const Result exact = run("irradiance scene.json --points points.csv --tolerance 1e-4");
+  ASSERT_EQ(exact.status, 0) << exact.err;
+  const auto e = cli_testing::parseResultCsv(false, exact.out);
+  ASSERT_EQ(e.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_GT(rows[i][9], 0);
+    EXPECT_LT(std::abs(rows[i][9] - e[i][6]), 4 * rows[i][10] + 1e-3 * e[i][6]) << i;
+  }
 }
 
 TEST_F(LuminaireCli, InfoListsTheLuminaires) {
