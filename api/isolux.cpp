@@ -232,7 +232,21 @@ std::vector<double> irradiance(const Scene& scene, std::span<const Vec3> positio
   return translated([&] {
     const std::vector<Vec3d> p = points(positions, "points");
     const std::vector<Vec3d> n = unitNormals(normals, p.size());
-    return sceneIrradiance(scene.impl().scene, p, n, options.unoccluded);
+    if (!(options.tolerance > 0 && options.tolerance < 1))
+      throw UsageError("irradiance: tolerance: must be in (0, 1) (0.001 is 0.1%), got " +
+                       number(options.tolerance));
+    if (!(options.floor >= 0))
+      throw UsageError("irradiance: floor: must be >= 0 (lx), got " + number(options.floor));
+    const isolux::Scene& s = scene.impl().scene;
+    const PointIrradiance e =
+        pointIrradiance(s, p, n, options.unoccluded, options.tolerance, options.floor);
+    if (e.unbounded)
+      throw InputError("", "points[" + std::to_string(e.unbounded->point) + "]",
+                       "the light of " + s.luminaires[e.unbounded->luminaire].place + " (" +
+                           s.path + ") is not bounded within tolerance " +
+                           number(options.tolerance) + " after " +
+                           std::to_string(e.unbounded->cells) + " cells of its opening");
+    return e.values;
   });
 }
 
@@ -243,6 +257,10 @@ std::vector<CylindricalValue> cylindricalIrradiance(const Scene& scene,
   return translated([&] {
     const std::vector<Vec3d> p = points(positions, "points");
     const std::vector<Vec3d> a = unitNormals(axes, p.size());
+    const isolux::Scene& s = scene.impl().scene;
+    if (!s.luminaires.empty())
+      throw InputError(s.path, s.luminaires.front().place,
+                       "luminaires are not included in the cylindrical irradiance yet");
     std::vector<CylindricalValue> out;
     for (const CylindricalIrradiance& e :
          isolux::cylindricalIrradiance(scene.impl().scene, p, a, options.unoccluded))

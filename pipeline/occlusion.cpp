@@ -147,6 +147,27 @@ std::vector<std::vector<LuminaireIrradiance>> luminaireIrradiances(
   return out;
 }
 
+PointIrradiance pointIrradiance(const Scene& scene, std::span<const Vec3d> positions,
+                                std::span<const Vec3d> normals, bool unoccluded, double tolerance,
+                                double floor) {
+  PointIrradiance out;
+  out.values = sceneIrradiance(scene, positions, normals, unoccluded);
+  LuminaireSettings settings;
+  settings.tolerance = tolerance;
+  settings.floor = floor;
+  settings.maxCells = kPointLuminaireCells;
+  const std::vector<std::vector<LuminaireIrradiance>> light =
+      luminaireIrradiances(scene, positions, normals, settings, unoccluded);
+  for (std::size_t l = 0; l < light.size(); ++l) {
+    for (std::size_t i = 0; i < out.values.size(); ++i) {
+      const LuminaireIrradiance& one = light[l][i];
+      if (!one.converged && !out.unbounded) out.unbounded = {{l, i, one.cells}};
+      out.values[i] += one.value;
+    }
+  }
+  return out;
+}
+
 namespace {
 
 // The nodes in [0, 2 pi) of `panels` equal panels of the 8-point

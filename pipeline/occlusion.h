@@ -1,6 +1,7 @@
 // The occlusion rule shared by the commands that evaluate direct light.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -41,6 +42,24 @@ std::vector<double> sceneIrradiance(const Scene& scene, std::span<const Vec3d> p
 std::vector<std::vector<LuminaireIrradiance>> luminaireIrradiances(
     const Scene& scene, std::span<const Vec3d> positions, std::span<const Vec3d> normals,
     const LuminaireSettings& settings, bool unoccluded);
+
+// What `isolux irradiance` (and the library's irradiance) reports at
+// points: sceneIrradiance plus the light of every luminaire
+// (luminaireIrradiances with `tolerance` and `floor`, at most
+// kPointLuminaireCells cells of an opening per point), added luminaire by
+// luminaire. `unbounded` is the first point, luminaire by luminaire, whose
+// bound did not converge (the caller refuses it, naming the point its way).
+inline constexpr std::size_t kPointLuminaireCells = 1000000;
+struct PointIrradiance {
+  std::vector<double> values;  // W/m^2 (lx)
+  struct Unbounded {
+    std::size_t luminaire = 0, point = 0, cells = 0;
+  };
+  std::optional<Unbounded> unbounded;
+};
+PointIrradiance pointIrradiance(const Scene& scene, std::span<const Vec3d> positions,
+                                std::span<const Vec3d> normals, bool unoccluded, double tolerance,
+                                double floor);
 
 // The cylindrical irradiance at each point (EN 12464-1's cylindrical
 // illuminance for a photometric scene): the mean of the direct irradiance

@@ -244,15 +244,19 @@ PYBIND11_MODULE(isolux, m) {
 
   m.def(
       "irradiance",
-      [](const api::Scene& scene, const Array& points, const Array& normals, bool unoccluded) {
+      [](const api::Scene& scene, const Array& points, const Array& normals, bool unoccluded,
+         double tolerance, double floor) {
         const std::vector<api::Vec3> p = vectors(points, "points");
         const std::vector<api::Vec3> n = vectors(normals, "normals");
-        return asArray(interruptible([&] { return api::irradiance(scene, p, n, {unoccluded}); }));
+        return asArray(interruptible([&] {
+          return api::irradiance(scene, p, n, {unoccluded, tolerance, floor});
+        }));
       },
       py::arg("scene"), py::arg("points"), py::arg("normals"), py::kw_only(),
-      py::arg("unoccluded") = false,
+      py::arg("unoccluded") = false, py::arg("tolerance") = 0.01, py::arg("floor") = 0.001,
       "The direct irradiance at each point (N, 3) with its front normal (N, 3), as "
-      "`isolux irradiance` computes it; unoccluded: no visibility.");
+      "`isolux irradiance` computes it; unoccluded: no visibility; tolerance and floor (lx): "
+      "the bound of the luminaires' light.");
 
   m.def(
       "cylindrical_irradiance",

@@ -22,7 +22,6 @@
 #include "io/scene.h"
 #include "pipeline/occlusion.h"
 #include "sampling/irradiance.h"
-#include "sampling/luminaire.h"
 
 namespace isolux {
 
@@ -180,32 +179,6 @@ std::string formatTwoColumnCsv(const ReceiverPoints& points, const char* extra, 
   return out;
 }
 
-// The light of the scene's luminaires, added to `total`, each within
-// `tolerance` (sampling/luminaire.h), past the scene's surfaces unless
-// `unoccluded` (solver/luminaire_light.h); a point where a luminaire's
-// bound does not converge is refused, naming both.
-void addLuminaires(const Scene& scene, const ReceiverPoints& points, const std::string& pointsPath,
-                   double tolerance, double floor, bool unoccluded, std::vector<double>& total) {
-  LuminaireSettings settings;
-  settings.tolerance = tolerance;
-  settings.floor = floor;
-  settings.maxCells = 1000000;
-  const std::vector<std::vector<LuminaireIrradiance>> light =
-      luminaireIrradiances(scene, points.positions, points.normals, settings, unoccluded);
-  for (std::size_t l = 0; l < light.size(); ++l) {
-    for (std::size_t i = 0; i < total.size(); ++i) {
-      const LuminaireIrradiance& one = light[l][i];
-      if (!one.converged)
-        throw InputError(pointsPath, "point " + std::to_string(i + 1),
-                         "the light of " + scene.luminaires[l].place + " (" + scene.path +
-                             ") is not bounded within --tolerance " + std::to_string(tolerance) +
-                             " after " + std::to_string(one.cells) +
-                             " cells of its opening (the point is too close to it?)");
-      total[i] += one.value;
-    }
-  }
-}
-
 }  // namespace
 
 int runIrradiance(std::span<const std::string> args) {
@@ -281,9 +254,18 @@ int runIrradiance(std::span<const std::string> args) {
         [&](std::size_t i) { return e[i].estimatedError; }));
     return 0;
   }
-  std::vector<double> values = sceneIrradiance(scene, points.positions, points.normals, unoccluded);
-  addLuminaires(scene, points, *pointsPath, tolerance, floor, unoccluded, values);
-  output.write(formatIrradianceCsv(points, values));
+  const PointIrradiance e =
+      pointIrradiance(scene, points.positions, points.normals, unoccluded, tolerance, floor);
+  if (e.unbounded) {
+    // A point where a luminaire's bound does not converge is refused, naming both.
+    const PointIrradiance::Unbounded& u = *e.unbounded;
+    throw InputError(*pointsPath, "point " + std::to_string(u.point + 1),
+                     "the light of " + scene.luminaires[u.luminaire].place + " (" + scene.path +
+                         ") is not bounded within --tolerance " + std::to_string(tolerance) +
+                         " after " + std::to_string(u.cells) +
+                         " cells of its opening (the point is too close to it?)");
+  }
+  output.write(formatIrradianceCsv(points, e.values));
   return 0;
 }
 

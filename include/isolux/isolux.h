@@ -103,11 +103,18 @@ class Scene {
 // sum over the scene's emitters, exactly as `isolux irradiance` computes
 // it: with `unoccluded`, each emitter's closed form, no visibility (the
 // caller's word that nothing blocks light); else each point sees exactly
-// the visible part of each emitter. The scene's luminaires (tabulated
-// photometry) are not included. Throws Error(kInput) for a point or
-// normal that is not finite, or a zero normal, naming its index.
+// the visible part of each emitter; plus the light of the scene's
+// luminaires (tabulated photometry, docs/luminaires.md), each within
+// max(tolerance E, floor) of its table's exact field, with exact shadows
+// unless `unoccluded`. Throws Error(kInput) for a point or normal that is
+// not finite, or a zero normal, naming its index, and for a point where a
+// luminaire's bound does not converge; Error(kUsage) for a tolerance
+// outside (0, 1) or a negative floor (`isolux irradiance`'s --tolerance and
+// --floor; here they are not refused for a scene without luminaires).
 struct IrradianceOptions {
   bool unoccluded = false;
+  double tolerance = 0.01;  // relative, of the luminaires' light
+  double floor = 0.001;     // lx, the absolute allowance of that bound
 };
 std::vector<double> irradiance(const Scene& scene, std::span<const Vec3> points,
                                std::span<const Vec3> normals,
@@ -118,7 +125,8 @@ std::vector<double> irradiance(const Scene& scene, std::span<const Vec3> points,
 // --cylindrical` computes it: the mean of the exact direct irradiance on
 // the planes that contain the axis, by a composite Gauss-Legendre rule over
 // their directions; `estimatedError` is its difference from a rule of half
-// as many panels.
+// as many panels. A scene with luminaires is refused (Error(kInput)), as
+// the command refuses it; `tolerance` and `floor` are not used.
 struct CylindricalValue {
   double value = 0;
   double estimatedError = 0;

@@ -52,6 +52,29 @@ def test_irradiance_is_the_commands_bit_for_bit(tmp_path, unoccluded):
     assert np.array_equal(values, read_e(tmp_path / "e.csv"))
 
 
+def test_irradiance_with_a_luminaire_is_the_commands(tmp_path):
+    # A type C table with upward light behind a plate that shadows part of it.
+    (tmp_path / "panel.ies").write_text(
+        "IESNA:LM-63-2002\n[TEST] isolux python test\nTILT=NONE\n"
+        "1 -1 1 5 3 1 2 0.3 0.6 0\n1 1 40\n0 45 90 135 180\n0 90 180\n"
+        "1000 800 300 100 50\n1000 700 200 80 50\n1000 600 150 60 50\n")
+    (tmp_path / "scene.json").write_text(
+        '{"isolux": 2, "units": "photometric", "surfaces": ['
+        '{"name": "floor", "vertices": [[-3,-3,0],[3,-3,0],[3,3,0],[-3,3,0]]},'
+        '{"name": "plate", "vertices": [[-1,-1,1.5],[0.1,-1,1.5],[0.1,1,1.5],[-1,1,1.5]]}],'
+        '"luminaires": [{"name": "L1", "photometry": "panel.ies", "position": [0, 0, 2]}]}')
+    scene = isolux.Scene.read(str(tmp_path / "scene.json"))
+    points = np.array([[-1.5 + 0.5 * i, 0.2, 0.0] for i in range(7)])
+    normals = np.tile([0.0, 0.0, 1.0], (len(points), 1))
+    values = isolux.irradiance(scene, points, normals, tolerance=0.002, floor=0.0)
+    write_points(tmp_path / "p.csv", points, normals)
+    r = run("irradiance", "scene.json", "--points", "p.csv", "--out", "e.csv",
+            "--tolerance", "0.002", "--floor", "0", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert np.array_equal(values, read_e(tmp_path / "e.csv"))
+    assert values[3] < isolux.irradiance(scene, points, normals, unoccluded=True)[3]
+
+
 def test_cylindrical_irradiance_is_the_commands(tmp_path):
     scene = isolux.Scene.read(BOX)
     points, _ = floor_points()

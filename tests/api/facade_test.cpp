@@ -247,4 +247,52 @@ TEST_F(Facade, CancelStopsASolve) {
   EXPECT_NO_THROW(api::solve(scene, options));
 }
 
+// A scene with a luminaire (a 0.6 x 0.3 m opening, a type C table with
+// upward light) and a plate that shadows part of it: the library's
+// irradiance is the command's, bit for bit, with shadows and without, at
+// the default bound and a tighter one; the cylindrical irradiance refuses
+// the luminaire as the command does.
+TEST_F(Facade, LuminaireIrradianceIsTheCommandsBitForBit) {
+  write("panel.ies",
+        "IESNA:LM-63-2002\n[TEST] isolux facade test\nTILT=NONE\n"
+        "1 -1 1 5 3 1 2 0.3 0.6 0\n1 1 40\n0 45 90 135 180\n0 90 180\n"
+        "1000 800 300 100 50\n1000 700 200 80 50\n1000 600 150 60 50\n");
+  write("scene.json", R"({"isolux": 2, "units": "photometric",
+    "surfaces": [{"name": "floor", "vertices": [[-3,-3,0],[3,-3,0],[3,3,0],[-3,3,0]]},
+                 {"name": "plate", "vertices": [[-1,-1,1.5],[0.1,-1,1.5],[0.1,1,1.5],[-1,1,1.5]]}],
+    "luminaires": [{"name": "L1", "photometry": "panel.ies", "position": [0, 0, 2]}]})");
+  std::vector<api::Vec3> points;
+  for (int i = 0; i < 7; ++i)
+    points.push_back({-1.5 + 0.5 * i, 0.2, 0.0});
+  const std::vector<api::Vec3> normals(points.size(), {0, 0, 1});
+  write("points.csv", pointsCsv(points));
+  const api::Scene scene = api::Scene::read((dir / "scene.json").string());
+  for (const bool unoccluded : {false, true}) {
+    for (const double tolerance : {0.01, 0.002}) {
+      const auto r = run("irradiance scene.json --points points.csv --out e.csv --tolerance " +
+                         std::to_string(tolerance) + (unoccluded ? " --unoccluded" : ""));
+      ASSERT_EQ(r.status, 0) << r.err;
+      const std::vector<double> values =
+          api::irradiance(scene, points, normals, {unoccluded, tolerance});
+      const auto rows = parseResultCsv(false, read("e.csv"));
+      ASSERT_EQ(rows.size(), values.size());
+      for (std::size_t i = 0; i < values.size(); ++i)
+        EXPECT_EQ(values[i], rows[i][6]) << unoccluded << " " << tolerance << " point " << i;
+    }
+  }
+  // The plate darkens the floor under the opening.
+  EXPECT_LT(api::irradiance(scene, points, normals)[3],
+            api::irradiance(scene, points, normals, {true})[3]);
+  expectError([&] { api::cylindricalIrradiance(scene, points, normals); }, api::Error::Kind::kInput,
+              (dir / "scene.json").string() +
+                  ": luminaire 'L1' (luminaires[0]): luminaires are not included in the "
+                  "cylindrical irradiance yet");
+  expectError(
+      [&] {
+        api::irradiance(scene, points, normals, {false, 1.5});
+      },
+      api::Error::Kind::kUsage,
+      "irradiance: tolerance: must be in (0, 1) (0.001 is 0.1%), got 1.5");
+}
+
 }  // namespace

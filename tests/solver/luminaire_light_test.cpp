@@ -211,6 +211,74 @@ TEST(LuminaireLight, UnblockedIsTheKernelAndCoveredIsDark) {
   }
 }
 
+// An opening recessed in a ceiling (in the ceiling's own plane, the
+// ceiling one polygon over it): the ceiling blocks none of its light, in
+// the kernel (backprojection ignores occluders in the opening's plane) and
+// in the path tracer (the shadow ray is cut before the opening's plane).
+TEST(LuminaireLight, ARecessedOpeningIsNotShadowedByItsCeiling) {
+  const LuminaireEmitter luminaire{distributionOf(asymmetricTable()),
+                                   luminaireFrame({0, 0, 2.5}, {0, 0, -1}, 10),
+                                   {LuminousOpening::Shape::kRectangle, 0.6, 0.3},
+                                   1};
+  // Facing down, into the room.
+  const std::vector<Vec3d> ceiling = {{-3, -3, 2.5}, {-3, 3, 2.5}, {3, 3, 2.5}, {3, -3, 2.5}};
+  const OccluderSet occluders = occludersOf({ceiling});
+  const PathTracer tracer({}, std::vector<PathSurface>{{ceiling, grey(0)}}, {luminaire});
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Vec3d> points, normals;
+  for (int k = 0; k < 8; ++k) {
+    points.push_back({-1 + 2 * unit(rng), -1 + 2 * unit(rng), 1 + unit(rng)});
+    normals.push_back(normalize(Vec3d{0, 0, 1} + 0.4 * randomUnit(rng)));
+  }
+  PathTracerSettings settings{20000, 2};
+  settings.maxBounces = 0;
+  const std::vector<PathEstimate> traced = tracer.irradiance(points, normals, settings);
+  const LuminaireSettings bound{0.02, 2000000, 1e-9, true};
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    SCOPED_TRACE(::testing::Message() << points[i]);
+    const OccludedLuminaireIrradiance e =
+        occludedLuminaireIrradiance(luminaire, points[i], normals[i], occluders, bound);
+    const LuminaireIrradiance open = luminaireIrradiance(luminaire, points[i], normals[i], bound);
+    EXPECT_EQ(e.visibility, Visibility::kFull);
+    EXPECT_EQ(e.light.value, open.value);
+    const PathPart& direct = traced[i].direct;
+    EXPECT_GT(direct.luminance, 0);
+    EXPECT_LE(std::abs(direct.luminance - open.value),
+              4 * direct.luminanceError + (open.upper - open.lower));
+  }
+}
+
+// A point in the opening's own plane sees it edge-on: lit only through a
+// normal with a part in that plane, and then refused when an occluder may
+// block that light (not silently unshadowed); facing straight down it gets
+// nothing, occluders or not.
+TEST(LuminaireLight, EdgeOnPointsWithOccludersAreRefused) {
+  const LuminaireEmitter luminaire{distributionOf(asymmetricTable()),
+                                   luminaireFrame({0, 0, 2.5}, {0, 0, -1}, 0),
+                                   {LuminousOpening::Shape::kRectangle, 0.6, 0.3},
+                                   1};
+  const OccluderSet occluders =
+      occludersOf({{{0.6, -1, 2}, {0.6, 1, 2}, {0.6, 1, 3}, {0.6, -1, 3}}});
+  const Vec3d x{1, 0, 2.5};
+  EXPECT_THROW(occludedLuminaireIrradiance(luminaire, x, {-1, 0, 0}, occluders, {}, 3),
+               UnsupportedOcclusion);
+  try {
+    occludedLuminaireIrradiance(luminaire, x, {-1, 0, 0}, occluders, {}, 3);
+  } catch (const UnsupportedOcclusion& e) {
+    EXPECT_EQ(e.emitter, 3);
+  }
+  const OccludedLuminaireIrradiance down =
+      occludedLuminaireIrradiance(luminaire, x, {0, 0, -1}, occluders, {});
+  EXPECT_EQ(down.light.value, 0);
+  EXPECT_EQ(down.light.upper, 0);
+  // Without occluders the edge-on light is the kernel's (finite, > 0).
+  const OccludedLuminaireIrradiance open =
+      occludedLuminaireIrradiance(luminaire, x, {-1, 0, 0}, OccluderSet(), {});
+  EXPECT_GT(open.light.value, 0);
+  EXPECT_EQ(open.light.value, luminaireIrradiance(luminaire, x, {-1, 0, 0}).value);
+}
+
 // A point opening: a hard shadow, one visibility test per point, the same
 // as the path tracer's shadow ray away from the shadow's edge.
 TEST(LuminaireLight, PointOpeningCastsTheHardShadow) {
