@@ -117,6 +117,24 @@ TEST_F(LuminaireCli, IrradianceCastsTheLuminairesShadows) {
   EXPECT_EQ(s[1][6], o[1][6]);
 }
 
+// A point in the opening's own plane, lit edge-on (an isotropic table
+// emits along the plane) past a wall that may block that light: refused,
+// naming the luminaire, rather than left unshadowed.
+TEST_F(LuminaireCli, EdgeOnLightPastAnOccluderIsRefused) {
+  write("files/iso.ies", testing::iesText(testing::tabulate(PhotometricType::kC, {0}, {0, 90, 180},
+                                                            [](double, double) { return 500.0; }),
+                                          {}));
+  write("scene.json", R"({"isolux": 2, "units": "photometric",
+  "surfaces": [{"name": "wall", "vertices": [[2,0,2],[2,4,2],[2,4,3],[2,0,3]]}],
+  "luminaires": [{"name": "L1", "photometry": "files/iso.ies", "position": [1, 2, 2.5],
+                  "opening": {"shape": "rectangle", "size": [0.6, 0.3]}}]})");
+  write("points.csv", "x,y,z,nx,ny,nz\n3,2,2.5,-1,0,0\n");
+  expectRefused("irradiance scene.json --points points.csv",
+                "scene.json: luminaire 'L1' (luminaires[0]): lights a point in its opening's own "
+                "plane that another surface may shadow");
+  EXPECT_EQ(run("irradiance scene.json --points points.csv --unoccluded").status, 0);
+}
+
 // `isolux reference` path-traces the luminaires: on the floor under the
 // Lambertian opening, the reference's direct part agrees with the exact
 // value within 4 standard errors.
