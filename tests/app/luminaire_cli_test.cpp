@@ -135,6 +135,68 @@ TEST_F(LuminaireCli, EdgeOnLightPastAnOccluderIsRefused) {
   EXPECT_EQ(run("irradiance scene.json --points points.csv --unoccluded").status, 0);
 }
 
+// End to end: a tilted disc luminaire with upward light and a point one
+// over a floor with a table between them: the exact shadowed irradiance
+// (to 1%) against the path tracer's direct light (--bounces 0) within 4
+// standard errors plus the bound, points under the table in the disc's
+// umbra lit by the point light alone, exactly.
+TEST_F(LuminaireCli, ShadowedIrradianceAgreesWithThePathTracer) {
+  write("files/up.ies",
+        testing::iesText(testing::tabulate(PhotometricType::kC, testing::angleRange(0, 180, 45),
+                                           testing::angleRange(0, 180, 10),
+                                           [](double c, double g) {
+                                             const double s = 1 + 0.5 * std::cos(g * testing::kDeg);
+                                             const double l = 1 + 0.6 *
+                                                                      std::sin(g * testing::kDeg) *
+                                                                      std::cos(c * testing::kDeg);
+                                             return 900 * s * s * l * l;
+                                           }),
+                         {}));
+  write("scene.json", R"({"isolux": 2, "units": "photometric",
+  "surfaces": [{"name": "floor", "vertices": [[-3,-3,0],[3,-3,0],[3,3,0],[-3,3,0]]},
+    {"name": "table", "vertices": [[-0.8,-0.5,0.75],[0.3,-0.5,0.75],[0.3,0.6,0.75],[-0.8,0.6,0.75]]},
+    {"name": "under", "vertices": [[-0.8,-0.5,0.75],[-0.8,0.6,0.75],[0.3,0.6,0.75],[0.3,-0.5,0.75]]}],
+  "luminaires": [{"name": "D", "photometry": "files/up.ies", "position": [0.2, 0.1, 2.2],
+    "aim": [0.1, 0, -1], "spin_degrees": 20, "opening": {"shape": "disc", "size": 0.4}},
+    {"name": "P", "photometry": "files/up.ies", "position": [-1, -1, 2], "opening": {"shape": "point"}}]})");
+  std::string points = "x,y,z,nx,ny,nz\n";
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      points +=
+          std::to_string(-1.2 + 0.6 * i) + "," + std::to_string(-1.2 + 0.6 * j) + ",0,0,0,1\n";
+  write("points.csv", points);
+  const Result exact = run("irradiance scene.json --points points.csv --out exact.csv");
+  ASSERT_EQ(exact.status, 0) << exact.err;
+  const Result traced =
+      run("irradiance scene.json --points points.csv --reference pathtrace --bounces 0 --samples "
+          "40000 --out traced.csv");
+  ASSERT_EQ(traced.status, 0) << traced.err;
+  const auto e = cli_testing::parseResultCsv(false, read("exact.csv"));
+  // x,y,z,nx,ny,nz,E,E_standard_error,E_direct,E_direct_standard_error,...
+  std::istringstream in(read("traced.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::size_t i = 0;
+  int deterministic = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ','))
+      row.push_back(std::stod(field));
+    ASSERT_LT(i, e.size());
+    const double value = e[i][6], direct = row[8], error = row[9];
+    EXPECT_LE(std::abs(direct - value), 4 * error + 0.01 * value) << "point " << i;
+    if (error == 0) {
+      EXPECT_NEAR(direct, value, 1e-12 * value) << "point " << i;
+      ++deterministic;
+    }
+    ++i;
+  }
+  EXPECT_EQ(i, e.size());
+  EXPECT_GE(deterministic, 1);  // under the table: the point light alone
+}
+
 // `isolux reference` path-traces the luminaires: on the floor under the
 // Lambertian opening, the reference's direct part agrees with the exact
 // value within 4 standard errors.
