@@ -1,6 +1,7 @@
 // The occlusion rule shared by the commands that evaluate direct light.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -26,9 +27,39 @@ DirectLight directLightOf(const Scene& scene, std::vector<int>* emitterSurfaces 
 // each emitter's exact closed form with `unoccluded` (the user's word that
 // nothing blocks light), else each point seeing exactly the visible part
 // of each emitter (directLightOf; InputErrors as withSceneErrors below).
-// The scene's luminaires are not included.
+// The scene's luminaires are not included (luminaireIrradiances below).
 std::vector<double> sceneIrradiance(const Scene& scene, std::span<const Vec3d> positions,
                                     std::span<const Vec3d> normals, bool unoccluded);
+
+// The direct light of each of the scene's luminaires (tabulated
+// photometry) at each point, out[luminaire][point], each within `settings`'
+// bound (sampling/luminaire.h; a point whose bound did not converge has
+// `converged` false): with `unoccluded` the kernel alone, else past every
+// polygon surface as sceneIrradiance's emitters are (solver/
+// luminaire_light.h: the visible part of the opening by backprojection, a
+// point opening's hard shadow), InputErrors as directLightOf's, and one
+// naming the luminaire for a point it lights edge-on past an occluder.
+std::vector<std::vector<LuminaireIrradiance>> luminaireIrradiances(
+    const Scene& scene, std::span<const Vec3d> positions, std::span<const Vec3d> normals,
+    const LuminaireSettings& settings, bool unoccluded);
+
+// What `isolux irradiance` (and the library's irradiance) reports at
+// points: sceneIrradiance plus the light of every luminaire
+// (luminaireIrradiances with `tolerance` and `floor`, at most
+// kPointLuminaireCells cells of an opening per point), added luminaire by
+// luminaire. `unbounded` is the first point, luminaire by luminaire, whose
+// bound did not converge (the caller refuses it, naming the point its way).
+inline constexpr std::size_t kPointLuminaireCells = 1000000;
+struct PointIrradiance {
+  std::vector<double> values;  // W/m^2 (lx)
+  struct Unbounded {
+    std::size_t luminaire = 0, point = 0, cells = 0;
+  };
+  std::optional<Unbounded> unbounded;
+};
+PointIrradiance pointIrradiance(const Scene& scene, std::span<const Vec3d> positions,
+                                std::span<const Vec3d> normals, bool unoccluded, double tolerance,
+                                double floor);
 
 // The cylindrical irradiance at each point (EN 12464-1's cylindrical
 // illuminance for a photometric scene): the mean of the direct irradiance
@@ -59,7 +90,8 @@ MonteCarloDirect monteCarloOf(const Scene& scene);
 // The path tracer over the scene (solver/path_tracer.h): every surface a
 // polygon that paths hit and shadow rays are blocked by (a disc as the
 // 256-gon above), with its reflectance per channel; every emitter sampled
-// (discs exactly) with its emission per channel.
+// (discs exactly) with its emission per channel, and every luminaire's
+// opening (its light grey, lx in every channel).
 PathTracer pathTracerOf(const Scene& scene);
 
 // Structured sampling along a segment assumes the segment is in full light
