@@ -1,4 +1,4 @@
-// Until luminaires are solved everywhere (issue 20), the commands that
+// Until luminaires are solved everywhere, the commands that
 // would leave them out refuse a scene that has them, rather than give a
 // field without their light.
 #pragma once

@@ -153,7 +153,7 @@ std::vector<CalculationResult> calculationResults(const Scene& scene, const Scen
                                                   std::size_t first,
                                                   std::span<const CalculationGrid> grids,
                                                   bool certify) {
-  // The exact light below is the area emitters'; luminaires (issue 20) are
+  // The exact light below is the area emitters'; luminaires are
   // refused by `isolux solve` until solveScene lights receivers with them,
   // and must then be added here too, or `upper` could fall below the true
   // minimum.

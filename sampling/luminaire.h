@@ -1,7 +1,7 @@
 // Direct light from a luminaire described by its candela table
 // (sampling/photometry.h): the luminous opening as a planar emitter whose
 // radiance depends on direction, integrated with a rigorous error bound
-// that the tolerance controls (issue 20; docs/luminaires.md).
+// that the tolerance controls (docs/luminaires.md).
 //
 // Units: positions in metres, intensity in cd, irradiance in lx (in a
 // radiometric reading of the same numbers: W/sr and W/m^2).

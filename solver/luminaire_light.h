@@ -1,6 +1,6 @@
 // Direct light from a luminaire (sampling/luminaire.h) past occluders:
 // shadows of tabulated luminaires, exact in their geometry and bounded in
-// their value as the unoccluded kernel is (issue 20; docs/luminaires.md).
+// their value as the unoccluded kernel is (docs/luminaires.md).
 //
 // An opening (rectangle or disc) is treated as backprojection treats a
 // uniform emitter (meshing/backprojection.h): from the receiver point x,
