@@ -269,6 +269,32 @@ std::vector<CylindricalValue> cylindricalIrradiance(const Scene& scene,
   });
 }
 
+std::vector<CylindricalValue> semiCylindricalIrradiance(const Scene& scene,
+                                                        std::span<const Vec3> positions,
+                                                        std::span<const Vec3> axes,
+                                                        const Vec3& facing,
+                                                        const IrradianceOptions& options) {
+  return translated([&] {
+    const std::vector<Vec3d> p = points(positions, "points");
+    const std::vector<Vec3d> a = unitNormals(axes, p.size());
+    const isolux::Scene& s = scene.impl().scene;
+    if (!s.luminaires.empty())
+      throw InputError(s.path, s.luminaires.front().place,
+                       "luminaires are not included in the semi-cylindrical irradiance yet");
+    const Vec3d f{facing[0], facing[1], facing[2]};
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!semiCylinderFacing(a[i], f))
+        throw InputError("<memory>", "point " + std::to_string(i + 1),
+                         "the axis is parallel to the facing direction, which must lie across "
+                         "it");
+    std::vector<CylindricalValue> out;
+    for (const CylindricalIrradiance& e :
+         isolux::semiCylindricalIrradiance(s, p, a, f, options.unoccluded))
+      out.push_back({e.value, e.estimatedError});
+    return out;
+  });
+}
+
 Field solve(const Scene& scene, const SolveOptions& options) {
   return translated([&] {
     const isolux::Scene& s = scene.impl().scene;

@@ -1,6 +1,8 @@
 // The occlusion rule and the scene-level direct light (pipeline/occlusion.h).
 #include "pipeline/occlusion.h"
 
+#include <array>
+
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -172,13 +174,57 @@ namespace {
 
 // The nodes in [0, 2 pi) of `panels` equal panels of the 8-point
 // Gauss-Legendre rule, panel by panel.
-std::vector<double> panelAngles(int panels) {
+// The nodes of a composite 8-point Gauss-Legendre rule over [from, from +
+// span) in `panels` equal panels.
+std::vector<double> panelAngles(int panels, double from, double span) {
   const GaussLegendreRule rule = gaussLegendre(8);
-  const double width = 2 * std::numbers::pi / panels;
+  const double width = span / panels;
   std::vector<double> out;
   for (int p = 0; p < panels; ++p)
     for (std::size_t k = 0; k < rule.nodes.size(); ++k)
-      out.push_back(width * (p + 0.5 * (rule.nodes[k] + 1)));
+      out.push_back(from + width * (p + 0.5 * (rule.nodes[k] + 1)));
+  return out;
+}
+
+// The mean of the direct irradiance on the planes through each point whose
+// normals are cos(phi) u + sin(phi) v (bases[i] = {u, v}, orthonormal) for
+// phi over [from, from + span): the composite rule with `fine` panels, its
+// difference from half as many the estimated error.
+std::vector<CylindricalIrradiance> meanOverNormals(const Scene& scene,
+                                                   std::span<const Vec3d> positions,
+                                                   std::span<const std::array<Vec3d, 2>> bases,
+                                                   double from, double span, int fine,
+                                                   bool unoccluded) {
+  ISOLUX_CHECK_EQ(positions.size(), bases.size());
+  const int coarsePanels = fine / 2;
+  const GaussLegendreRule rule = gaussLegendre(8);
+  std::vector<double> angles = panelAngles(coarsePanels, from, span);
+  const std::vector<double> fineAngles = panelAngles(fine, from, span);
+  angles.insert(angles.end(), fineAngles.begin(), fineAngles.end());
+  // Every point's planes in one batch: point-major, angle-minor.
+  std::vector<Vec3d> points, normals;
+  points.reserve(positions.size() * angles.size());
+  normals.reserve(points.capacity());
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    for (double phi : angles) {
+      points.push_back(positions[i]);
+      normals.push_back(std::cos(phi) * bases[i][0] + std::sin(phi) * bases[i][1]);
+    }
+  const std::vector<double> e = sceneIrradiance(scene, points, normals, unoccluded);
+  std::vector<CylindricalIrradiance> out(positions.size());
+  const std::size_t coarseNodes = static_cast<std::size_t>(coarsePanels) * rule.nodes.size();
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const double* at = e.data() + i * angles.size();
+    double coarse = 0, refined = 0;
+    for (std::size_t k = 0; k < angles.size(); ++k) {
+      const double w = rule.weights[k % rule.weights.size()];
+      (k < coarseNodes ? coarse : refined) += w * at[k];
+    }
+    // Each panel's weights sum to 2: the mean is the sum over 2 x panels.
+    coarse /= 2.0 * coarsePanels;
+    refined /= 2.0 * fine;
+    out[i] = {refined, std::abs(refined - coarse)};
+  }
   return out;
 }
 
@@ -189,39 +235,33 @@ std::vector<CylindricalIrradiance> cylindricalIrradiance(const Scene& scene,
                                                          std::span<const Vec3d> axes,
                                                          bool unoccluded) {
   ISOLUX_CHECK_EQ(positions.size(), axes.size());
-  constexpr int kCoarse = 24, kFine = 48;
-  const GaussLegendreRule rule = gaussLegendre(8);
-  std::vector<double> angles = panelAngles(kCoarse);
-  const std::vector<double> fine = panelAngles(kFine);
-  angles.insert(angles.end(), fine.begin(), fine.end());
-  // Every point's planes in one batch: point-major, angle-minor.
-  std::vector<Vec3d> points, normals;
-  points.reserve(positions.size() * angles.size());
-  normals.reserve(points.capacity());
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    Vec3d u, v;
-    orthonormalBasis(axes[i], u, v);
-    for (double phi : angles) {
-      points.push_back(positions[i]);
-      normals.push_back(std::cos(phi) * u + std::sin(phi) * v);
-    }
+  std::vector<std::array<Vec3d, 2>> bases(axes.size());
+  for (std::size_t i = 0; i < axes.size(); ++i)
+    orthonormalBasis(axes[i], bases[i][0], bases[i][1]);
+  return meanOverNormals(scene, positions, bases, 0, 2 * std::numbers::pi, 48, unoccluded);
+}
+
+std::optional<Vec3d> semiCylinderFacing(const Vec3d& axis, const Vec3d& facing) {
+  const Vec3d across = facing - dot(facing, axis) * axis;
+  const double size = length(across), scale = length(facing);
+  if (!(size > 1e-6 * scale)) return std::nullopt;
+  return across / size;
+}
+
+std::vector<CylindricalIrradiance> semiCylindricalIrradiance(const Scene& scene,
+                                                             std::span<const Vec3d> positions,
+                                                             std::span<const Vec3d> axes,
+                                                             const Vec3d& facing, bool unoccluded) {
+  ISOLUX_CHECK_EQ(positions.size(), axes.size());
+  std::vector<std::array<Vec3d, 2>> bases(axes.size());
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    const std::optional<Vec3d> u = semiCylinderFacing(axes[i], facing);
+    ISOLUX_CHECK(u.has_value());
+    bases[i] = {*u, cross(axes[i], *u)};
   }
-  const std::vector<double> e = sceneIrradiance(scene, points, normals, unoccluded);
-  std::vector<CylindricalIrradiance> out(positions.size());
-  const std::size_t coarseNodes = static_cast<std::size_t>(kCoarse) * rule.nodes.size();
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    const double* at = e.data() + i * angles.size();
-    double coarse = 0, refined = 0;
-    for (std::size_t k = 0; k < angles.size(); ++k) {
-      const double w = rule.weights[k % rule.weights.size()];
-      (k < coarseNodes ? coarse : refined) += w * at[k];
-    }
-    // Each panel's weights sum to 2: the mean is the sum over 2 x panels.
-    coarse /= 2.0 * kCoarse;
-    refined /= 2.0 * kFine;
-    out[i] = {refined, std::abs(refined - coarse)};
-  }
-  return out;
+  // The same panel width as the cylinder's: 24 over the half turn.
+  return meanOverNormals(scene, positions, bases, -std::numbers::pi / 2, std::numbers::pi, 24,
+                         unoccluded);
 }
 
 }  // namespace isolux

@@ -81,6 +81,25 @@ std::vector<CylindricalIrradiance> cylindricalIrradiance(const Scene& scene,
                                                          std::span<const Vec3d> axes,
                                                          bool unoccluded);
 
+// The semi-cylindrical irradiance at each point (EN 12464-1 and EN 13201's
+// semi-cylindrical illuminance, E_sc, for a vertical axis): the mean of the
+// direct irradiance over the curved half of a vanishingly small cylinder
+// about the point's axis whose flat face is turned away from `facing`,
+// i.e. over the planes containing the axis whose normals lie within 90
+// degrees of the facing direction (`facing` taken perpendicular to each
+// axis; any length). Computed as cylindricalIrradiance is, over the half
+// turn with the same panel width (24 and 12 panels of 8 nodes). For a
+// point source of intensity I at distance d seen at elevation e from the
+// axis's normal plane and azimuth a from the facing direction it is
+// I cos e (1 + cos a) / (pi d^2).
+std::vector<CylindricalIrradiance> semiCylindricalIrradiance(const Scene& scene,
+                                                             std::span<const Vec3d> positions,
+                                                             std::span<const Vec3d> axes,
+                                                             const Vec3d& facing, bool unoccluded);
+// The unit facing direction perpendicular to `axis` (unit) that `facing`
+// gives; none when facing is (within 1e-6) parallel to the axis.
+std::optional<Vec3d> semiCylinderFacing(const Vec3d& axis, const Vec3d& facing);
+
 // The Monte Carlo reference over the scene (solver/monte_carlo.h): every
 // emitter sampled (discs exactly), every surface a blocker, emitters
 // included. A disc, which shadow rays cannot hit as such, blocks light as a

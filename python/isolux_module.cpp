@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -276,6 +277,27 @@ PYBIND11_MODULE(isolux, m) {
       py::arg("unoccluded") = false,
       "(values, estimated_errors): the cylindrical irradiance about each axis (N, 3), as "
       "`isolux irradiance --cylindrical`; axes (0, 0, 1) give EN 12464-1's E_z.");
+
+  m.def(
+      "semi_cylindrical_irradiance",
+      [](const api::Scene& scene, const Array& points, const Array& axes,
+         std::array<double, 3> facing, bool unoccluded) {
+        const std::vector<api::Vec3> p = vectors(points, "points");
+        const std::vector<api::Vec3> a = vectors(axes, "axes");
+        const api::Vec3 f{facing[0], facing[1], facing[2]};
+        const std::vector<api::CylindricalValue> e = interruptible(
+            [&] { return api::semiCylindricalIrradiance(scene, p, a, f, {unoccluded}); });
+        std::vector<double> values, errors;
+        for (const api::CylindricalValue& x : e) {
+          values.push_back(x.value);
+          errors.push_back(x.estimatedError);
+        }
+        return py::make_tuple(asArray(std::move(values)), asArray(std::move(errors)));
+      },
+      py::arg("scene"), py::arg("points"), py::arg("axes"), py::arg("facing"), py::kw_only(),
+      py::arg("unoccluded") = false,
+      "(values, estimated_errors): the semi-cylindrical irradiance about each axis (N, 3) "
+      "facing `facing` (3), as `isolux irradiance --semi-cylindrical`.");
 
   py::class_<api::Field>(m, "Field", "A solved scene's field (docs/python.md).")
       .def(

@@ -29,7 +29,8 @@ namespace {
 
 constexpr const char* kHelp =
     R"(Usage: isolux irradiance SCENE.json --points POINTS.csv [--out OUT.csv] [--unoccluded]
-                         [--cylindrical] [--tolerance 0.01] [--floor 0.001]
+                         [--cylindrical | --semi-cylindrical X,Y,Z]
+                         [--tolerance 0.01] [--floor 0.001]
                          [--reference montecarlo|pathtrace [--samples 4096] [--seed 1]
                           [--bounces B]]
 
@@ -61,6 +62,16 @@ plus interreflected), path traced.
                        of 8), with the difference from 24 panels as the
                        extra column E_estimated_error. Not with --reference;
                        luminaires are not included yet (refused)
+  --semi-cylindrical X,Y,Z
+                       instead, the semi-cylindrical irradiance about each
+                       point's normal as the axis, facing X,Y,Z (taken
+                       perpendicular to the axis): the mean over the planes
+                       containing the axis whose normals are within 90
+                       degrees of the facing direction (EN 12464-1 and EN
+                       13201's semi-cylindrical illuminance, E_sc, for the
+                       normal 0,0,1), by the same rule over the half turn
+                       (24 panels of 8, E_estimated_error from 12). Not with
+                       --reference; luminaires not included yet (refused)
   --tolerance T        the relative error bound of the light of the scene's
                        luminaires (tabulated photometry, docs/luminaires.md),
                        in (0, 1), default 0.01: each luminaire's value is
@@ -111,9 +122,9 @@ Exit status: 0 on success, 2 for bad input or usage (no output written),
 )";
 
 constexpr OptionSpec kOptions[] = {
-    {"points", true},  {"out", true},         {"unoccluded", false}, {"reference", true},
-    {"samples", true}, {"seed", true},        {"bounces", true},     {"tolerance", true},
-    {"floor", true},   {"cylindrical", false}};
+    {"points", true},  {"out", true},          {"unoccluded", false},     {"reference", true},
+    {"samples", true}, {"seed", true},         {"bounces", true},         {"tolerance", true},
+    {"floor", true},   {"cylindrical", false}, {"semi-cylindrical", true}};
 
 // What --reference asks for: nothing, the direct Monte Carlo reference, or
 // the path tracer, with their settings; every inconsistency is a
@@ -210,13 +221,26 @@ int runIrradiance(std::span<const std::string> args) {
   const Scene scene = readScene(scenePath);
   const ReceiverPoints points = readPoints(*pointsPath);
   const bool cylindrical = arguments.flag("cylindrical");
-  if (cylindrical && reference.kind != ReferenceChoice::Kind::kNone)
-    throw UsageError(
-        "irradiance: --cylindrical evaluates the exact direct light; it cannot be combined with "
-        "--reference");
-  if (cylindrical && !scene.luminaires.empty())
+  std::optional<Vec3d> facing;
+  if (const std::optional<std::string> text = arguments.value("semi-cylindrical")) {
+    if (cylindrical)
+      throw UsageError("irradiance: --cylindrical and --semi-cylindrical exclude each other");
+    facing = vec3Option("irradiance", "semi-cylindrical", *text);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!semiCylinderFacing(points.normals[i], *facing))
+        throw InputError(*pointsPath, "point " + std::to_string(i + 1),
+                         "the normal (the semi-cylinder's axis) is parallel to "
+                         "--semi-cylindrical " +
+                             *text + ", which must give a facing direction across it");
+  }
+  const char* around = cylindrical ? "--cylindrical" : facing ? "--semi-cylindrical" : nullptr;
+  if (around && reference.kind != ReferenceChoice::Kind::kNone)
+    throw UsageError(std::string("irradiance: ") + around +
+                     " evaluates the exact direct light; it cannot be combined with "
+                     "--reference");
+  if (around && !scene.luminaires.empty())
     throw InputError(scenePath, scene.luminaires.front().place,
-                     "luminaires are not included in --cylindrical yet");
+                     std::string("luminaires are not included in ") + around + " yet");
   if (!scene.luminaires.empty() && reference.kind == ReferenceChoice::Kind::kMonteCarlo)
     throw InputError(scenePath, scene.luminaires.front().place,
                      "luminaires are not sampled by --reference montecarlo; --reference "
@@ -245,10 +269,12 @@ int runIrradiance(std::span<const std::string> args) {
     return 0;
   }
   const bool unoccluded = arguments.flag("unoccluded");
-  if (cylindrical) {
+  if (around) {
     // The normal is the cylinder's axis.
     const std::vector<CylindricalIrradiance> e =
-        cylindricalIrradiance(scene, points.positions, points.normals, unoccluded);
+        facing ? semiCylindricalIrradiance(scene, points.positions, points.normals, *facing,
+                                           unoccluded)
+               : cylindricalIrradiance(scene, points.positions, points.normals, unoccluded);
     output.write(formatTwoColumnCsv(
         points, "E_estimated_error", [&](std::size_t i) { return e[i].value; },
         [&](std::size_t i) { return e[i].estimatedError; }));

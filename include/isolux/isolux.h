@@ -136,6 +136,19 @@ std::vector<CylindricalValue> cylindricalIrradiance(const Scene& scene,
                                                     std::span<const Vec3> axes,
                                                     const IrradianceOptions& options = {});
 
+// The semi-cylindrical irradiance about each point's axis facing `facing`
+// (its part along each axis dropped), as `isolux irradiance
+// --semi-cylindrical` computes it: the mean over the planes containing the
+// axis whose normals lie within 90 degrees of the facing direction (axes
+// 0, 0, 1: EN 12464-1 and EN 13201's E_sc). A facing parallel to some
+// point's axis is refused (Error(kInput) naming the point), as is a scene
+// with luminaires.
+std::vector<CylindricalValue> semiCylindricalIrradiance(const Scene& scene,
+                                                        std::span<const Vec3> points,
+                                                        std::span<const Vec3> axes,
+                                                        const Vec3& facing,
+                                                        const IrradianceOptions& options = {});
+
 // The options of `isolux solve` (docs/cli.md), the same names and the same
 // checks (Error(kUsage) with the command's message). Unset: the scene's
 // "settings", else the command's default.

@@ -91,6 +91,23 @@ def test_cylindrical_irradiance_is_the_commands(tmp_path):
     assert (values > 0).all() and (errors <= 1e-4 * values).all()
 
 
+def test_semi_cylindrical_irradiance_is_the_commands(tmp_path):
+    scene = isolux.Scene.read(BOX)
+    points, _ = floor_points()
+    points = points + [0.0, 0.0, 1.2]
+    axes = np.tile([0.0, 0.0, 1.0], (len(points), 1))
+    values, errors = isolux.semi_cylindrical_irradiance(scene, points, axes, (1.0, 0.5, 0.0))
+    write_points(tmp_path / "p.csv", points, axes)
+    r = run("irradiance", BOX, "--points", "p.csv", "--out", "e.csv",
+            "--semi-cylindrical", "1,0.5,0", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    rows = np.genfromtxt(tmp_path / "e.csv", delimiter=",", names=True)
+    assert np.array_equal(values, rows["E"])
+    assert np.array_equal(errors, rows["E_estimated_error"])
+    with pytest.raises(isolux.InputError, match="point 1: the axis is parallel"):
+        isolux.semi_cylindrical_irradiance(scene, points, axes, (0.0, 0.0, 2.0))
+
+
 def test_solve_writes_what_the_command_writes(tmp_path):
     scene = isolux.Scene.read(BOX)
     field = isolux.solve(scene, tolerance=0.1, threads=2)

@@ -289,6 +289,14 @@ TEST_F(Facade, LuminaireIrradianceIsTheCommandsBitForBit) {
                   "cylindrical irradiance yet");
   expectError(
       [&] {
+        api::semiCylindricalIrradiance(scene, points, normals, {1, 0, 0});
+      },
+      api::Error::Kind::kInput,
+      (dir / "scene.json").string() +
+          ": luminaire 'L1' (luminaires[0]): luminaires are not included in the "
+          "semi-cylindrical irradiance yet");
+  expectError(
+      [&] {
         api::irradiance(scene, points, normals, {false, 1.5});
       },
       api::Error::Kind::kUsage,
