@@ -67,3 +67,10 @@ isolux_warnings(isolux_bench_indirect_accuracy)
 add_executable(isolux_bench_luminaire luminaire_bench.cpp)
 target_link_libraries(isolux_bench_luminaire PRIVATE isolux_sampling)
 isolux_warnings(isolux_bench_luminaire)
+
+# Cell bounds against the true error, and the tolerance on the raster, on
+# the Table 1 suites (issue #19).
+find_package(nlohmann_json 3.10 REQUIRED)
+add_executable(isolux_bench_face_bounds face_bounds_bench.cpp)
+target_link_libraries(isolux_bench_face_bounds PRIVATE isolux_sampling nlohmann_json::nlohmann_json)
+isolux_warnings(isolux_bench_face_bounds)

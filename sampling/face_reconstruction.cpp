@@ -15,6 +15,11 @@
 
 namespace isolux {
 
+namespace {
+// The most cells the bound refinement makes on one face.
+constexpr std::size_t kMaxBoundCells = 40000;
+}  // namespace
+
 FaceFrame faceFrame(std::span<const Vec3d> polygon, const Vec3d* direction) {
   const std::size_t n = polygon.size();
   ISOLUX_CHECK_GE(n, 3u);
@@ -78,13 +83,6 @@ void weights(int degree, double x, double (&w)[3]) {
     w[1] = -4 * x * (x - 1);
     w[2] = 2 * x * (x - 0.5);
   }
-}
-
-// The largest value of a segment's polynomial at its nodes.
-double segmentPeak(const Segment& s) {
-  double m = std::max(s(s.t0), s(s.t1));
-  if (s.degree == 2) m = std::max(m, s(0.5 * (s.t0 + s.t1)));
-  return m;
 }
 
 }  // namespace
@@ -151,8 +149,10 @@ FaceReconstruction FaceReconstruction::withNodeValues(std::vector<double> values
   ISOLUX_CHECK_EQ(values.size(), values_.size());
   FaceReconstruction r = *this;
   r.values_ = std::move(values);
-  for (FaceCell& c : r.cells_)
+  for (FaceCell& c : r.cells_) {
     c.bound = std::numeric_limits<double>::quiet_NaN();
+    c.certified = false;
+  }
   return r;
 }
 
@@ -183,7 +183,7 @@ void FaceReconstruction::nodesOfIntervals(const std::vector<double>& knots,
   nodes.push_back(knots.back());
 }
 
-void FaceReconstruction::makeCells(bool bounds) {
+void FaceReconstruction::makeCells() {
   cells_.clear();
   for (std::size_t j = 0; j + 1 < knotsV_.size(); ++j) {
     for (std::size_t i = 0; i + 1 < knotsU_.size(); ++i) {
@@ -192,15 +192,6 @@ void FaceReconstruction::makeCells(bool bounds) {
       c.j = static_cast<int>(j);
       c.degreeU = degreeU_[i];
       c.degreeV = degreeV_[j];
-      if (bounds) {
-        double peak = 0;
-        for (int b = 0; b <= c.degreeV; ++b)
-          for (int a = 0; a <= c.degreeU; ++a)
-            peak = std::max(peak, node(firstNodeU_[i] + a, firstNodeV_[j] + b));
-        const double pu = peakU_[i], pv = peakV_[j];
-        c.bound = (pu > 0 ? boundU_[i] * peak / pu : boundU_[i]) +
-                  (pv > 0 ? boundV_[j] * peak / pv : boundV_[j]);
-      }
       cells_.push_back(c);
     }
   }
@@ -234,17 +225,11 @@ FaceReconstruction reconstructFace(std::span<const Emitter> emitters,
   r.evaluations_ = spent;
   r.evaluations_ += r.lineU_.evaluations;
   r.evaluations_ += r.lineV_.evaluations;
-  // The tensor grid of nodes, then the cells with their bound estimates.
+  // The tensor grid of nodes, then its cells halved until their certified
+  // bounds meet the tolerance.
   r.evaluateGrid(emitters);
-  for (const Segment& g : r.lineU_.poly.segments()) {
-    r.boundU_.push_back(g.bound);
-    r.peakU_.push_back(segmentPeak(g));
-  }
-  for (const Segment& g : r.lineV_.poly.segments()) {
-    r.boundV_.push_back(g.bound);
-    r.peakV_.push_back(segmentPeak(g));
-  }
-  r.makeCells(true);
+  r.makeCells();
+  r.refineToBounds(emitters, options, kMaxBoundCells);
   return r;
 }
 
@@ -340,19 +325,22 @@ FaceReconstruction sumOf(std::span<const FaceReconstruction> parts, double extra
         r.values_[b * nu + a] += sum;
       }
   }
-  r.makeCells(false);
+  r.makeCells();
   for (FaceCell& c : r.cells_) {
     const double s = 0.5 * (r.knotsU_[c.i] + r.knotsU_[c.i + 1]);
     const double t = 0.5 * (r.knotsV_[c.j] + r.knotsV_[c.j + 1]);
     double bound = extraBound;
+    bool certified = true;
     for (const FaceReconstruction& p : parts) {
       const int i = FaceReconstruction::locate(p.knotsU_, s);
       const int j = FaceReconstruction::locate(p.knotsV_, t);
-      bound += p.cells_[static_cast<std::size_t>(j) * (p.knotsU_.size() - 1) +
-                        static_cast<std::size_t>(i)]
-                   .bound;
+      const FaceCell& part = p.cells_[static_cast<std::size_t>(j) * (p.knotsU_.size() - 1) +
+                                      static_cast<std::size_t>(i)];
+      bound += part.bound;
+      certified = certified && part.certified;
     }
     c.bound = bound;
+    c.certified = certified;
   }
   return r;
 }
@@ -377,7 +365,7 @@ FaceReconstruction uniformFace(std::span<const Emitter> emitters, std::span<cons
   axis(cellsU, r.knotsU_, r.degreeU_, r.firstNodeU_, r.nodesU_);
   axis(cellsV, r.knotsV_, r.degreeV_, r.firstNodeV_, r.nodesV_);
   r.evaluateGrid(emitters);
-  r.makeCells(false);
+  r.makeCells();
   return r;
 }
 

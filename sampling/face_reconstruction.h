@@ -53,13 +53,12 @@ enum class FaceLines { kMidlines, kThroughMaximum };
 struct FaceCell {
   int i = 0, j = 0;
   int degreeU = 1, degreeV = 1;
-  // Estimated bound on |P - E| in the cell, W/m^2 (NaN when not known,
-  // FaceReconstruction::withNodeValues): the two midline
-  // segments' bounds, each scaled by the cell's largest node value over its
-  // segment's. The seed notes that the tensor-product bound is not fully
-  // reliable; tests/sampling/face_reconstruction_test.cpp measures how often
-  // and how far it fails.
+  // A bound on |P - E| over the whole cell, W/m^2 (sampling/face_bounds.h);
+  // NaN when not known (FaceReconstruction::withNodeValues), 0 for the
+  // uniform baseline, which carries none.
   double bound = 0;
+  // True when `bound` is proven (face_bounds.h), as reconstructFace's are.
+  bool certified = false;
 };
 
 class FaceReconstruction {
@@ -103,19 +102,18 @@ class FaceReconstruction {
   FaceReconstruction scaled(double k) const;
   FaceReconstruction withNodeValues(std::vector<double> values) const;
 
-  // A check of the whole face (sampling/face_verification.cpp). The seed
-  // carries the lines' bounds to every cell, which "is still not
-  // completely reliable" (Sec. 5): a lobe whose width changes across the
-  // face (an emitter near the receiver's plane, or far off the lines) is
-  // missed away from them. Each round evaluates the exact kernel at two
+  // A check of the whole face (sampling/face_verification.cpp) for cells
+  // whose bound is not certified (reconstructFace's all are: for them this
+  // costs nothing). Each round evaluates the exact kernel at two
   // points per cell off its nodes (a quarter of the way in from two
   // opposite corners) and halves the knot intervals of the
   // cells that miss options' rule (relative with its floor, or within the
   // absolute allowance), re-evaluating only new nodes; halves keep their
   // interval's degree and line bound. Stops when every cell passes, after
   // `rounds` refinements (each followed by a check), or when the cells
-  // would exceed `maxCells`. Evaluations
-  // are counted in evaluations(). Returns how many cells still miss.
+  // would exceed `maxCells`; after a refinement every cell gets a
+  // certified bound. Evaluations are counted in evaluations(). Returns how
+  // many cells still miss.
   std::size_t verifyCells(std::span<const Emitter> emitters, const LineOptions& options, int rounds,
                           std::size_t maxCells = 200000);
 
@@ -126,9 +124,22 @@ class FaceReconstruction {
                                         int);
   friend FaceReconstruction sumOf(std::span<const FaceReconstruction>, double);
   void evaluateGrid(std::span<const Emitter> emitters);
-  // Cells of the knot grid; with `bounds`, their estimates from the
-  // intervals' line bounds (boundU_, peakU_, ...).
-  void makeCells(bool bounds);
+  // Cells of the knot grid, without bounds.
+  void makeCells();
+  // Certified bounds for every cell (face_bounds.h); returns, per knot
+  // interval, whether a cell of it misses options' rule and that axis
+  // should be halved.
+  void certifyCells(std::span<const Emitter> emitters, const LineOptions& options,
+                    std::vector<bool>* splitU = nullptr, std::vector<bool>* splitV = nullptr);
+  // Halve the cells until their certified bounds meet options' rule, the
+  // cells would exceed maxCells, or intervals reach options.minLength
+  // (face_verification.cpp).
+  void refineToBounds(std::span<const Emitter> emitters, const LineOptions& options,
+                      std::size_t maxCells);
+  // Halve the knot intervals marked, keeping their degree; evaluate only
+  // the new nodes.
+  void splitAndEvaluate(std::span<const Emitter> emitters, const std::vector<bool>& splitU,
+                        const std::vector<bool>& splitV);
   // Nodes and first-node indices of the knot intervals and their degrees.
   static void nodesOfIntervals(const std::vector<double>& knots, const std::vector<int>& degree,
                                std::vector<int>& firstNode, std::vector<double>& nodes);
@@ -137,16 +148,18 @@ class FaceReconstruction {
   FaceFrame frame_;
   std::vector<double> knotsU_, knotsV_, nodesU_, nodesV_, values_;
   std::vector<int> degreeU_, degreeV_, firstNodeU_, firstNodeV_;
-  // Per knot interval: its line segment's bound and peak node value (the
-  // cell bound estimates scale them); empty without bounds.
-  std::vector<double> boundU_, peakU_, boundV_, peakV_;
   std::vector<FaceCell> cells_;
   LineReconstruction lineU_, lineV_;
   EvaluationCounts evaluations_;
 };
 
 // The structured reconstruction over a face, for the given emitters (their
-// irradiance summed). options.tolerance applies to the lines.
+// irradiance summed). options.tolerance applies to the lines and to the
+// cells: the tensor grid of the lines' segmentations is halved where a
+// cell's certified bound misses options' rule (relative to the cell's
+// smallest E, with the floor, or the absolute allowance), so that
+// |P - E| <= tolerance max(E, floor E_peak) everywhere on the face unless
+// the refinement stopped at its limits.
 // `direction`: the frame's u axis (faceFrame), e.g. along the line where
 // an emitter's plane meets the receiver's, where the irradiance has a kink
 // (it falls to zero there): cells aligned with it resolve it, cells at an

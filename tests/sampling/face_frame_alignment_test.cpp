@@ -61,8 +61,9 @@ TEST(FaceFrameAlignment, RectangleAlongTheEmittersPlane) {
 TEST(FaceFrameAlignment, TriangleAtAnAngleToTheEmittersPlane) {
   const std::vector<Vec3d> triangle = {{0.5528, 0, 0}, {0.556, 0.5488, 0.5592}, {0.556, 0.5488, 0}};
   // The longest edge's frame (the diagonal): the grid at 45 degrees to the
-  // kink misses it.
-  EXPECT_GT(worstNearThePlane(triangle), 0.3);
+  // kink missed it (45%) until cells were halved to their certified
+  // bounds, which hold across the kink too.
+  EXPECT_LT(worstNearThePlane(triangle), 0.05);
   // Along the light plane's trace on the wall.
   const Vec3d trace = cross(normalize(newellNormal(triangle)), Vec3d{0, -1, 0});
   EXPECT_LT(worstNearThePlane(triangle, &trace), 0.05);

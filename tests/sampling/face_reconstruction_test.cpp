@@ -1,7 +1,7 @@
 // Tensor-product reconstruction on receiver faces (seed Sec. 4.2): frames,
 // exact reproduction of the nodes, accuracy against the exact kernel on a
-// dense raster, the equal-cost uniform baseline, and how often the cell
-// bound estimates fail.
+// dense raster, the equal-cost uniform baseline, and the cell bounds
+// against the true error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -124,7 +124,7 @@ TEST(GradientField, SpendsItsBudgetWhereTheValuesChange) {
   EXPECT_GT(g.leaves(), 50u);
 }
 
-TEST(FaceReconstruction, HowOftenTheCellBoundEstimatesFail) {
+TEST(FaceReconstruction, CellBoundsHoldUnderOffsetLamps) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-1, 1);
   int cells = 0, violated = 0;
@@ -154,11 +154,13 @@ TEST(FaceReconstruction, HowOftenTheCellBoundEstimatesFail) {
   }
   const double rate = static_cast<double>(violated) / cells;
   std::printf(
-      "[face] cell bound estimates: %d of %d cells violated (%.1f%%), worst true error / "
-      "estimate %.2f\n",
+      "[face] cell bounds: %d of %d cells violated (%.1f%%), worst true error / "
+      "bound %.2f\n",
       violated, cells, 100 * rate, worst);
   EXPECT_GT(cells, 1000);
-  EXPECT_LT(rate, 0.05);  // measured 1.7% (BENCHMARKS.md); a regression guard
+  // The midlines' bounds carried to the cells failed on 1.7% of these
+  // cells (up to 2.79x); certified bounds hold everywhere.
+  EXPECT_EQ(violated, 0);
 }
 
 }  // namespace

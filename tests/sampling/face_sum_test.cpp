@@ -76,7 +76,7 @@ TEST(SumOf, OnePartWithoutExtraIsThatPart) {
 
 // A small lamp near a corner of a large floor: the midlines pass 4.5 m from
 // its peak and place the grid for the far side of its lobe; the lines
-// through the maximum resolve the peak. Measured against the exact kernel
+// through the maximum place it for the peak. Measured against the exact kernel
 // on a raster.
 TEST(FaceLines, ThroughTheMaximumResolvesAnOffCentrePeak) {
   const std::vector<Vec3d> floor = testing::rectangleUp(0, 12, 0, 12, 0);
@@ -93,9 +93,11 @@ TEST(FaceLines, ThroughTheMaximumResolvesAnOffCentrePeak) {
   EXPECT_TRUE(peak.lineU().unimodal);
   EXPECT_TRUE(peak.lineV().unimodal);
   EXPECT_LE(peakError.peakPositionError, 1.5 * 12.0 / 96);
+  // Both honour the tolerance (their cells are halved until their
+  // certified bounds do); the lines through the peak sample it exactly.
   EXPECT_LT(peakError.maxRelative, line.tolerance);
-  EXPECT_LT(peakError.maxRelative, midError.maxRelative);
-  EXPECT_LT(peakError.peakValueError, midError.peakValueError + 1e-12);
+  EXPECT_LT(midError.maxRelative, line.tolerance);
+  EXPECT_LT(peakError.peakValueError, 0.01);
 }
 
 // A wall whose top edge lies in the plane of a downlight 0.75 m in front
@@ -142,6 +144,12 @@ TEST(VerifyCells, ChecksNextToTheLineWhereTheLampsPlaneMeetsTheWall) {
   EXPECT_LT(worst, line.tolerance);
 }
 
+// A wall whose lamp's lobe narrows towards its top: the tensor product of
+// the two lines through the maximum alone missed the tolerance near the
+// top edge; with the cells halved until their certified bounds meet it,
+// the reconstruction is within it, and the check has nothing left to do.
+// A grid without certified bounds (the uniform one) is checked and
+// refined, after which its cells carry certified bounds.
 TEST(VerifyCells, RefinesWhereTheTensorProductMissesTheTolerance) {
   const std::vector<Vec3d> wall = {{0, 0, 0}, {0, 0, 3}, {12, 0, 3}, {12, 0, 0}};  // faces +y
   const std::vector<Emitter> lamp = {testing::squareLampDown(3.75, 0.75, 3, 0.15, 1000)};
@@ -149,17 +157,26 @@ TEST(VerifyCells, RefinesWhereTheTensorProductMissesTheTolerance) {
   line.tolerance = 0.05;
   const FaceRaster raster = exactRaster(lamp, wall, 96);
   const FaceReconstruction plain = reconstructFace(lamp, wall, line, FaceLines::kThroughMaximum);
-  FaceReconstruction checked = plain;
-  const std::size_t missing = checked.verifyCells(lamp, line, 6);
-  const FaceError before = measureFaceError(plain, raster);
+  EXPECT_LT(measureFaceError(plain, raster).maxRelative, line.tolerance);
+  FaceReconstruction same = plain;
+  EXPECT_EQ(same.verifyCells(lamp, line, 6), 0u);
+  EXPECT_EQ(same.cells().size(), plain.cells().size());
+  EXPECT_EQ(same.evaluations().total(), plain.evaluations().total());
+
+  const FaceReconstruction coarse = uniformFace(lamp, wall, 8, 2, 1);
+  FaceReconstruction checked = coarse;
+  const std::size_t missing = checked.verifyCells(lamp, line, 8);
+  const FaceError before = measureFaceError(coarse, raster);
   const FaceError after = measureFaceError(checked, raster);
   EXPECT_GT(before.maxRelative, line.tolerance);
-  EXPECT_LT(after.maxRelative, line.tolerance);
+  EXPECT_LT(after.maxRelative, before.maxRelative);
   EXPECT_EQ(missing, 0u);
-  EXPECT_GT(checked.cells().size(), plain.cells().size());
-  EXPECT_GT(checked.evaluations().total(), plain.evaluations().total());
+  EXPECT_GT(checked.cells().size(), coarse.cells().size());
+  EXPECT_GT(checked.evaluations().total(), coarse.evaluations().total());
+  for (const FaceCell& c : checked.cells())
+    EXPECT_TRUE(c.certified);
   // Refinement only adds knots; old nodes keep their (exact) values.
-  for (double k : plain.knotsU())
+  for (double k : coarse.knotsU())
     EXPECT_TRUE(std::binary_search(checked.knotsU().begin(), checked.knotsU().end(), k));
   for (std::size_t b = 0; b < checked.nodesV().size(); b += 5)
     for (std::size_t a = 0; a < checked.nodesU().size(); a += 5) {
@@ -167,13 +184,6 @@ TEST(VerifyCells, RefinesWhereTheTensorProductMissesTheTolerance) {
       const double e = irradiance(lamp[0], p, checked.frame().normal);
       EXPECT_NEAR(checked.node(a, b), e, 1e-12 * std::max(e, 1.0));
     }
-  // A face already within the tolerance is left as it is.
-  const std::vector<Vec3d> floor = testing::rectangleUp(0, 4, 0, 3, 0);
-  const std::vector<Emitter> above = {testing::squareLampDown(2, 1.5, 2.5, 0.5, 100)};
-  FaceReconstruction easy = reconstructFace(above, floor, line, FaceLines::kThroughMaximum);
-  const std::size_t cellsBefore = easy.cells().size();
-  EXPECT_EQ(easy.verifyCells(above, line, 4), 0u);
-  EXPECT_EQ(easy.cells().size(), cellsBefore);
 }
 
 // LineOptions::absolute, the merged interpolant's allowance: segments
