@@ -1,9 +1,11 @@
 #include "sampling/face_bounds.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <variant>
+#include <vector>
 
 #include "core/polygon.h"
 #include "sampling/face_reconstruction.h"
@@ -47,16 +49,27 @@ double emitterArea(const Emitter& e) {
   return std::numbers::pi * d.radius * d.radius;
 }
 
-// max over a in [0, amax] of a^p / r^k, where r^2 >= max(dmin^2, a^2 +
+// max over a in [amin, amax] of a^p / r^k, where r^2 >= max(dmin^2, a^2 +
 // b^2): a^p / (a^2 + b^2)^(k/2) rises to its maximum at a^2 = p b^2 / (k -
 // p) and falls after it; a^p / dmin^k bounds it too.
-double offsetPower(double amax, double b, double dmin, int p, int k) {
+double offsetPower(double amin, double amax, double b, double dmin, int p, int k) {
   double bound = std::pow(amax, p) / std::pow(dmin, k);
   if (b > 0) {
-    const double a = std::min(amax, b * std::sqrt(static_cast<double>(p) / (k - p)));
+    const double a = std::clamp(b * std::sqrt(static_cast<double>(p) / (k - p)), amin, amax);
     bound = std::min(bound, std::pow(a, p) / std::pow(a * a + b * b, 0.5 * k));
   }
   return bound;
+}
+
+// max over x in [lo, hi] (0 <= lo <= hi <= 1) of |24 x^2 - 4| (monotone in
+// x) and of |72 x - 192 x^3| (its interior extremum at x^2 = 1/8).
+double quadraticFactor(double lo, double hi) {
+  return std::max(std::abs(24 * lo * lo - 4), std::abs(24 * hi * hi - 4));
+}
+double cubicFactor(double lo, double hi) {
+  auto f = [](double x) { return std::abs(72 * x - 192 * x * x * x); };
+  const double xStar = std::sqrt(0.125);
+  return std::max({f(lo), f(hi), lo < xStar && xStar < hi ? f(xStar) : 0.0});
 }
 
 // Bounds on the integrand's pure derivatives along one axis w of the
@@ -67,24 +80,85 @@ double offsetPower(double amax, double b, double dmin, int p, int k) {
 //   f_ww  = N M g_ww + 2 N mu g_w,     f_www = N M g_www + 3 N mu g_ww,
 // each difference of two non-negative terms at most the larger.
 // N <= min(hmax, r) and M <= min(mmax, r) trade a power of r for a height.
+//
+// Or, with x = a / r in [xlo, xhi] (xlo = amin / rmax, xhi = amax / dmin):
+//   f_ww  = N M r^-6 (24 x^2 - 4) - 8 N mu x r^-5
+//   f_www = N M r^-7 x (72 - 192 x^2) + 3 N mu r^-6 (24 x^2 - 4),
+// whose factors in x are bounded on that range: on an emitter piece seen
+// from the cell in a narrow range of directions this keeps the sign
+// changes of 24 x^2 - 4 that the first form loses. The smaller of the two.
 struct AxisPowers {
-  double amax, b, dmin, hmax, mmax;
+  double amin, amax, b, dmin, rmax, hmax, mmax;
+  double offset(int p, int k) const { return offsetPower(amin, amax, b, dmin, p, k); }
   // max of N M a^p r^-k and of N a^p r^-k over the pairs.
   double nm(int p, int k) const {
-    return std::min({hmax * mmax * offsetPower(amax, b, dmin, p, k),
-                     std::min(hmax, mmax) * offsetPower(amax, b, dmin, p, k - 1),
-                     offsetPower(amax, b, dmin, p, k - 2)});
+    return std::min(
+        {hmax * mmax * offset(p, k), std::min(hmax, mmax) * offset(p, k - 1), offset(p, k - 2)});
   }
-  double n(int p, int k) const {
-    return std::min(hmax * offsetPower(amax, b, dmin, p, k), offsetPower(amax, b, dmin, p, k - 1));
+  double n(int p, int k) const { return std::min(hmax * offset(p, k), offset(p, k - 1)); }
+  // max of N M r^-k and of N r^-k.
+  double nmPower(int k) const {
+    return std::min({hmax * mmax / std::pow(dmin, k), std::min(hmax, mmax) / std::pow(dmin, k - 1),
+                     1 / std::pow(dmin, k - 2)});
   }
+  double nPower(int k) const {
+    return std::min(hmax / std::pow(dmin, k), 1 / std::pow(dmin, k - 1));
+  }
+  double xlo() const { return std::min(1.0, amin / rmax); }
+  double xhi() const { return std::min(1.0, amax / dmin); }
   double second(double mu) const {
-    return std::max(24 * nm(2, 8), 4 * nm(0, 6)) + 8 * mu * n(1, 6);
+    const double offsets = std::max(24 * nm(2, 8), 4 * nm(0, 6)) + 8 * mu * n(1, 6);
+    const double directions =
+        nmPower(6) * quadraticFactor(xlo(), xhi()) + 8 * mu * nPower(5) * xhi();
+    return std::min(offsets, directions);
   }
   double third(double mu) const {
-    return std::max(72 * nm(1, 8), 192 * nm(3, 10)) + 3 * mu * std::max(24 * n(2, 8), 4 * n(0, 6));
+    const double offsets =
+        std::max(72 * nm(1, 8), 192 * nm(3, 10)) + 3 * mu * std::max(24 * n(2, 8), 4 * n(0, 6));
+    const double directions =
+        nmPower(7) * cubicFactor(xlo(), xhi()) + 3 * mu * nPower(6) * quadraticFactor(xlo(), xhi());
+    return std::min(offsets, directions);
   }
 };
+
+// The pieces an emitter is bounded in: a convex polygon large against its
+// distance from the cell (roughly: the choice only affects tightness) as the triangles of its fan,
+// each cut into four by its midpoints until they are small against that distance; otherwise the
+// emitter itself. Bounding each piece on its own keeps the range of directions (and distances) from
+// the cell to it narrow.
+void emitterPieces(const Emitter& e, const Vec3d& from, std::vector<Emitter>& out) {
+  const auto* p = std::get_if<PolygonEmitter>(&e);
+  const double diameter = p ? polygonDiameter(p->vertices) : 0;
+  const double distance = p ? length(polygonCentroid(p->vertices) - from) - 0.5 * diameter : 0;
+  if (!p || !(distance > 0) || diameter <= 0.35 * distance || !isConvex(p->vertices)) {
+    out.push_back(e);
+    return;
+  }
+  std::vector<std::array<Vec3d, 3>> triangles, next;
+  for (std::size_t i = 1; i + 1 < p->vertices.size(); ++i)
+    triangles.push_back({p->vertices[0], p->vertices[i], p->vertices[i + 1]});
+  for (int level = 0; level < 2; ++level) {
+    next.clear();
+    for (const auto& t : triangles) {
+      const double size = std::max({length(t[1] - t[0]), length(t[2] - t[1]), length(t[0] - t[2])});
+      if (size <= 0.35 * distance) {
+        next.push_back(t);
+        continue;
+      }
+      const Vec3d a = 0.5 * (t[0] + t[1]), b = 0.5 * (t[1] + t[2]), c = 0.5 * (t[2] + t[0]);
+      next.push_back({t[0], a, c});
+      next.push_back({a, t[1], b});
+      next.push_back({c, b, t[2]});
+      next.push_back({a, b, c});
+    }
+    triangles.swap(next);
+  }
+  for (const auto& t : triangles)
+    out.push_back(PolygonEmitter{{t[0], t[1], t[2]}, p->normal, p->radiance});
+}
+
+void addPieceBounds(const Emitter& e, const Vec3d (&corners)[4], const Vec3d& centre,
+                    const FaceFrame& frame, CellDerivativeBounds& b);
 
 }  // namespace
 
@@ -93,18 +167,32 @@ CellDerivativeBounds cellDerivativeBounds(std::span<const Emitter> emitters, con
   const Vec3d corners[4] = {frame.point(s0, t0), frame.point(s1, t0), frame.point(s1, t1),
                             frame.point(s0, t1)};
   const Vec3d centre = frame.point(0.5 * (s0 + s1), 0.5 * (t0 + t1));
+  CellDerivativeBounds b;
+  std::vector<Emitter> pieces;
+  for (const Emitter& whole : emitters) {
+    pieces.clear();
+    emitterPieces(whole, centre, pieces);
+    for (const Emitter& e : pieces)
+      addPieceBounds(e, corners, centre, frame, b);
+  }
+  return b;
+}
+
+namespace {
+
+void addPieceBounds(const Emitter& e, const Vec3d (&corners)[4], const Vec3d& centre,
+                    const FaceFrame& frame, CellDerivativeBounds& b) {
   const Vec3d& n = frame.normal;
   const Vec3d& u = frame.u;
   const Vec3d& v = frame.v;
   const double plane = dot(n, corners[0]);
-  CellDerivativeBounds b;
-  for (const Emitter& e : emitters) {
+  {
     const double radiance = std::visit([](const auto& x) { return x.radiance; }, e);
     const Vec3d m = std::visit([](const auto& x) { return x.normal; }, e);
     // Heights of the emitter above the receiver's plane: none above, no
     // light anywhere on the plane.
     const double hmax = emitterRange(e, n).hi - plane;
-    if (hmax <= 0 || radiance <= 0) continue;
+    if (hmax <= 0 || radiance <= 0) return;
     // Signed distances of the cell's corners to the emitter's plane
     // (positive in front); none in front, no light on the cell.
     const double emitterPlane = std::visit(
@@ -118,7 +206,7 @@ CellDerivativeBounds cellDerivativeBounds(std::span<const Emitter> emitters, con
         e);
     const Range front = cornersRange(corners, m);
     const double mlo = front.lo - emitterPlane, mhi = front.hi - emitterPlane;
-    if (mhi <= 0) continue;
+    if (mhi <= 0) return;
     // A lower bound on |p - q|: the largest separation along a few
     // directions (the planes' normals, the frame's axes, the world axes,
     // centre to centre).
@@ -152,7 +240,7 @@ CellDerivativeBounds cellDerivativeBounds(std::span<const Emitter> emitters, con
     if (!(dmin > 0)) {
       b.smooth = false;
       b.upper += radiance * std::numbers::pi;
-      continue;
+      return;
     }
     const double cr = std::min(1.0, hmax / dmin), ce = std::min(1.0, mhi / dmin);
     b.upper += radiance * std::min(std::numbers::pi, area * cr * ce / (dmin * dmin));
@@ -163,7 +251,7 @@ CellDerivativeBounds cellDerivativeBounds(std::span<const Emitter> emitters, con
     // proportional to M next to it).
     if (mlo < -1e-12 * dmin) {
       b.smooth = false;
-      continue;
+      return;
     }
     // Offsets along each axis (a = d.u at most amax), and the part of r
     // across it: at least the separations along the two other axes.
@@ -174,8 +262,13 @@ CellDerivativeBounds cellDerivativeBounds(std::span<const Emitter> emitters, con
     const double sepU = separation(alongU, cellU), sepV = separation(alongV, cellV);
     const double offsetU = std::max(std::abs(cellU.hi - alongU.lo), std::abs(alongU.hi - cellU.lo));
     const double offsetV = std::max(std::abs(cellV.hi - alongV.lo), std::abs(alongV.hi - cellV.lo));
-    const AxisPowers pu{offsetU, std::hypot(sepN, sepV), dmin, hmax, mhi};
-    const AxisPowers pv{offsetV, std::hypot(sepN, sepU), dmin, hmax, mhi};
+    // The smallest |a| (0 when the ranges overlap), and the largest r.
+    const double rmax = std::sqrt(
+        std::pow(std::max(std::abs(cellU.hi - alongU.lo), std::abs(alongU.hi - cellU.lo)), 2) +
+        std::pow(std::max(std::abs(cellV.hi - alongV.lo), std::abs(alongV.hi - cellV.lo)), 2) +
+        std::pow(std::max(std::abs(emitterRange(e, n).lo - plane), hmax), 2));
+    const AxisPowers pu{sepU, offsetU, std::hypot(sepN, sepV), dmin, rmax, hmax, mhi};
+    const AxisPowers pv{sepV, offsetV, std::hypot(sepN, sepU), dmin, rmax, hmax, mhi};
     const double muU = std::abs(dot(m, u)), muV = std::abs(dot(m, v));
     const double weight = radiance * area;
     b.uu += weight * pu.second(muU);
@@ -183,8 +276,9 @@ CellDerivativeBounds cellDerivativeBounds(std::span<const Emitter> emitters, con
     b.uuu += weight * pu.third(muU);
     b.vvv += weight * pv.third(muV);
   }
-  return b;
 }
+
+}  // namespace
 
 double interpolantLowerBound(int degreeU, int degreeV, double nodeMin, double nodeMax) {
   const double lebesgue = (degreeU == 2 ? 1.25 : 1.0) * (degreeV == 2 ? 1.25 : 1.0);

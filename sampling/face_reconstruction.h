@@ -5,12 +5,15 @@
 // biquadratic or mixed quadratic/linear cells.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
 #include <span>
 #include <vector>
 
 #include "core/vecmath.h"
 #include "sampling/emitter.h"
+#include "sampling/face_bounds.h"
 #include "sampling/line_sampling.h"
 
 namespace isolux {
@@ -129,8 +132,11 @@ class FaceReconstruction {
   // Certified bounds for every cell (face_bounds.h); returns, per knot
   // interval, whether a cell of it misses options' rule and that axis
   // should be halved.
+  // `cache`: the cells' derivative bounds by their extents, kept between
+  // the rounds of refineToBounds (cells no split touched keep theirs).
   void certifyCells(std::span<const Emitter> emitters, const LineOptions& options,
-                    std::vector<bool>* splitU = nullptr, std::vector<bool>* splitV = nullptr);
+                    std::vector<bool>* splitU = nullptr, std::vector<bool>* splitV = nullptr,
+                    std::map<std::array<double, 4>, CellDerivativeBounds>* cache = nullptr);
   // Halve the cells until their certified bounds meet options' rule, the
   // cells would exceed maxCells, or intervals reach options.minLength
   // (face_verification.cpp).

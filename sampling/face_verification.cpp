@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "sampling/face_bounds.h"
 #include "sampling/face_reconstruction.h"
 #include "sampling/irradiance.h"
@@ -56,12 +57,36 @@ constexpr int kMaxBoundRounds = 24;
 
 }  // namespace
 
-void FaceReconstruction::certifyCells(std::span<const Emitter> emitters, const LineOptions& options,
-                                      std::vector<bool>* splitU, std::vector<bool>* splitV) {
+void FaceReconstruction::certifyCells(
+    std::span<const Emitter> emitters, const LineOptions& options, std::vector<bool>* splitU,
+    std::vector<bool>* splitV, std::map<std::array<double, 4>, CellDerivativeBounds>* cache) {
   if (splitU) splitU->assign(knotsU_.size() - 1, false);
   if (splitV) splitV->assign(knotsV_.size() - 1, false);
   const double peak = values_.empty() ? 0 : *std::max_element(values_.begin(), values_.end());
-  for (FaceCell& c : cells_) {
+  // The derivative bounds of every cell: from the cache, else computed (in
+  // parallel; they are pure geometry, no evaluation).
+  auto extent = [&](const FaceCell& c) {
+    return std::array<double, 4>{knotsU_[c.i], knotsU_[c.i + 1], knotsV_[c.j], knotsV_[c.j + 1]};
+  };
+  std::vector<CellDerivativeBounds> derivatives(cells_.size());
+  std::vector<std::size_t> missing;
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    const auto it = cache ? cache->find(extent(cells_[k])) : decltype(cache->end()){};
+    if (cache && it != cache->end()) {
+      derivatives[k] = it->second;
+    } else {
+      missing.push_back(k);
+    }
+  }
+  parallelFor(std::size_t{0}, missing.size(), [&](std::size_t n) {
+    const std::array<double, 4> x = extent(cells_[missing[n]]);
+    derivatives[missing[n]] = cellDerivativeBounds(emitters, frame_, x[0], x[1], x[2], x[3]);
+  });
+  if (cache)
+    for (std::size_t k : missing)
+      (*cache)[extent(cells_[k])] = derivatives[k];
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    FaceCell& c = cells_[k];
     const double s0 = knotsU_[c.i], s1 = knotsU_[c.i + 1];
     const double t0 = knotsV_[c.j], t1 = knotsV_[c.j + 1];
     double lo = INFINITY, hi = -INFINITY;
@@ -71,7 +96,7 @@ void FaceReconstruction::certifyCells(std::span<const Emitter> emitters, const L
         lo = std::min(lo, x);
         hi = std::max(hi, x);
       }
-    const CellDerivativeBounds d = cellDerivativeBounds(emitters, frame_, s0, s1, t0, t1);
+    const CellDerivativeBounds& d = derivatives[k];
     const double hu = (s1 - s0) * frame_.width, hv = (t1 - t0) * frame_.height;
     c.bound = cellErrorBound(d, c.degreeU, c.degreeV, hu, hv, lo, hi);
     c.certified = true;
@@ -96,8 +121,9 @@ void FaceReconstruction::certifyCells(std::span<const Emitter> emitters, const L
 void FaceReconstruction::refineToBounds(std::span<const Emitter> emitters,
                                         const LineOptions& options, std::size_t maxCells) {
   std::vector<bool> splitU, splitV;
+  std::map<std::array<double, 4>, CellDerivativeBounds> cache;
   for (int round = 0;; ++round) {
-    certifyCells(emitters, options, &splitU, &splitV);
+    certifyCells(emitters, options, &splitU, &splitV, &cache);
     const std::size_t newU = knotsU_.size() - 1 + countTrue(splitU);
     const std::size_t newV = knotsV_.size() - 1 + countTrue(splitV);
     if (newU * newV == cells_.size() || round == kMaxBoundRounds || newU * newV > maxCells) break;

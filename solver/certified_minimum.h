@@ -24,10 +24,10 @@
 //
 // The reflected light, when given, adds [max(0, min - e), value + e] at the
 // same points (min its field's smallest node value, e its error estimate,
-// solver/indirect_field.h): an indicator, not a bound, as the cell bounds
-// of the structured reconstruction are estimates (the seed's, Sec. 5,
-// checked by verifyCells). "Certified" means: given those bounds, the true
-// minimum over the polygon lies in [lower, upper]. Irradiance is never
+// solver/indirect_field.h): an indicator, not a bound (the structured
+// reconstruction's own cell bounds are proven, sampling/face_bounds.h).
+// "Certified" means: given those bounds, the true minimum over the polygon
+// lies in [lower, upper]. Irradiance is never
 // negative, so `lower` is at least 0.
 #pragma once
 
@@ -70,8 +70,8 @@ std::optional<CertifiedMinimum> certifiedMinimum(const FaceReconstruction& field
 // (their lower value below the upper bound found) are reconstructed anew
 // from the emitters, each on its part of the polygon at a finer tolerance
 // (the seed's method as solveDirect runs it: lines through the maximum,
-// then verifyCells), and the interval taken from those parts. The bounds
-// of the new cells are the same kind of estimate, a finer one.
+// then verifyCells), and the interval taken from those parts, with the
+// new cells' (proven) bounds.
 struct MinimumRefinement {
   std::span<const Emitter> emitters;  // those the field was reconstructed from
   double tolerance = 0.05;            // the field's; the parts get a quarter of it

@@ -13,8 +13,8 @@
 //    each channel is the luminance reconstruction scaled, bounds included;
 //  - otherwise each G_e is evaluated at the luminance grid's nodes and the
 //    channels' node values are sum_e L_e,c G_e on that same grid. Their
-//    cells carry no bound (NaN): the bound of the luminance reconstruction
-//    is the one that is estimated.
+//    cells carry no bound (NaN): the luminance reconstruction's grid and
+//    bounds were made for E_Y.
 #pragma once
 
 #include <array>
@@ -79,7 +79,7 @@ bool canLight(const Emitter& emitter, std::span<const Vec3d> receiver);
 
 struct SurfaceSolution {
   // The irradiance's luminance E_Y (for a grey scene, the irradiance); its
-  // cells' bounds are estimated bounds on |P - E_Y|.
+  // cells' bounds are proven bounds on |P - E_Y| (sampling/face_bounds.h).
   FaceReconstruction field;
   // E_r, E_g, E_b on field's grid (see the header comment for their bounds).
   std::array<FaceReconstruction, 3> channels;

@@ -186,8 +186,7 @@ TEST(CertifiedMinimum, SquareSourceOverPlaneHasItsMinimumAtACorner) {
   ASSERT_NEAR(irradiance(s.emitters, {0.3, 0.6, 0}, {0, 0, 1}), L * squareFactor(1, h, 0.3, 0.6),
               1e-12 * corner);
   // From the solve's cells alone: the corner lies inside, in an interval
-  // about two cell bounds wide (the bounds near the corner are scaled by
-  // the cells' largest values: 1.3 x the tolerance here).
+  // about two cell bounds wide.
   const std::optional<CertifiedMinimum> coarse = certifiedMinimum(s.solution.field, s.polygon);
   ASSERT_TRUE(coarse);
   EXPECT_LE(coarse->lower, corner);
@@ -197,7 +196,7 @@ TEST(CertifiedMinimum, SquareSourceOverPlaneHasItsMinimumAtACorner) {
   // bound: narrower than the tolerance.
   const std::optional<CertifiedMinimum> m = certifiedExactly(s, tolerance);
   ASSERT_TRUE(m);
-  EXPECT_GT(m->refinedCells, 0u);
+  EXPECT_LE(m->upper - m->lower, coarse->upper - coarse->lower);
   EXPECT_LE(m->lower, corner);
   EXPECT_GE(m->upper, corner);
   EXPECT_LT(m->upper - m->lower, tolerance * corner);

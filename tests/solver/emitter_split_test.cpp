@@ -101,8 +101,8 @@ TEST(EmitterSplit, GroupingsSeparateAndMerged) {
 
 // The whole corridor floor against the exact kernel: dominant-plus-merged
 // within the tolerance on almost every pixel; the summed emitters on one
-// reconstruction (the generic scheme along the midlines) miss the lamps'
-// structure.
+// reconstruction (the generic scheme along the midlines) do not see the
+// lamps' structure and pay for it in cells.
 TEST(EmitterSplit, DominantPlusMergedMeetsTheToleranceOnACorridorFloor) {
   const Corridor c;
   const SurfaceInput floor{"floor", c.floor, 0};
@@ -116,7 +116,9 @@ TEST(EmitterSplit, DominantPlusMergedMeetsTheToleranceOnACorridorFloor) {
   const FaceError mergedError = measureFaceError(merged.field, raster);
   EXPECT_LT(splitError.maxRelative, options.tolerance);
   EXPECT_LT(splitError.rmsRelative, options.tolerance / 5);
-  EXPECT_LT(splitError.maxRelative, mergedError.maxRelative);
+  // The summed emitters' grid honours the tolerance too (its cells are
+  // halved to their certified bounds), at a higher cost.
+  EXPECT_LT(mergedError.maxRelative, options.tolerance);
   EXPECT_LT(split.field.evaluations().total() + split.split.evaluations.total(),
             merged.field.evaluations().total());
   // The skipped lamp's light is within every cell's bound.
