@@ -49,14 +49,27 @@ double emitterArea(const Emitter& e) {
   return std::numbers::pi * d.radius * d.radius;
 }
 
+// x^n for a small n >= 0.
+double power(double x, int n) {
+  double r = 1;
+  for (int i = 0; i < n; ++i)
+    r *= x;
+  return r;
+}
+
+// q^(k/2) for q >= 0.
+double halfPower(double q, int k) {
+  return k % 2 == 0 ? power(q, k / 2) : power(q, k / 2) * std::sqrt(q);
+}
+
 // max over a in [amin, amax] of a^p / r^k, where r^2 >= max(dmin^2, a^2 +
 // b^2): a^p / (a^2 + b^2)^(k/2) rises to its maximum at a^2 = p b^2 / (k -
 // p) and falls after it; a^p / dmin^k bounds it too.
 double offsetPower(double amin, double amax, double b, double dmin, int p, int k) {
-  double bound = std::pow(amax, p) / std::pow(dmin, k);
+  double bound = power(amax, p) / power(dmin, k);
   if (b > 0) {
     const double a = std::clamp(b * std::sqrt(static_cast<double>(p) / (k - p)), amin, amax);
-    bound = std::min(bound, std::pow(a, p) / std::pow(a * a + b * b, 0.5 * k));
+    bound = std::min(bound, power(a, p) / halfPower(a * a + b * b, k));
   }
   return bound;
 }
@@ -98,12 +111,10 @@ struct AxisPowers {
   double n(int p, int k) const { return std::min(hmax * offset(p, k), offset(p, k - 1)); }
   // max of N M r^-k and of N r^-k.
   double nmPower(int k) const {
-    return std::min({hmax * mmax / std::pow(dmin, k), std::min(hmax, mmax) / std::pow(dmin, k - 1),
-                     1 / std::pow(dmin, k - 2)});
+    return std::min({hmax * mmax / power(dmin, k), std::min(hmax, mmax) / power(dmin, k - 1),
+                     1 / power(dmin, k - 2)});
   }
-  double nPower(int k) const {
-    return std::min(hmax / std::pow(dmin, k), 1 / std::pow(dmin, k - 1));
-  }
+  double nPower(int k) const { return std::min(hmax / power(dmin, k), 1 / power(dmin, k - 1)); }
   double xlo() const { return std::min(1.0, amin / rmax); }
   double xhi() const { return std::min(1.0, amax / dmin); }
   double second(double mu) const {
@@ -264,9 +275,9 @@ void addPieceBounds(const Emitter& e, const Vec3d (&corners)[4], const Vec3d& ce
     const double offsetV = std::max(std::abs(cellV.hi - alongV.lo), std::abs(alongV.hi - cellV.lo));
     // The smallest |a| (0 when the ranges overlap), and the largest r.
     const double rmax = std::sqrt(
-        std::pow(std::max(std::abs(cellU.hi - alongU.lo), std::abs(alongU.hi - cellU.lo)), 2) +
-        std::pow(std::max(std::abs(cellV.hi - alongV.lo), std::abs(alongV.hi - cellV.lo)), 2) +
-        std::pow(std::max(std::abs(emitterRange(e, n).lo - plane), hmax), 2));
+        power(std::max(std::abs(cellU.hi - alongU.lo), std::abs(alongU.hi - cellU.lo)), 2) +
+        power(std::max(std::abs(cellV.hi - alongV.lo), std::abs(alongV.hi - cellV.lo)), 2) +
+        power(std::max(std::abs(emitterRange(e, n).lo - plane), hmax), 2));
     const AxisPowers pu{sepU, offsetU, std::hypot(sepN, sepV), dmin, rmax, hmax, mhi};
     const AxisPowers pv{sepV, offsetV, std::hypot(sepN, sepU), dmin, rmax, hmax, mhi};
     const double muU = std::abs(dot(m, u)), muV = std::abs(dot(m, v));
