@@ -21,11 +21,14 @@
 // N and M by their largest values (or by r), r from below by the
 // separation of the two along several directions, and a^p r^-k by its
 // maximum over the offsets a the pairs allow with r^2 >= a^2 + b^2, b the
-// separation across u. The integral is at most the emitter's area times
-// that. A linear (quadratic) interpolant along u then errs by at most
-// h^2/8 max|E_uu| (h^3/(72 sqrt 3) max|E_uuu|) on every row; the tensor
-// product adds the other axis' error times the first axis' Lebesgue
-// constant (1 for linear, 5/4 for three equispaced nodes).
+// separation across u (or, factored in x = a / r, each factor on the
+// range of x the pairs allow). The integral is at most the area times
+// that; a convex emitter large against its distance from the cell is
+// bounded as pieces (triangles), each on its own. A linear (quadratic)
+// interpolant along u then errs by at most h^2/8 max|E_uu|
+// (h^3/(72 sqrt 3) max|E_uuu|) on every row; the tensor product adds the
+// other axis' error times the first axis' Lebesgue constant (1 for
+// linear, 5/4 for three equispaced nodes).
 //
 // A cell the emitter's plane crosses (one-sided emission: E has a kink
 // there) is bounded by the range of E, [0, L A c_e c_r / r^2], against
