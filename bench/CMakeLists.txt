@@ -69,7 +69,14 @@ target_link_libraries(isolux_bench_luminaire PRIVATE isolux_sampling)
 isolux_warnings(isolux_bench_luminaire)
 
 # A luminaire's shadow: the bounded light of a half-covered opening against
-# the unoccluded one, cells and time (issue #20).
+# the unoccluded one, cells and time.
 add_executable(isolux_bench_luminaire_shadow luminaire_shadow_bench.cpp)
 target_link_libraries(isolux_bench_luminaire_shadow PRIVATE isolux_solver)
 isolux_warnings(isolux_bench_luminaire_shadow)
+
+# Cell bounds against the true error, and the tolerance on the raster, on
+# the Table 1 suites.
+find_package(nlohmann_json 3.10 REQUIRED)
+add_executable(isolux_bench_face_bounds face_bounds_bench.cpp)
+target_link_libraries(isolux_bench_face_bounds PRIVATE isolux_sampling nlohmann_json::nlohmann_json)
+isolux_warnings(isolux_bench_face_bounds)
