@@ -23,47 +23,46 @@ add_executable(isolux_bench_render render_bench.cpp)
 target_link_libraries(isolux_bench_render PRIVATE isolux_pipeline benchmark::benchmark TBB::tbb)
 isolux_warnings(isolux_bench_render)
 
-# Discontinuity meshing against the number of occluders (issue #6);
+# Discontinuity meshing against the number of occluders;
 # `--table` writes docs/figures/meshing_scale.csv.
 add_executable(isolux_bench_meshing meshing_bench.cpp)
 target_link_libraries(isolux_bench_meshing PRIVATE isolux_meshing benchmark::benchmark)
 isolux_warnings(isolux_bench_meshing)
 
 # Progressive refinement radiosity on closed rooms and the shipped Cornell
-# box and office, each visibility strategy (issue #7).
+# box and office, each visibility strategy.
 add_executable(isolux_bench_radiosity radiosity_bench.cpp)
 target_compile_definitions(isolux_bench_radiosity PRIVATE ISOLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(isolux_bench_radiosity PRIVATE isolux_io isolux_solver benchmark::benchmark
                                                      TBB::tbb)
 isolux_warnings(isolux_bench_radiosity)
 
-# Shadowed receivers against uniform element meshing at equal evaluations
-# (issue #6); a harness writing docs/figures/shadow_vs_uniform.csv.
+# Shadowed receivers against uniform element meshing at equal evaluations;
+# a harness writing docs/figures/shadow_vs_uniform.csv.
 add_executable(isolux_bench_shadow_comparison shadow_comparison.cpp)
 target_link_libraries(isolux_bench_shadow_comparison PRIVATE isolux_solver)
 isolux_warnings(isolux_bench_shadow_comparison)
 
-# Per-receiver phases of a shadowed solve (issue #6): which receiver and
+# Per-receiver phases of a shadowed solve: which receiver and
 # which phase the time goes to.
 add_executable(isolux_bench_shadow_profile shadow_profile.cpp)
 target_link_libraries(isolux_bench_shadow_profile PRIVATE isolux_pipeline)
 isolux_warnings(isolux_bench_shadow_profile)
 
-# Many emitters: separate, merged and dominant-plus-merged on one scene
-# (issue #7).
+# Many emitters: separate, merged and dominant-plus-merged on one scene.
 add_executable(isolux_bench_emitter_split emitter_split_bench.cpp)
 target_link_libraries(isolux_bench_emitter_split PRIVATE isolux_io isolux_solver isolux_sampling)
 isolux_warnings(isolux_bench_emitter_split)
 
 # The reflected light alone against a reference's indirect part, per
-# surface and for the worst points (issue #7, the office's accuracy): a
+# surface and for the worst points: a
 # diagnostic of the final gather that runs only the interreflection.
 add_executable(isolux_bench_indirect_accuracy indirect_accuracy.cpp)
 target_link_libraries(isolux_bench_indirect_accuracy PRIVATE isolux_io isolux_solver TBB::tbb)
 isolux_warnings(isolux_bench_indirect_accuracy)
 
 # A luminaire's bounded near field against distance and tolerance, and the
-# far-field point model's error (issue #20).
+# far-field point model's error.
 add_executable(isolux_bench_luminaire luminaire_bench.cpp)
 target_link_libraries(isolux_bench_luminaire PRIVATE isolux_sampling)
 isolux_warnings(isolux_bench_luminaire)
