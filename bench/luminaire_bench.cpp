@@ -16,25 +16,9 @@
 namespace {
 
 using namespace isolux;
-using testing::angleRange;
-using testing::kDeg;
-
-// The tests' asymmetric table (tests/sampling/luminaire_test.cpp): no
-// symmetry, a factor of about 3 across the sphere; and a downlight with a
-// cut-off at 30 degrees.
-CandelaTable asymmetric() {
-  return testing::tabulate(
-      PhotometricType::kC, angleRange(0, 355, 5), angleRange(0, 180, 2.5), [](double c, double g) {
-        const double s = 1 + 0.5 * std::cos(g * kDeg);
-        const double lobe = 1 + 0.8 * std::sin(g * kDeg) * std::cos((c - 30) * kDeg);
-        return 800 * s * s * lobe * lobe;
-      });
-}
-CandelaTable downlight() {
-  return testing::tabulate(PhotometricType::kC, {0}, angleRange(0, 90, 2.5), [](double, double g) {
-    return g < 30 ? 2000 * std::pow(std::cos(g * 3 * kDeg), 2) : 0.0;
-  });
-}
+// The tests' tables (tests/support/photometry_tables.h).
+using testing::asymmetricTable;
+using testing::downlightTable;
 
 }  // namespace
 
@@ -44,7 +28,7 @@ int main() {
       "| table | distance / size | tolerance | cells | ms | bound / E | point model / E - 1 |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const char* name : {"asymmetric", "downlight"}) {
-    const CandelaTable table = name[0] == 'a' ? asymmetric() : downlight();
+    const CandelaTable table = name[0] == 'a' ? asymmetricTable() : downlightTable();
     const LuminaireEmitter l{std::make_shared<const PhotometricDistribution>(table),
                              luminaireFrame({0, 0, 0}, {0, 0, -1}, 0), opening, 1};
     for (double ratio : {0.1, 0.3, 1.0, 3.0, 10.0}) {

@@ -16,23 +16,9 @@
 namespace {
 
 using namespace isolux;
-using testing::angleRange;
-using testing::kDeg;
-
-// The tables of isolux_bench_luminaire (bench/luminaire_bench.cpp).
-CandelaTable asymmetric() {
-  return testing::tabulate(
-      PhotometricType::kC, angleRange(0, 355, 5), angleRange(0, 180, 2.5), [](double c, double g) {
-        const double s = 1 + 0.5 * std::cos(g * kDeg);
-        const double lobe = 1 + 0.8 * std::sin(g * kDeg) * std::cos((c - 30) * kDeg);
-        return 800 * s * s * lobe * lobe;
-      });
-}
-CandelaTable downlight() {
-  return testing::tabulate(PhotometricType::kC, {0}, angleRange(0, 90, 2.5), [](double, double g) {
-    return g < 30 ? 2000 * std::pow(std::cos(g * 3 * kDeg), 2) : 0.0;
-  });
-}
+// The tests' tables (tests/support/photometry_tables.h).
+using testing::asymmetricTable;
+using testing::downlightTable;
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -48,7 +34,7 @@ int main() {
       "E hidden / E open |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const char* name : {"asymmetric", "downlight"}) {
-    const CandelaTable table = name[0] == 'a' ? asymmetric() : downlight();
+    const CandelaTable table = name[0] == 'a' ? asymmetricTable() : downlightTable();
     const LuminaireEmitter l{std::make_shared<const PhotometricDistribution>(table),
                              luminaireFrame({0, 0, 0}, {0, 0, -1}, 0), opening, 1};
     for (double ratio : {0.3, 1.0, 3.0}) {

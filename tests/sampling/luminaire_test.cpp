@@ -21,6 +21,9 @@ namespace isolux {
 namespace {
 
 using testing::angleRange;
+using testing::asymmetricTable;
+using testing::downlightTable;
+using testing::floodlightTable;
 using testing::kDeg;
 using testing::kPi;
 using testing::tabulate;
@@ -34,33 +37,6 @@ std::shared_ptr<const PhotometricDistribution> distributionOf(const CandelaTable
 std::shared_ptr<const PhotometricDistribution> lambertian(double i0, double stepDegrees) {
   return distributionOf(tabulate(PhotometricType::kC, {0}, angleRange(0, 90, stepDegrees),
                                  [=](double, double g) { return i0 * std::cos(g * kDeg); }));
-}
-
-// No symmetry, light above and below, one value at each pole (as a
-// measured luminaire has).
-CandelaTable asymmetricTable() {
-  return tabulate(PhotometricType::kC, angleRange(0, 355, 5), angleRange(0, 180, 2.5),
-                  [](double c, double g) {
-                    const double s = 1 + 0.5 * std::cos(g * kDeg);
-                    const double lobe = 1 + 0.8 * std::sin(g * kDeg) * std::cos((c - 30) * kDeg);
-                    return 800 * s * s * lobe * lobe;
-                  });
-}
-
-// A narrow downlight: a cut-off at 30 degrees, none of it upwards.
-CandelaTable downlightTable() {
-  return tabulate(PhotometricType::kC, {0}, angleRange(0, 90, 2.5), [](double, double g) {
-    return g < 30 ? 2000 * std::pow(std::cos(g * 3 * kDeg), 2) : 0.0;
-  });
-}
-
-// A type B floodlight, laterally symmetric.
-CandelaTable floodlightTable() {
-  return tabulate(PhotometricType::kB, angleRange(0, 90, 5), angleRange(-90, 90, 5),
-                  [](double h, double v) {
-                    return 1500 * std::pow(std::cos(h * kDeg), 3) * std::cos(v * kDeg) *
-                           (1.2 + 0.8 * std::sin(v * kDeg));
-                  });
 }
 
 LuminaireEmitter luminaireOf(std::shared_ptr<const PhotometricDistribution> d,

@@ -25,30 +25,14 @@ namespace isolux {
 namespace {
 
 using testing::angleRange;
+using testing::asymmetricTable;
+using testing::downlightTable;
+using testing::floodlightTable;
 using testing::kDeg;
 using testing::tabulate;
 
 std::shared_ptr<const PhotometricDistribution> distributionOf(const CandelaTable& t) {
   return std::make_shared<const PhotometricDistribution>(t);
-}
-
-// No symmetry, light above and below the opening.
-CandelaTable asymmetricTable() {
-  return tabulate(PhotometricType::kC, angleRange(0, 355, 5), angleRange(0, 180, 2.5),
-                  [](double c, double g) {
-                    const double s = 1 + 0.5 * std::cos(g * kDeg);
-                    const double lobe = 1 + 0.8 * std::sin(g * kDeg) * std::cos((c - 30) * kDeg);
-                    return 800 * s * s * lobe * lobe;
-                  });
-}
-
-// A type B floodlight, laterally symmetric.
-CandelaTable floodlightTable() {
-  return tabulate(PhotometricType::kB, angleRange(0, 90, 5), angleRange(-90, 90, 5),
-                  [](double h, double v) {
-                    return 1500 * std::pow(std::cos(h * kDeg), 3) * std::cos(v * kDeg) *
-                           (1.2 + 0.8 * std::sin(v * kDeg));
-                  });
 }
 
 // The plates of these tests: horizontal at height z, x in [x0, x1], y in

@@ -41,6 +41,34 @@ inline CandelaTable tabulate(PhotometricType type, const std::vector<double>& ho
   return t;
 }
 
+// Luminaires of the near-field tests and benchmarks (sampling/luminaire.h):
+// no symmetry, light above and below the opening, one value at each pole
+// (as a measured luminaire has).
+inline CandelaTable asymmetricTable() {
+  return tabulate(PhotometricType::kC, angleRange(0, 355, 5), angleRange(0, 180, 2.5),
+                  [](double c, double g) {
+                    const double s = 1 + 0.5 * std::cos(g * kDeg);
+                    const double lobe = 1 + 0.8 * std::sin(g * kDeg) * std::cos((c - 30) * kDeg);
+                    return 800 * s * s * lobe * lobe;
+                  });
+}
+
+// A narrow downlight: a cut-off at 30 degrees, none of it upwards.
+inline CandelaTable downlightTable() {
+  return tabulate(PhotometricType::kC, {0}, angleRange(0, 90, 2.5), [](double, double g) {
+    return g < 30 ? 2000 * std::pow(std::cos(g * 3 * kDeg), 2) : 0.0;
+  });
+}
+
+// A type B floodlight, laterally symmetric.
+inline CandelaTable floodlightTable() {
+  return tabulate(PhotometricType::kB, angleRange(0, 90, 5), angleRange(-90, 90, 5),
+                  [](double h, double v) {
+                    return 1500 * std::pow(std::cos(h * kDeg), 3) * std::cos(v * kDeg) *
+                           (1.2 + 0.8 * std::sin(v * kDeg));
+                  });
+}
+
 // A type C distribution with a symmetry, its value, its exact flux, and the
 // horizontal range its reduced table covers.
 struct KnownDistribution {
