@@ -250,23 +250,38 @@ std::vector<double> irradiance(const Scene& scene, std::span<const Vec3> positio
   });
 }
 
-std::vector<CylindricalValue> cylindricalIrradiance(const Scene& scene,
-                                                    std::span<const Vec3> positions,
-                                                    std::span<const Vec3> axes,
-                                                    const IrradianceOptions& options) {
+namespace {
+
+// The mean over planes about each axis (`mean` given the scene, the points
+// and the unit axes), after the command's refusal of luminaires.
+template <typename Mean>
+std::vector<CylindricalValue> aboutAxes(const Scene& scene, std::span<const Vec3> positions,
+                                        std::span<const Vec3> axes, const char* what,
+                                        const Mean& mean) {
   return translated([&] {
     const std::vector<Vec3d> p = points(positions, "points");
     const std::vector<Vec3d> a = unitNormals(axes, p.size());
     const isolux::Scene& s = scene.impl().scene;
     if (!s.luminaires.empty())
       throw InputError(s.path, s.luminaires.front().place,
-                       "luminaires are not included in the cylindrical irradiance yet");
+                       std::string("luminaires are not included in the ") + what + " yet");
     std::vector<CylindricalValue> out;
-    for (const CylindricalIrradiance& e :
-         isolux::cylindricalIrradiance(scene.impl().scene, p, a, options.unoccluded))
+    for (const CylindricalIrradiance& e : mean(s, p, a))
       out.push_back({e.value, e.estimatedError});
     return out;
   });
+}
+
+}  // namespace
+
+std::vector<CylindricalValue> cylindricalIrradiance(const Scene& scene,
+                                                    std::span<const Vec3> positions,
+                                                    std::span<const Vec3> axes,
+                                                    const IrradianceOptions& options) {
+  return aboutAxes(scene, positions, axes, "cylindrical irradiance",
+                   [&](const isolux::Scene& s, std::span<const Vec3d> p, std::span<const Vec3d> a) {
+                     return isolux::cylindricalIrradiance(s, p, a, options.unoccluded);
+                   });
 }
 
 std::vector<CylindricalValue> semiCylindricalIrradiance(const Scene& scene,
@@ -274,25 +289,16 @@ std::vector<CylindricalValue> semiCylindricalIrradiance(const Scene& scene,
                                                         std::span<const Vec3> axes,
                                                         const Vec3& facing,
                                                         const IrradianceOptions& options) {
-  return translated([&] {
-    const std::vector<Vec3d> p = points(positions, "points");
-    const std::vector<Vec3d> a = unitNormals(axes, p.size());
-    const isolux::Scene& s = scene.impl().scene;
-    if (!s.luminaires.empty())
-      throw InputError(s.path, s.luminaires.front().place,
-                       "luminaires are not included in the semi-cylindrical irradiance yet");
-    const Vec3d f{facing[0], facing[1], facing[2]};
-    for (std::size_t i = 0; i < a.size(); ++i)
-      if (!semiCylinderFacing(a[i], f))
-        throw InputError("<memory>", "point " + std::to_string(i + 1),
-                         "the axis is parallel to the facing direction, which must lie across "
-                         "it");
-    std::vector<CylindricalValue> out;
-    for (const CylindricalIrradiance& e :
-         isolux::semiCylindricalIrradiance(s, p, a, f, options.unoccluded))
-      out.push_back({e.value, e.estimatedError});
-    return out;
-  });
+  const Vec3d f{facing[0], facing[1], facing[2]};
+  return aboutAxes(scene, positions, axes, "semi-cylindrical irradiance",
+                   [&](const isolux::Scene& s, std::span<const Vec3d> p, std::span<const Vec3d> a) {
+                     for (std::size_t i = 0; i < a.size(); ++i)
+                       if (!semiCylinderFacing(a[i], f))
+                         throw InputError("<memory>", "point " + std::to_string(i + 1),
+                                          "the axis is parallel to the facing direction, which "
+                                          "must lie across it");
+                     return isolux::semiCylindricalIrradiance(s, p, a, f, options.unoccluded);
+                   });
 }
 
 Field solve(const Scene& scene, const SolveOptions& options) {
