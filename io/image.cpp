@@ -2,6 +2,8 @@
 // the bytes to AtomicFile, so the atomic-write logic lives in one place.
 #include "io/image.h"
 
+#include <stdexcept>
+
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -158,18 +160,24 @@ ExrImage readExr(const std::string& path) {
   return image;
 }
 
-void writePng(const std::string& path, int width, int height, std::span<const std::uint8_t> rgb8) {
+std::string pngBytes(int width, int height, std::span<const std::uint8_t> rgb8) {
   checkSize(width, height);
   const std::size_t stride = static_cast<std::size_t>(width) * 3;
   ISOLUX_CHECK_OP(rgb8.size(), ==, stride * static_cast<std::size_t>(height));
-  AtomicFile file(path);
   std::vector<png_bytep> rows(static_cast<std::size_t>(height));
   for (std::size_t y = 0; y < rows.size(); ++y)
     rows[y] = const_cast<png_bytep>(rgb8.data() + y * stride);  // libpng only reads them
   PngSink sink;
+  // Encoding into memory fails only on an internal error (no I/O).
   if (!encodePng(sink, width, height, rows.data()))
-    throw InputError(path, "", std::string("cannot encode PNG: ") + sink.message);
-  file.write(sink.bytes);
+    throw std::runtime_error(std::string("cannot encode PNG: ") + sink.message);
+  return std::move(sink.bytes);
+}
+
+void writePng(const std::string& path, int width, int height, std::span<const std::uint8_t> rgb8) {
+  checkSize(width, height);
+  AtomicFile file(path);
+  file.write(pngBytes(width, height, rgb8));
   file.commit();
 }
 

@@ -44,5 +44,7 @@ ExrImage readExr(const std::string& path);
 
 // An 8-bit sRGB PNG: rgb8 holds width * height * 3 bytes (R, G, B per pixel).
 void writePng(const std::string& path, int width, int height, std::span<const std::uint8_t> rgb8);
+// The same PNG's bytes, in memory (for an SVG's embedded image).
+std::string pngBytes(int width, int height, std::span<const std::uint8_t> rgb8);
 
 }  // namespace isolux

@@ -80,7 +80,8 @@ Json calculationJson(std::span<const CalculationResult> results, std::string_vie
                         {"E_min_over_E_max", number(r.minOverMax())},
                         {"E_min_certified", std::move(certified)},
                         {"requirements", requirementsJson(r)},
-                        {"plan", plans[c]}});
+                        {"plan", plans[c]},
+                        {"plan_svg", plans[c].substr(0, plans[c].size() - 4) + ".svg"}});
   }
   return {{"unit", unit}, {"surfaces", std::move(surfaces)}};
 }

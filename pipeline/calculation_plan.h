@@ -32,6 +32,13 @@ void writeCalculationPlan(const std::string& path, const CalculationResult& resu
                           std::span<const Vec3d> polygon, std::span<const double> raster,
                           std::string_view unit, std::span<const Isoline> isolines = {});
 
+// The same plan as an SVG document (the false colour an embedded PNG of
+// the map; the outline, grid values, isolux lines and their labels, legend
+// and statistics as vector shapes and text), for reports that scale it.
+std::string calculationPlanSvg(const CalculationResult& result, std::span<const Vec3d> polygon,
+                               std::span<const double> raster, std::string_view unit,
+                               std::span<const Isoline> isolines = {});
+
 // The isolux lines of a plan: round levels over the grid's range
 // (roundLevels(E_min, E_max)) traced exactly on the surface's own cells
 // (solver/isolines.h), receiver k of `solution`, as isolux.vtp traces the

@@ -72,6 +72,11 @@ SolvePaths::SolvePaths(const std::string& directory)
 
 namespace {
 
+// calculation-K.svg beside calculation-K.png.
+std::string svgOf(const std::string& png) {
+  return png.substr(0, png.size() - 4) + ".svg";
+}
+
 // The report's temporary in DIR, created first.
 const std::string& madeDirectory(const std::string& dir) {
   makeOutputDirectory(dir);
@@ -140,6 +145,9 @@ void SolveFiles::writeFields(const Scene& scene, const SceneSolution& solution,
       writeCalculationPlan((std::filesystem::path(paths_.dir) / plans.back()).string(),
                            calculation[c], scene.calculationSurfaces[c].polygon, raster,
                            irradianceUnit(scene.units), isolines);
+      writeFileAtomically((std::filesystem::path(paths_.dir) / svgOf(plans.back())).string(),
+                          calculationPlanSvg(calculation[c], scene.calculationSurfaces[c].polygon,
+                                             raster, irradianceUnit(scene.units), isolines));
     }
     calculationJson_->write(
         calculationJson(calculation, irradianceUnit(scene.units), plans).dump(2) + "\n");
@@ -154,10 +162,11 @@ void SolveFiles::writeFields(const Scene& scene, const SceneSolution& solution,
   std::vector<std::filesystem::path> stale;
   for (const auto& entry : std::filesystem::directory_iterator(paths_.dir, ignored)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("calculation-", 0) == 0 && name.size() > 16 &&
-        name.compare(name.size() - 4, 4, ".png") == 0 &&
-        std::find(plans.begin(), plans.end(), name) == plans.end())
-      stale.push_back(entry.path());
+    const bool png = name.size() > 16 && name.compare(name.size() - 4, 4, ".png") == 0;
+    const bool svg = name.size() > 16 && name.compare(name.size() - 4, 4, ".svg") == 0;
+    if (name.rfind("calculation-", 0) != 0 || !(png || svg)) continue;
+    const std::string asPng = name.substr(0, name.size() - 4) + ".png";
+    if (std::find(plans.begin(), plans.end(), asPng) == plans.end()) stale.push_back(entry.path());
   }
   for (const std::filesystem::path& path : stale)
     std::filesystem::remove(path, ignored);

@@ -41,7 +41,8 @@ TEST_F(CalculationCli, WritesStatisticsAndGridPoints) {
   const Result r = run("solve scene.json --out out --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(isolux::testing::listDirectory(dir / "out"),
-            "calculation-0.png calculation.csv calculation.json field.vtu isolux.vtp report.json");
+            "calculation-0.png calculation-0.svg calculation.csv calculation.json field.vtu "
+            "isolux.vtp report.json");
   const json calc = json::parse(read("out/calculation.json"));
   EXPECT_EQ(calc["unit"], "lx");
   ASSERT_EQ(calc["surfaces"].size(), 1u);
@@ -108,6 +109,19 @@ TEST_F(CalculationCli, WritesStatisticsAndGridPoints) {
   ASSERT_TRUE(plan.ok) << plan.message;
   EXPECT_EQ(plan.width, 24u + 640u + 150u);
   EXPECT_EQ(plan.height, 40u + 400u + 86u + 24u);
+
+  // The same plan as SVG: well-formed XML (Python's parser), the surface's
+  // name escaped in its title, the isolux lines as polylines.
+  EXPECT_EQ(s["plan_svg"], "calculation-0.svg");
+  const std::string svg = read("out/calculation-0.svg");
+  EXPECT_NE(svg.find("<title>desk, east</title>"), std::string::npos);
+  EXPECT_NE(svg.find("<polyline points="), std::string::npos);
+  EXPECT_NE(svg.find("href=\"data:image/png;base64,"), std::string::npos);
+  const std::string parse =
+      "/usr/bin/python3 -c 'import sys, xml.etree.ElementTree as e; "
+      "e.parse(sys.argv[1])' '" +
+      (dir / "out/calculation-0.svg").string() + "' 2>&1";
+  EXPECT_EQ(std::system(parse.c_str()), 0) << "calculation-0.svg is not well-formed XML";
 
   // A solve without calculation surfaces leaves none of this behind.
   write("plain.json", scene(""));
