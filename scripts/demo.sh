@@ -72,6 +72,15 @@ echo "isolux demo: the room with its desk's shadow"
 echo "  output:   $room_out/field.vtu, $room_out/discontinuities.vtp (ParaView)"
 echo "            $room_out/view.png, $room_out/desk.png (renders; .exr beside them)"
 
+# The same room as a design: calculation surfaces with EN 12464-1
+# requirements, their plans (PNG and SVG) and one printable HTML report.
+design_out=out/demo/design
+"$isolux" solve data/scenes/room_design.json --out "$design_out" --render --quiet
+"$isolux" report "$design_out" > /dev/null
+echo "isolux demo: the room as a design, its requirements judged"
+echo "  output:   $design_out/report.html (open in a browser), $design_out/calculation.json"
+echo "            $design_out/calculation-0.png, $design_out/calculation-0.svg (plans)"
+
 # The default scene: an office with 12 ceiling panels, desks and partitions
 # (data/scenes/office, thousands of OBJ faces): exact shadows (extremal
 # events), many emitters as dominant plus merged, interreflection; about a
