@@ -133,7 +133,8 @@ std::string summary(const Document& report) {
     out += row("largest cell error bound",
                figure(report.number(totals, "max_error_bound")) + " " + unit);
   const bool reflected = r.contains("interreflection") && r["interreflection"].is_object() &&
-                         r["interreflection"].value("ran", false);
+                         r["interreflection"].contains("ran") &&
+                         r["interreflection"]["ran"] == true;
   out += row("interreflection", reflected ? "computed" : "not computed (direct light only)");
   if (r.contains("zones") && r["zones"].is_object() && r["zones"].contains("count"))
     out += row("zones", count(report.number(r["zones"], "count")));
@@ -195,12 +196,13 @@ std::string surfaceSection(const Document& document, const json& s, const std::s
              (ok ? "met" : "not-met") + "\">" + (ok ? "met" : "not met") + "</td></tr>\n";
       if (c.contains("everywhere") && c["everywhere"].is_string()) {
         const std::string state = c["everywhere"].get<std::string>();
+        const json& certified = calculation.at(s, "E_min_certified", &json::is_object, "an object");
         out += std::string(
                    "<tr><td>E<sub>min</sub> &ge; over the whole area</td><td "
                    "class=\"number\">") +
                figure(calculation.number(c, "required")) + u + "</td><td class=\"number\">" +
-               figure(calculation.number(s["E_min_certified"], "lower")) + " to " +
-               figure(calculation.number(s["E_min_certified"], "upper")) + u + "</td><td class=\"" +
+               figure(calculation.number(certified, "lower")) + " to " +
+               figure(calculation.number(certified, "upper")) + u + "</td><td class=\"" +
                everywhereClass(state) + "\">" + htmlEscape(state) + "</td></tr>\n";
       }
     }

@@ -18,6 +18,8 @@
 namespace isolux {
 namespace {
 
+using namespace std::string_literals;
+
 TEST(HtmlReport, Base64MatchesTheRfcVectors) {
   EXPECT_EQ(base64(""), "");
   EXPECT_EQ(base64("f"), "Zg==");
@@ -120,6 +122,43 @@ TEST_F(HtmlReportDir, BrokenInputsAreRefusedNamingTheirFile) {
   write("calculation-0.png", "GIF89a");
   testing::expectInputError([&] { page(); }, (dir / "calculation-0.png").string(), "",
                             "not a PNG image");
+}
+
+// Values of the wrong type anywhere a page reads are bad input (exit 2),
+// never an exception of the JSON library (exit 1).
+TEST_F(HtmlReportDir, WrongTypesAreInputErrors) {
+  const std::string report = R"({"method": "structured", "tolerance": 0.05, "unit": "lx",
+      "scene": "s.json", "totals": {"surfaces": 1, "evaluations": {"value": 1}},
+      "phases": {"solve": 1}, "interreflection": {"ran": "yes"}, "zones": {"count": 2}})";
+  writeSolve("");
+  write("report.json", report);
+  EXPECT_NO_THROW(page());  // "ran": "yes" is not true: not computed
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {R"("tolerance": 0.05)", R"("tolerance": "5%")"},
+           {R"("surfaces": 1)", R"("surfaces": [1])"},
+           {R"("evaluations": {"value": 1})", R"("evaluations": 7)"},
+           {R"("count": 2)", R"("count": null)"},
+           {R"("solve": 1)", R"("solve": true)"},
+           {R"("unit": "lx")", R"("unit": 3)"}}) {
+    std::string broken = report;
+    broken.replace(broken.find(from), from.size(), to);
+    write("report.json", broken);
+    EXPECT_THROW(page(), InputError) << to;
+  }
+  write("report.json", report);
+  for (const std::string& calculation :
+       {std::string(R"({"surfaces": 3})"), std::string(R"({"surfaces": [3]})"),
+        std::string(R"({"surfaces": [{"name": "d", "area": 1, "grid": [], "E_avg": 1}]})"),
+        R"({"surfaces": [{"name": "d", "area": 1, "grid": {"points": 1, "spacing": 1},
+            "E_avg": 1, "E_min": 1, "E_max": 1, "U0": 1, "E_min_over_E_max": 1,
+            "requirements": {"met": true, "E_avg": 5}}]})"s,
+        R"({"surfaces": [{"name": "d", "area": 1, "grid": {"points": 1, "spacing": 1},
+            "E_avg": 1, "E_min": 1, "E_max": 1, "U0": 1, "E_min_over_E_max": 1,
+            "requirements": {"met": true, "E_min": {"required": 1, "achieved": 1, "met": true,
+            "everywhere": "met"}}}]})"s}) {
+    write("calculation.json", calculation);
+    EXPECT_THROW(page(), InputError) << calculation;
+  }
 }
 
 }  // namespace
