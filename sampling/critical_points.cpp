@@ -28,17 +28,122 @@ int sign(double x, double zero) {
 // A root of E'' (an extremum of E') bracketed by [lo, hi], E'' of opposite
 // signs at the two ends: TOMS 748 (Alefeld, Potra and Shi), Boost's
 // bracketing solver.
-double inflectionIn(LineSampler& sampler, const LineSample& lo, const LineSample& hi,
-                    int& iterations) {
-  // Inflections only split regions: any point within 1e-9 of t_1 does.
+bool bracketAccepted(const LineSample& lo, const LineSample& hi, const CriticalPointSearch& search,
+                     double zero1) {
+  const bool monotone =
+      (lo.first > zero1 && hi.first > zero1) || (lo.first < -zero1 && hi.first < -zero1);
+  return monotone &&
+         inflectionBracketBound(lo, hi) <= search.allowance(std::min(lo.value, hi.value));
+}
+
+// Where a point source's inflection would be: E ~ (A + x^2)^-2 over a
+// parallel receiver, A the squared distance from the source to the line and
+// x along it from the source's foot, has E'' = 0 at x^2 = A / 5. The
+// emitter's centre stands in for the source; only a start for the search.
+std::optional<double> pointSourceInflection(const LineFunction& f, bool beforePeak) {
+  if (f.emitters().size() != 1) return std::nullopt;
+  const Vec3d centre = std::visit(
+      [](const auto& x) -> Vec3d {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, DiscEmitter>) {
+          return x.center;
+        } else {
+          return polygonCentroid(x.vertices);
+        }
+      },
+      f.emitters()[0]);
+  const Vec3d D = f.to() - f.from();
+  const double len2 = dot(D, D);
+  if (!(len2 > 0)) return std::nullopt;
+  const double foot = dot(centre - f.from(), D) / len2;
+  const Vec3d offset = centre - (f.from() + D * foot);
+  const double x = std::sqrt(dot(offset, offset) / 5 / len2);
+  return beforePeak ? foot - x : foot + x;
+}
+
+// A bracket around the inflection, E'' of opposite signs at its ends, short
+// enough for the allowance: the chord's bound across a bracket of width w
+// centred on the inflection is about |E'''| w^3 / 12, so two samples about
+// an estimate of the root usually close it in one or two rounds. The first
+// estimate is the point source's, then the secant of E'' through the last
+// two samples (close together, where E'' is nearly linear).
+std::optional<std::pair<LineSample, LineSample>> guessBracket(LineSampler& sampler, LineSample lo,
+                                                              LineSample hi,
+                                                              const CriticalPointSearch& search,
+                                                              double zero1, int& iterations) {
+  const bool rising = lo.second > 0;  // convex before, concave after: left of the peak
+  // NaN: no estimate, regula falsi on the bracket.
+  double estimate = pointSourceInflection(sampler.function(), rising)
+                        .value_or(std::numeric_limits<double>::quiet_NaN());
+  double third = 0;  // |E'''| estimate, per unit t^3
+  for (int round = 0; round < 3; ++round) {
+    const double width = hi.t - lo.t;
+    if (!(width > 0)) return std::nullopt;
+    if (!(third > 0)) third = std::abs(hi.second - lo.second) / width;
+    if (!(third > 0)) return std::nullopt;
+    const double root = estimate > lo.t && estimate < hi.t
+                            ? estimate
+                            : lo.t + width * lo.second / (lo.second - hi.second);
+    const double allowed = search.allowance(std::min(lo.value, hi.value));
+    const double w = std::min(0.7 * std::cbrt(12 * allowed / third), 0.5 * width);
+    const double a = std::max(root - 0.5 * w, lo.t + 0.02 * width);
+    const double b = std::min(root + 0.5 * w, hi.t - 0.02 * width);
+    if (!(a < b)) return std::nullopt;
+    const LineSample sa = sampler.at(a), sb = sampler.at(b);
+    iterations += 2;
+    const bool aSide = (sa.second > 0) == (lo.second > 0);
+    const bool bSide = (sb.second > 0) == (lo.second > 0);
+    if (aSide && !bSide) {
+      lo = sa;
+      hi = sb;
+    } else if (aSide) {
+      lo = sb;  // the root lies beyond both samples
+    } else {
+      hi = sa;
+    }
+    if (bracketAccepted(lo, hi, search, zero1)) return std::make_pair(lo, hi);
+    const double slope = (sb.second - sa.second) / (b - a);
+    estimate = std::numeric_limits<double>::quiet_NaN();
+    if (slope != 0 && std::isfinite(slope)) {
+      estimate = b - sb.second / slope;
+      third = std::abs(slope);
+    }
+  }
+  return std::nullopt;
+}
+
+std::pair<double, double> inflectionIn(LineSampler& sampler, LineSample lo, LineSample hi,
+                                       const CriticalPointSearch& search, int& iterations) {
+  // Inflections only split regions: any point within 1e-9 of t_1 does, or
+  // any bracket across which the chord is close enough to E.
   constexpr double kTolerance = 1e-9;
+  const double zero1 = 1e-10 * sampler.maxValue();
+  if (search.allowance) {
+    if (const auto bracket = guessBracket(sampler, lo, hi, search, zero1, iterations))
+      return {bracket->first.t, bracket->second.t};
+    // Continue from the narrowest bracket the guesses left.
+    for (const LineSample& s : sampler.samples()) {
+      if (s.t <= lo.t || s.t >= hi.t) continue;
+      if ((s.second > 0) == (lo.second > 0)) {
+        lo = s;
+      } else {
+        hi = s;
+        break;
+      }
+    }
+  }
   std::uintmax_t maxIter = 100;
   auto f = [&](double t) { return sampler.at(t).second; };
-  const auto tol = [](double a, double b) { return std::abs(b - a) <= kTolerance; };
+  const auto tol = [&](double a, double b) {
+    if (std::abs(b - a) <= kTolerance) return true;
+    if (!search.allowance) return false;
+    // TOMS 748 keeps its bracket's ends among the points it evaluated.
+    const std::optional<LineSample> sa = sampler.nearest(a, a, a), sb = sampler.nearest(b, b, b);
+    return sa && sb && bracketAccepted(*sa, *sb, search, zero1);
+  };
   const std::pair<double, double> r =
       boost::math::tools::toms748_solve(f, lo.t, hi.t, lo.second, hi.second, tol, maxIter);
   iterations += static_cast<int>(maxIter);
-  return 0.5 * (r.first + r.second);
+  return r;
 }
 
 // The root of E' in [lo.t, hi.t] (E'(lo) > 0 > E'(hi)): Newton steps with
@@ -67,6 +172,15 @@ double maximumIn(LineSampler& sampler, LineSample lo, LineSample hi, double gues
 }
 
 }  // namespace
+
+double inflectionBracketBound(const LineSample& lo, const LineSample& hi) {
+  const double slope = std::min(std::abs(lo.first), std::abs(hi.first));
+  const double rise = std::abs(hi.value - lo.value);
+  // The rounding of the two values, so that the bound never undercuts it.
+  const double rounding =
+      8 * std::numeric_limits<double>::epsilon() * (std::abs(lo.value) + std::abs(hi.value));
+  return std::max(rise - slope * (hi.t - lo.t), 0.0) + rounding;
+}
 
 std::optional<double> discLineTangency(const DiscEmitter& disc, const Vec3d& from,
                                        const Vec3d& to) {
@@ -108,7 +222,7 @@ std::optional<double> geometricPeakGuess(const LineFunction& f, std::size_t emit
   return std::nullopt;
 }
 
-CriticalPoints findCriticalPoints(LineSampler& sampler) {
+CriticalPoints findCriticalPoints(LineSampler& sampler, const CriticalPointSearch& search) {
   CriticalPoints cp;
   const LineSample s0 = sampler.at(0), s1 = sampler.at(1);
   const double scale = std::max(
@@ -154,13 +268,23 @@ CriticalPoints findCriticalPoints(LineSampler& sampler) {
     double guess = lo.first / (lo.first - hi.first);  // secant of E'
     guess = lo.t + (hi.t - lo.t) * (std::isfinite(guess) ? guess : 0.5);
     if (probe) guess = probe->t;
-    const double tm = probe && probe->first == 0 ? probe->t : maximumIn(sampler, lo, hi, guess);
-    cp.maximumIterations = static_cast<int>(sampler.samples().size()) - before;
-    cp.tMax = tm;
-    peak = sampler.at(tm);
-    if (!(peak.second < 0)) {
-      cp.problem = "E'' is not negative at the maximum";
-      return cp;
+    if (search.allowance && probe && probe->value > std::max(s0.value, s1.value) &&
+        probe->second < 0) {
+      // The probe lies between the inflections: it splits the concave
+      // central stretch as well as the maximum would (seed Sec. 5.1 needs
+      // only the concavity there).
+      cp.maximumBracketed = true;
+      cp.maximumIterations = static_cast<int>(sampler.samples().size()) - before;
+      peak = *probe;
+    } else {
+      const double tm = probe && probe->first == 0 ? probe->t : maximumIn(sampler, lo, hi, guess);
+      cp.maximumIterations = static_cast<int>(sampler.samples().size()) - before;
+      cp.tMax = tm;
+      peak = sampler.at(tm);
+      if (!(peak.second < 0)) {
+        cp.problem = "E'' is not negative at the maximum";
+        return cp;
+      }
     }
   } else if (g0 < 0 && g1 > 0) {
     cp.problem = "E' rises from negative to positive: a minimum inside the segment";
@@ -192,7 +316,10 @@ CriticalPoints findCriticalPoints(LineSampler& sampler) {
           break;
         }
       }
-      cp.inflections.push_back(inflectionIn(sampler, left, right, cp.inflectionIterations));
+      const std::pair<double, double> bracket =
+          inflectionIn(sampler, left, right, search, cp.inflectionIterations);
+      cp.inflections.push_back(0.5 * (bracket.first + bracket.second));
+      if (search.allowance) cp.inflectionBrackets.push_back(bracket);
     } else if (ge < 0 && gt > 0) {
       cp.problem = "E is concave far from its peak and convex near it";
     }
@@ -200,6 +327,7 @@ CriticalPoints findCriticalPoints(LineSampler& sampler) {
   findOn(s0, peak);
   findOn(s1, peak);
   std::sort(cp.inflections.begin(), cp.inflections.end());
+  std::sort(cp.inflectionBrackets.begin(), cp.inflectionBrackets.end());
   return cp;
 }
 

@@ -86,6 +86,15 @@ class Subdivider {
     halve(m, b, mode, curvature);
   }
 
+  // The chord across a bracket holding one inflection (its bound from the
+  // end slopes, inflectionBracketBound).
+  void emitInflectionBracket(const LineSample& a, const LineSample& b) {
+    Segment l = Segment::linear(a.t, b.t, a.value, b.value);
+    l.bound = inflectionBracketBound(a, b);
+    if (!accepted(l.bound, a, b)) converged_ = false;
+    out_.segments().push_back(l);
+  }
+
   bool converged() const { return converged_; }
   // True if samples inside a region contradicted its claimed convexity.
   bool contradicted() const { return contradicted_; }
@@ -109,6 +118,7 @@ class Subdivider {
     out_.segments().push_back(l);
   }
 
+ public:
   double allowed(const LineSample& a, const LineSample& b) const {
     return std::max(options_.tolerance *
                         std::max(std::min(a.value, b.value), options_.floor * sampler_.maxValue()),
@@ -118,6 +128,7 @@ class Subdivider {
     return bound <= allowed(a, b);
   }
 
+ private:
   // The data of a convex (concave) function: the chord's slope lies between
   // the end slopes, in order. A kink (E' jumping where the line crosses an
   // emitter's plane) or a missed inflection violates it, and the envelope
@@ -183,7 +194,7 @@ std::vector<LineRegion> regionsOf(const CriticalPoints& cp) {
   std::vector<double> cuts = {0.0};
   for (double t : cp.inflections)
     if (t < cp.tPeak) cuts.push_back(t);
-  if (cp.tMax) cuts.push_back(*cp.tMax);
+  if (cp.tMax || cp.maximumBracketed) cuts.push_back(cp.tPeak);
   for (double t : cp.inflections)
     if (t > cp.tPeak) cuts.push_back(t);
   cuts.push_back(1.0);
@@ -200,9 +211,35 @@ std::vector<LineRegion> regionsOf(const CriticalPoints& cp) {
     for (double t : cp.inflections)
       beyond |= mid < cp.tPeak ? (t < cp.tPeak && mid < t) : (t > cp.tPeak && mid > t);
     r.curvature = beyond ? Curvature::kConvex : Curvature::kConcave;
+    // Next to a maximum that was bracketed, not located, E rises and falls
+    // within one concave region: no direction is claimed there.
+    if (cp.maximumBracketed && (r.t0 == cp.tPeak || r.t1 == cp.tPeak)) r.direction = 0;
     regions.push_back(r);
   }
   return regions;
+}
+
+// Each inflection left in a bracket becomes a region of its own between
+// the convex and the concave region it separates.
+void splitAtBrackets(std::vector<LineRegion>& regions, const CriticalPoints& cp) {
+  for (std::size_t k = 0; k < cp.inflectionBrackets.size(); ++k) {
+    const auto [lo, hi] = cp.inflectionBrackets[k];
+    const double cut = cp.inflections[k];
+    for (std::size_t i = 0; i + 1 < regions.size(); ++i) {
+      if (regions[i].t1 != cut) continue;
+      regions[i].t1 = lo;
+      regions[i + 1].t0 = hi;
+      LineRegion bracket;
+      bracket.t0 = lo;
+      bracket.t1 = hi;
+      bracket.direction = cut < cp.tPeak ? 1 : -1;
+      bracket.inflection = true;
+      regions.insert(regions.begin() + static_cast<std::ptrdiff_t>(i) + 1, bracket);
+      break;
+    }
+  }
+  // A bracket may end on the sample that splits the central stretch.
+  std::erase_if(regions, [](const LineRegion& r) { return !(r.t1 > r.t0); });
 }
 
 // Does every sample agree with the claimed shape of its region?
@@ -221,7 +258,7 @@ std::string verify(const std::vector<LineRegion>& regions, const std::vector<Lin
       if (s.t <= r.t0 || s.t >= r.t1) continue;  // critical points themselves are exempt
       if (sign(s.first, zero1) * r.direction < 0)
         return "E' has the wrong sign at t = " + std::to_string(s.t);
-      if (sign(s.second, zero2) * static_cast<int>(r.curvature) < 0)
+      if (!r.inflection && sign(s.second, zero2) * static_cast<int>(r.curvature) < 0)
         return "E'' has the wrong sign at t = " + std::to_string(s.t);
     }
   }
@@ -284,7 +321,18 @@ LineReconstruction reconstructLine(LineFunction& f, const LineOptions& options) 
                           : (n == 1 ? "non-convex emitter" : "several emitters summed"));
   }
 
-  r.critical = findCriticalPoints(sampler);
+  // The subdivider's acceptance rule also ends the inflection searches.
+  PiecewisePolynomial scratch;
+  const Subdivider rule(sampler, options, scratch);
+  CriticalPointSearch search;
+  if (!options.locateCriticalPoints) {
+    search.allowance = [&](double smallerValue) {
+      LineSample end;
+      end.value = smallerValue;
+      return rule.allowed(end, end);
+    };
+  }
+  r.critical = findCriticalPoints(sampler, search);
   if (!r.critical.problem.empty()) return generic(r.critical.problem);
   r.regions = regionsOf(r.critical);
   // A side without an inflection has one shape throughout: the sign of E''
@@ -297,8 +345,13 @@ LineReconstruction reconstructLine(LineFunction& f, const LineOptions& options) 
     const LineSample end = sampler.at(reg.direction > 0 ? reg.t0 : reg.t1);
     reg.curvature = end.second > 0 ? Curvature::kConvex : Curvature::kConcave;
   }
+  splitAtBrackets(r.regions, r.critical);
   Subdivider sub(sampler, options, r.poly);
   for (LineRegion& reg : r.regions) {
+    if (reg.inflection) {
+      sub.emitInflectionBracket(sampler.at(reg.t0), sampler.at(reg.t1));
+      continue;
+    }
     // Tails are the outer regions, where E is convex (Sec. 5.2).
     reg.tail = reg.curvature == Curvature::kConvex;
     sub.refine(sampler.at(reg.t0), sampler.at(reg.t1),

@@ -32,6 +32,10 @@ struct LineOptions {
   // interpolant of minor emitters (solver/emitter_split.h), whose share of
   // the error budget is absolute.
   double absolute = 0;
+  // Locate the maximum to 1e-12 and the inflections to 1e-9 in t (for
+  // reporting them, `isolux line`). Otherwise only as far as the regions'
+  // shapes need (CriticalPointSearch), which costs fewer evaluations.
+  bool locateCriticalPoints = false;
   double minLength = 1e-10;               // in t: no segment is split below this length
   std::uint64_t maxEvaluations = 100000;  // subdivision stops (not converged) past this
 };
@@ -43,6 +47,9 @@ struct LineRegion {
   int direction = 0;
   Curvature curvature = Curvature::kConvex;
   bool tail = false;  // an outer region (seed Sec. 5.2), else central (Sec. 5.1)
+  // A short bracket around an inflection, one linear piece bounded from the
+  // slopes at its ends (inflectionBracketBound); curvature does not apply.
+  bool inflection = false;
 };
 
 struct LineReconstruction {

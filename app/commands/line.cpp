@@ -190,6 +190,8 @@ LineRequest parseRequest(const Arguments& arguments) {
   LineRequest request;
   parseGeometry(arguments, request);
   parseMethodOptions(arguments, request);
+  // The output reports the critical points themselves, not only the regions.
+  request.options.locateCriticalPoints = true;
   return request;
 }
 

@@ -181,6 +181,7 @@ TEST(CriticalPoints, DiscTangencyIsTheMaximumForAParallelReceiver) {
 
 struct BoundStats {
   int lines = 0, unimodal = 0, segments = 0, violations = 0, toleranceViolations = 0;
+  int brackets = 0;       // inflections left in a bracket, one linear piece each
   double worstRatio = 0;  // true error / bound
 };
 
@@ -195,6 +196,8 @@ void checkBounds(const LineCase& c, double tolerance, BoundStats& stats) {
   EXPECT_NEAR(r.poly.segments().back().t1, 1.0, 0.0);
   if (!r.unimodal) return;
   ++stats.unimodal;
+  for (const LineRegion& reg : r.regions)
+    stats.brackets += reg.inflection ? 1 : 0;
   const std::vector<double> errors = segmentErrors(f, r.poly, 64);
   for (std::size_t i = 0; i < errors.size(); ++i) {
     const Segment& s = r.poly.segments()[i];
@@ -225,12 +228,60 @@ TEST(LineSampling, BoundsHoldAndErrorsStayWithinTolerance) {
   }
   std::printf(
       "[bounds] %d lines, %d unimodal, %d segments checked: %d bound violations, "
-      "%d tolerance violations; worst true error / bound %.3f\n",
+      "%d tolerance violations; worst true error / bound %.3f; %d inflection brackets\n",
       stats.lines, stats.unimodal, stats.segments, stats.violations, stats.toleranceViolations,
-      stats.worstRatio);
+      stats.worstRatio, stats.brackets);
+  EXPECT_GE(stats.brackets, 1000);
   EXPECT_EQ(stats.violations, 0);
   EXPECT_EQ(stats.toleranceViolations, 0);
   EXPECT_GE(stats.unimodal, 1200);
+}
+
+// The chord across a bracket holding one inflection, against its slope
+// bound: brackets of many widths and placements about inflections located
+// precisely, the true error by dense evaluation.
+TEST(InflectionBracketBound, HoldsOnRandomBracketsAroundInflections) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int checked = 0, violations = 0;
+  double worst = 0;  // true error / bound
+  for (int i = 0; i < 600; ++i) {
+    const LineCase c = randomCase(rng, 0.3);
+    LineFunction f(c.emitters, c.from, c.to, c.normal);
+    LineSampler sampler(f);
+    const CriticalPoints cp = findCriticalPoints(sampler);
+    if (!cp.problem.empty()) continue;
+    for (double t1 : cp.inflections) {
+      for (int k = 0; k < 8; ++k) {
+        const double width = std::pow(10.0, -3 + 2.5 * unit(rng));
+        const double lo = std::max(0.0, t1 - unit(rng) * width);
+        const double hi = std::min(1.0, lo + width);
+        if (!(lo < t1 && t1 < hi)) continue;
+        const LineSample a = sampler.at(lo), b = sampler.at(hi);
+        // The bound needs E monotone across the bracket.
+        if (!((a.first > 0 && b.first > 0) || (a.first < 0 && b.first < 0))) continue;
+        const double bound = inflectionBracketBound(a, b);
+        double error = 0;
+        for (int j = 1; j < 256; ++j) {
+          const double t = lo + (hi - lo) * j / 256;
+          const double chord = a.value + (b.value - a.value) * (t - lo) / (hi - lo);
+          error = std::max(error, std::abs(chord - f.exactValue(t)));
+        }
+        ++checked;
+        const double slack = 1e-12 * std::max(a.value, b.value);
+        if (error > bound + slack) {
+          ++violations;
+          ADD_FAILURE() << c.kind << ": bracket [" << lo << ", " << hi << "] bound " << bound
+                        << " < true error " << error;
+        }
+        if (bound > 0) worst = std::max(worst, error / bound);
+      }
+    }
+  }
+  std::printf("[bracket] %d brackets: %d violations, worst true error / bound %.3f\n", checked,
+              violations, worst);
+  EXPECT_GE(checked, 2000);
+  EXPECT_EQ(violations, 0);
 }
 
 TEST(LineSampling, MonotoneRegionsGiveMonotoneNonNegativeInterpolants) {
@@ -245,7 +296,9 @@ TEST(LineSampling, MonotoneRegionsGiveMonotoneNonNegativeInterpolants) {
       int direction = 0;
       for (const LineRegion& reg : r.regions)
         if (mid > reg.t0 && mid < reg.t1) direction = reg.direction;
-      ASSERT_NE(direction, 0);
+      // Next to a maximum left unlocated the region claims no direction,
+      // but each piece in it must still be monotone (no extremum inside).
+      if (direction == 0) direction = s(s.t1) >= s(s.t0) ? 1 : -1;
       double prev = s(s.t0);
       for (int k = 1; k <= 32; ++k) {
         const double v = s(s.t0 + (s.t1 - s.t0) * k / 32);
