@@ -4,7 +4,7 @@
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
 
-add_library(isolux_meshing STATIC shaft.cpp bounds_tree.cpp occluders.cpp backprojection.cpp projection.cpp fragment_backprojection.cpp candidate_tiles.cpp segment_grid.cpp discontinuities.cpp discontinuity_mesh.cpp shadow_field.cpp)
+add_library(isolux_meshing STATIC shaft.cpp separator.cpp bounds_tree.cpp occluders.cpp backprojection.cpp projection.cpp fragment_backprojection.cpp candidate_tiles.cpp segment_grid.cpp discontinuities.cpp discontinuity_mesh.cpp shadow_field.cpp)
 target_link_libraries(isolux_meshing PUBLIC isolux_sampling PRIVATE CGAL::CGAL TBB::tbb)
 isolux_warnings(isolux_meshing)
 

@@ -229,8 +229,10 @@ void IndirectGather::clusterCut(std::span<const Vec3d> points, std::span<const i
     std::vector<std::int32_t> stack;
     std::size_t evaluated = 0, whole = 0;
     Rgb sum;
+    const std::size_t hiddenRow = static_cast<std::size_t>(surfaces[v]);
     for (std::size_t s = 0; s < roots_.size(); ++s) {
       if (roots_[s] < 0 || static_cast<int>(s) == surfaces[v]) continue;
+      if (hiddenFrom_[s * roots_.size() + hiddenRow]) continue;
       const Vec3d& shooterNormal = mesh_.normals[s];
       // The point's height over the shooter's plane (every centre lies on
       // it): behind it, nothing from this surface reaches the point.
@@ -302,6 +304,15 @@ void IndirectGather::prepare() const {
       shots_[k] =
           visibility_.shot(PolygonEmitter{{c[0], c[1], c[2]}, e.normal, 1.0}, e.surface, mesh_);
     });
+    // A surface every one of whose shooters is hidden from surface p (a
+    // wall between them) is skipped whole by p's points.
+    const std::size_t n = mesh_.surfaceCount();
+    hiddenFrom_.assign(n * n, 1);
+    for (std::size_t k = 0; k < shooters_.size(); ++k) {
+      const std::size_t s = static_cast<std::size_t>(mesh_.elements[shooters_[k]].surface);
+      for (std::size_t p = 0; p < n; ++p)
+        if (hiddenFrom_[s * n + p] && !shots_[k]->hides(p)) hiddenFrom_[s * n + p] = 0;
+    }
   });
 }
 

@@ -187,6 +187,9 @@ class IndirectGather {
   std::function<void(double)> progress_;
   // Per shooter, its shot (prepared for every surface at the first call).
   mutable std::vector<std::unique_ptr<ShotVisibility>> shots_;
+  // Per pair of surfaces (s, p), at s * surfaceCount + p: 1 when every
+  // shooter on s hides p (ShotVisibility::hides), so p's points skip s.
+  mutable std::vector<char> hiddenFrom_;
   void prepare() const;
   mutable std::once_flag prepared_;
 };

@@ -30,15 +30,14 @@ class UnoccludedShot final : public ShotVisibility {
 class BackprojectedShot final : public ShotVisibility {
  public:
   BackprojectedShot(const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh,
-                    const OccluderSet& occluders, std::span<const std::vector<Vec3d>> outlines,
-                    std::span<const char> receivers)
+                    const SceneCulling& culling, std::span<const char> receivers)
       : ShotVisibility(mesh),
         shooter_(shooter),
         surface_(shooterSurface),
-        near_(shooter, shooterSurface, mesh, occluders, outlines, receivers) {}
+        near_(shooter, shooterSurface, mesh, culling, receivers) {}
 
   double factorAt(const ReceivingPoint& r) const override {
-    if (r.surface == surface_) return 0;
+    if (r.surface == surface_ || near_.hidden(static_cast<std::size_t>(r.surface))) return 0;
     const double unblocked = polygonFactor(shooter_.vertices, shooter_.normal, r.point, r.normal);
     if (unblocked == 0 || near_.ofSurface(static_cast<std::size_t>(r.surface)).empty())
       return unblocked;
@@ -46,6 +45,7 @@ class BackprojectedShot final : public ShotVisibility {
     if (closer.empty()) return unblocked;
     return occludedFactor(shooter_, r.point, r.normal, near_.occluders(), closer).factor;
   }
+  bool hides(std::size_t surface) const override { return near_.hidden(surface); }
 
  private:
   const PolygonEmitter shooter_;  // a copy: the caller's may be a temporary
@@ -69,16 +69,14 @@ std::unique_ptr<ShotVisibility> UnoccludedVisibility::shot(const PolygonEmitter&
 }
 
 BackprojectionVisibility::BackprojectionVisibility(std::span<const RadiositySurface> surfaces)
-    : occluders_(radiosityOccluders(surfaces)) {
-  for (const RadiositySurface& s : surfaces)
-    outlines_.push_back(s.outer);
-}
+    : culling_(std::make_unique<const SceneCulling>(surfaces)) {}
+
+BackprojectionVisibility::~BackprojectionVisibility() = default;
 
 std::unique_ptr<ShotVisibility> BackprojectionVisibility::shot(
     const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh,
     std::span<const char> receivers) const {
-  return std::make_unique<BackprojectedShot>(shooter, shooterSurface, mesh, occluders_, outlines_,
-                                             receivers);
+  return std::make_unique<BackprojectedShot>(shooter, shooterSurface, mesh, *culling_, receivers);
 }
 
 std::shared_ptr<const ElementVisibility> chooseVisibility(

@@ -14,11 +14,12 @@
 #include <span>
 #include <string_view>
 
-#include "meshing/occluders.h"
 #include "sampling/emitter.h"
 #include "solver/radiosity_elements.h"
 
 namespace isolux {
+
+struct SceneCulling;
 
 // Where a shot's light is received: an element's centroid (the solve), or
 // a point of the final gather (solver/indirect_gather.h), on surface
@@ -43,6 +44,13 @@ class ShotVisibility {
   // The same at any point of a receiving surface; 0 on the shooter's own
   // surface.
   virtual double factorAt(const ReceivingPoint& receiver) const = 0;
+  // True when the strategy knows that no point of `surface` receives
+  // anything from this shot (one wall separates them: solver/
+  // shot_occluders.h); false says nothing.
+  virtual bool hides(std::size_t surface) const {
+    (void)surface;
+    return false;
+  }
   // The shot of `piece`, a polygon inside this shot's shooter (on its plane,
   // e.g. a sub-triangle of an element), reusing this shot's culling where
   // the strategy can (the shooter's candidates are a superset of the
@@ -87,20 +95,21 @@ class UnoccludedVisibility final : public ElementVisibility {
 // Exact visibility by backprojection (meshing/backprojection.h): every
 // surface blocks (occluder id = surface index). Per shot, the occluders in
 // the shaft (meshing/shaft.h) of the shooter and each receiving surface are
-// found once; a receiving surface with none gets the plain kernel, the
-// others are filtered again with the shaft of the shooter and the element
-// before backprojection at its centroid.
+// found once (a surface one of them separates from the shooter gets 0); a
+// receiving surface with none gets the plain kernel, the others are
+// filtered again with the shaft of the shooter and the element before
+// backprojection at its centroid.
 class BackprojectionVisibility final : public ElementVisibility {
  public:
   explicit BackprojectionVisibility(std::span<const RadiositySurface> surfaces);
+  ~BackprojectionVisibility() override;
   std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
                                        const ElementMesh& mesh,
                                        std::span<const char> receivers = {}) const override;
   std::string_view name() const override { return "backprojection"; }
 
  private:
-  OccluderSet occluders_;
-  std::vector<std::vector<Vec3d>> outlines_;  // each surface's outer loop, for surface shafts
+  std::unique_ptr<const SceneCulling> culling_;  // solver/shot_occluders.h
 };
 
 // UnoccludedVisibility when the surfaces pass the convex-enclosure test

@@ -28,14 +28,13 @@ struct Scratch {
 class RayShot final : public ShotVisibility {
  public:
   RayShot(const PolygonEmitter& shooter, int shooterSurface, const ElementMesh& mesh,
-          const OccluderSet& occluders, std::span<const std::vector<Vec3d>> outlines,
-          const RayScene& rays, double tolerance, int subdivisions, RayVisibility::Partial partial,
-          std::span<const char> receivers)
+          const SceneCulling& culling, const RayScene& rays, double tolerance, int subdivisions,
+          RayVisibility::Partial partial, std::span<const char> receivers)
       : ShotVisibility(mesh),
         shooter_(shooter),
         surface_(shooterSurface),
-        near_(std::make_shared<const ShotOccluders>(shooter, shooterSurface, mesh, occluders,
-                                                    outlines, receivers)),
+        near_(std::make_shared<const ShotOccluders>(shooter, shooterSurface, mesh, culling,
+                                                    receivers)),
         rays_(rays),
         tolerance_(tolerance),
         partial_(partial),
@@ -63,8 +62,10 @@ class RayShot final : public ShotVisibility {
     return std::make_unique<RayShot>(*this, piece, subdivisions_);
   }
 
+  bool hides(std::size_t surface) const override { return near_->hidden(surface); }
+
   double factorAt(const ReceivingPoint& e) const override {
-    if (e.surface == surface_) return 0;
+    if (e.surface == surface_ || near_->hidden(static_cast<std::size_t>(e.surface))) return 0;
     const double unblocked = polygonFactor(shooter_.vertices, shooter_.normal, e.point, e.normal);
     if (unblocked == 0 || near_->ofSurface(static_cast<std::size_t>(e.surface)).empty())
       return unblocked;
@@ -164,25 +165,25 @@ std::vector<SubPatch> subPatches(std::span<const Vec3d> polygon, int k) {
 
 RayVisibility::RayVisibility(std::span<const RadiositySurface> surfaces, int subdivisions,
                              Partial partial)
-    : occluders_(radiosityOccluders(surfaces)),
+    : culling_(std::make_unique<const SceneCulling>(surfaces)),
       rays_(rayScene(surfaces)),
       subdivisions_(subdivisions),
       partial_(partial) {
   ISOLUX_CHECK_GE(subdivisions, 1);
   double scale = 0;
-  for (const RadiositySurface& s : surfaces) {
-    outlines_.push_back(s.outer);
+  for (const RadiositySurface& s : surfaces)
     for (const Vec3d& p : s.outer)
       scale = std::max(scale, maxAbsComponent(p));
-  }
   tolerance_ = shadowPlaneTolerance(scale);
 }
 
 std::unique_ptr<ShotVisibility> RayVisibility::shot(const PolygonEmitter& shooter,
                                                     int shooterSurface, const ElementMesh& mesh,
                                                     std::span<const char> receivers) const {
-  return std::make_unique<RayShot>(shooter, shooterSurface, mesh, occluders_, outlines_, rays_,
-                                   tolerance_, subdivisions_, partial_, receivers);
+  return std::make_unique<RayShot>(shooter, shooterSurface, mesh, *culling_, rays_, tolerance_,
+                                   subdivisions_, partial_, receivers);
 }
+
+RayVisibility::~RayVisibility() = default;
 
 }  // namespace isolux

@@ -32,11 +32,12 @@
 #include <string_view>
 #include <vector>
 
-#include "meshing/occluders.h"
 #include "solver/radiosity_visibility.h"
 #include "solver/ray_scene.h"
 
 namespace isolux {
+
+struct SceneCulling;
 
 // A shooter's sub-patches for shadow rays: the polygon's triangles
 // (core/triangulate.h), each cut into k x k equal triangles (k >= 1; the
@@ -55,6 +56,7 @@ class RayVisibility final : public ElementVisibility {
   // triangle). Builds the Embree scene once.
   explicit RayVisibility(std::span<const RadiositySurface> surfaces, int subdivisions = 4,
                          Partial partial = Partial::kSubPatches);
+  ~RayVisibility() override;
 
   std::unique_ptr<ShotVisibility> shot(const PolygonEmitter& shooter, int shooterSurface,
                                        const ElementMesh& mesh,
@@ -62,8 +64,7 @@ class RayVisibility final : public ElementVisibility {
   std::string_view name() const override { return "rays"; }
 
  private:
-  OccluderSet occluders_;
-  std::vector<std::vector<Vec3d>> outlines_;  // each surface's outer loop, for surface shafts
+  std::unique_ptr<const SceneCulling> culling_;  // solver/shot_occluders.h
   RayScene rays_;
   double tolerance_ = 0;  // m, how far off an end's plane a ray must be (shadowPlaneTolerance)
   int subdivisions_;

@@ -2,6 +2,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+
 #include "core/parallel.h"
 #include "core/triangulate.h"
 #include "meshing/shaft.h"
@@ -48,22 +50,70 @@ OccluderSet radiosityOccluders(std::span<const RadiositySurface> surfaces) {
   return OccluderSet(std::move(occluders));
 }
 
+SceneCulling::SceneCulling(std::span<const RadiositySurface> surfaces)
+    : occluders(radiosityOccluders(surfaces)) {
+  Bounds scene;
+  for (const RadiositySurface& s : surfaces) {
+    outlines.push_back(s.outer);
+    // A surface that blocks nothing separates nothing: it keeps the
+    // default separator, which never separates.
+    separators.push_back(s.blocks ? Separator(s.outer, s.holes) : Separator());
+    for (const Vec3d& p : s.outer)
+      scene.extend(p);
+  }
+  // As solver/zones.h: rounding, and surfaces sharing an edge.
+  eps = 1e-9 * std::max(scene.diagonal(), 1e-300);
+}
+
 ShotOccluders::ShotOccluders(const PolygonEmitter& shooter, int shooterSurface,
-                             const ElementMesh& mesh, const OccluderSet& occluders,
-                             std::span<const std::vector<Vec3d>> outlines,
+                             const ElementMesh& mesh, const SceneCulling& culling,
                              std::span<const char> receivers)
     : shooter_(shooter),
       shooterBounds_(Bounds::of(shooter.vertices)),
-      occluders_(occluders),
-      near_(mesh.surfaceCount()) {
+      culling_(culling),
+      occluders_(culling.occluders),
+      near_(mesh.surfaceCount()),
+      hidden_(mesh.surfaceCount(), 0) {
+  const OccluderSet& occluders = culling.occluders;
   parallelFor(std::size_t(0), mesh.surfaceCount(), [&](std::size_t s) {
     if (static_cast<int>(s) == shooterSurface || mesh.elementsOf(s).empty()) return;
     if (!receivers.empty() && !receivers[s]) return;
-    const Shaft shaft(shooter.vertices, outlines[s]);
+    const std::span<const Vec3d> outline = culling.outlines[s];
+    // Wholly behind the shooter's plane, or in it to within rounding
+    // (a floor beside another): the kernel is 0 there (at most of the order
+    // eps / distance, far below any tolerance).
+    if (std::all_of(outline.begin(), outline.end(), [&](const Vec3d& p) {
+          return dot(shooter.normal, p - shooter.vertices[0]) <= culling.eps;
+        })) {
+      hidden_[s] = 1;
+      return;
+    }
+    const Shaft shaft(shooter.vertices, outline);
     const int excluded[] = {shooterSurface, static_cast<int>(s)};
+    std::vector<int>& near = near_[s];
     for (int k : occluders.candidates(shaft, excluded))
-      if (!onOneSide(occluders.plane(k), shooter.vertices, outlines[s])) near_[s].push_back(k);
+      if (!onOneSide(occluders.plane(k), shooter.vertices, outline)) near.push_back(k);
+    if (anySeparates(near, outline)) {
+      hidden_[s] = 1;
+      near.clear();
+    }
   });
+}
+
+bool ShotOccluders::anySeparates(std::span<const int> candidates,
+                                 std::span<const Vec3d> receiver) const {
+  // A surface with holes is several occluders of one id (usually in a
+  // row): try each id once where they are.
+  int last = -1;
+  for (int k : candidates) {
+    const int id = occluders_.occluders()[static_cast<std::size_t>(k)].id;
+    if (id == last) continue;
+    last = id;
+    if (culling_.separators[static_cast<std::size_t>(id)].separates(shooter_.vertices, receiver,
+                                                                    culling_.eps))
+      return true;
+  }
+  return false;
 }
 
 std::vector<int> ShotOccluders::ofReceiver(const ReceivingPoint& receiver) const {

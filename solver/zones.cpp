@@ -8,6 +8,7 @@
 #include "core/geometry.h"
 #include "core/polygon.h"
 #include "meshing/bounds_tree.h"
+#include "meshing/separator.h"
 #include "meshing/shaft.h"
 #include "solver/closed_shells.h"
 
@@ -15,73 +16,21 @@ namespace isolux {
 
 namespace {
 
-// The extent of convex polygon `p` along direction `d`.
-void extent(std::span<const Vec2d> p, const Vec2d& d, double& lo, double& hi) {
-  lo = 1e300;
-  hi = -1e300;
-  for (const Vec2d& v : p) {
-    const double s = v.x * d.x + v.y * d.y;
-    lo = std::min(lo, s);
-    hi = std::max(hi, s);
-  }
-}
-
-// Whether two convex polygons (counter-clockwise) overlap by more than
-// `tolerance` (m): no edge normal of either separates them
-// (separating axis theorem). Touching is not overlapping.
-bool convexOverlap(std::span<const Vec2d> a, std::span<const Vec2d> b, double tolerance) {
-  for (std::span<const Vec2d> p : {a, b}) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Vec2d e{p[(i + 1) % p.size()].x - p[i].x, p[(i + 1) % p.size()].y - p[i].y};
-      const double len = std::hypot(e.x, e.y);
-      if (len == 0) continue;
-      const Vec2d n{e.y / len, -e.x / len};
-      double aLo, aHi, bLo, bHi;
-      extent(a, n, aLo, aHi);
-      extent(b, n, bLo, bHi);
-      if (aHi <= bLo + tolerance || bHi <= aLo + tolerance) return false;
-    }
-  }
-  return true;
-}
-
 // One surface as the zone search sees it.
 struct ZoneSurface {
   std::span<const Vec3d> outer;
-  Plane plane;
   Bounds box;
-  bool blocks = true;  // RadiositySurface::blocks: false never separates nor blocks
-  // As a separator: a frame of its plane, its outer loop in it (convex,
-  // counter-clockwise; empty when the loop is not convex: it then never
-  // separates) and each hole's convex hull.
-  Frame frame;
-  std::vector<Vec2d> outer2d;
-  std::vector<std::vector<Vec2d>> holes2d;
+  bool blocks = true;   // RadiositySurface::blocks: false never separates nor blocks
+  Separator separator;  // also its plane
+  const Plane& plane() const { return separator.plane(); }
 };
 
 ZoneSurface zoneSurface(const RadiositySurface& s) {
   ZoneSurface z;
   z.outer = s.outer;
-  const Vec3d n = normalize(newellNormal(s.outer));
-  z.plane = Plane::throughPoint(n, polygonCentroid(s.outer));
   z.box = Bounds::of(s.outer);
   z.blocks = s.blocks;
-  z.frame = Frame::fromNormal(z.plane.normal * z.plane.offset, n);
-  if (isConvex(s.outer)) {
-    for (const Vec3d& p : s.outer) {
-      const Vec3d q = z.frame.toLocal(p);
-      z.outer2d.push_back({q.x, q.y});
-    }
-    z.outer2d = convexHull2(std::move(z.outer2d));  // counter-clockwise, collinear points gone
-    for (const std::vector<Vec3d>& hole : s.holes) {
-      std::vector<Vec2d> h;
-      for (const Vec3d& p : hole) {
-        const Vec3d q = z.frame.toLocal(p);
-        h.push_back({q.x, q.y});
-      }
-      z.holes2d.push_back(convexHull2(std::move(h)));
-    }
-  }
+  z.separator = Separator(s.outer, s.holes);
   return z;
 }
 
@@ -91,13 +40,6 @@ double highest(std::span<const Vec3d> points, const Plane& plane) {
   for (const Vec3d& p : points)
     h = std::max(h, plane.signedDistance(p));
   return h;
-}
-
-double lowest(std::span<const Vec3d> points, const Plane& plane) {
-  double l = 1e300;
-  for (const Vec3d& p : points)
-    l = std::min(l, plane.signedDistance(p));
-  return l;
 }
 
 class ZoneSearch {
@@ -128,7 +70,7 @@ class ZoneSearch {
   bool facing(std::size_t i, std::size_t j) const {
     const ZoneSurface& a = surfaces_[i];
     const ZoneSurface& b = surfaces_[j];
-    return highest(b.outer, a.plane) > eps_ && highest(a.outer, b.plane) > eps_;
+    return highest(b.outer, a.plane()) > eps_ && highest(a.outer, b.plane()) > eps_;
   }
 
   // A closed shell has one inside and the other outside, or some surface
@@ -199,52 +141,9 @@ class ZoneSearch {
   }
 
  private:
-  // Whether surface s's plane has i and j on opposite closed sides and its
-  // polygon covers the cross-section of their shaft.
+  // Whether surface s separates i from j (meshing/separator.h).
   bool separates(std::size_t s, std::size_t i, std::size_t j) const {
-    const ZoneSurface& sep = surfaces_[s];
-    if (sep.outer2d.size() < 3) return false;
-    std::span<const Vec3d> a = surfaces_[i].outer, b = surfaces_[j].outer;
-    if (lowest(a, sep.plane) < -eps_) std::swap(a, b);
-    if (lowest(a, sep.plane) < -eps_ || highest(b, sep.plane) > eps_) return false;
-    // Each strictly on its side somewhere: a surface in the separator's
-    // plane (a wall back to back with it) is not kept from anything by it.
-    if (highest(a, sep.plane) <= eps_ || lowest(b, sep.plane) >= -eps_) return false;
-    // The cross-section: where the segments between their vertices cross
-    // the plane (a vertex in the plane is its own crossing).
-    std::vector<Vec2d> section;
-    section.reserve(a.size() * b.size());
-    const auto add = [&](const Vec3d& p) {
-      const Vec3d q = sep.frame.toLocal(p);
-      section.push_back({q.x, q.y});
-    };
-    for (const Vec3d& p : a) {
-      const double dp = sep.plane.signedDistance(p);
-      for (const Vec3d& q : b) {
-        const double dq = sep.plane.signedDistance(q);
-        if (dp - dq <= eps_) {
-          add(p);
-          add(q);
-        } else {
-          add(p + (dp / (dp - dq)) * (q - p));
-        }
-      }
-    }
-    const std::vector<Vec2d> hull = convexHull2(std::move(section));
-    // Inside the convex outer loop, to within eps_.
-    const std::vector<Vec2d>& o = sep.outer2d;
-    for (std::size_t k = 0; k < o.size(); ++k) {
-      const Vec2d& e0 = o[k];
-      const Vec2d& e1 = o[(k + 1) % o.size()];
-      const double len = std::hypot(e1.x - e0.x, e1.y - e0.y);
-      for (const Vec2d& p : hull)
-        if (cross2(e0, e1, p) < -eps_ * len) return false;
-    }
-    // Through no hole.
-    if (hull.size() >= 3)
-      for (const std::vector<Vec2d>& hole : sep.holes2d)
-        if (hole.size() >= 3 && convexOverlap(hull, hole, eps_)) return false;
-    return true;
+    return surfaces_[s].separator.separates(surfaces_[i].outer, surfaces_[j].outer, eps_);
   }
 
   std::vector<ZoneSurface> surfaces_;

@@ -14,14 +14,10 @@
 //
 // (b) is ruled out, conservatively, by a closed shell that has one of the
 // two inside and the other outside (a closed convex room, however its walls
-// are tiled: solver/closed_shells.h), or by a separator: one surface s whose
-// plane has i on one closed side and j on the other, and whose polygon
-// covers the whole cross-section of the shaft between them (the convex
-// hull of i and j) in that plane. The cross-section is the convex hull of
-// the points where the segments between their vertices cross the plane
-// (i's and j's holes ignored: a larger shaft); s covers it when s's outer
-// loop is convex and contains it and no hole of s (each taken as its convex
-// hull) overlaps it. A wall between two rooms is such a separator for
+// are tiled: solver/closed_shells.h), or by a separator: one surface
+// whose polygon covers the whole cross-section of the shaft between them
+// (the convex hull of i and j) in its plane, with i and j on its two sides
+// (meshing/separator.h). A wall between two rooms is such a separator for
 // every pair of surfaces across it; a wall with a door, or two walls that
 // together cover the shaft, are not, and the rooms stay one zone (joined
 // through the door; see docs/zones.md for what is not detected).

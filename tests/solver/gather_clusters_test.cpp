@@ -11,6 +11,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/polygon.h"
 #include "solver/indirect_gather.h"
 #include "solver/ray_visibility.h"
 #include "tests/solver/radiosity_scenes.h"
@@ -126,6 +127,38 @@ TEST(GatherClusters, PastOccludersStayCloseToTheElementByElementGather) {
     squares += std::pow(luminance(got[i]) / luminance(exact[i]) - 1, 2);
   EXPECT_LT(std::sqrt(squares / static_cast<double>(got.size())), 0.01);
   EXPECT_LT(worstRelative(got, exact), 0.05);
+}
+
+TEST(GatherClusters, APointSkipsASurfaceAWallHidesWholeAndSeesThroughADoor) {
+  // Three rooms in a row, a door between the first two, a thick wall
+  // before the third; light on the first room's elements only. The third
+  // room's points skip every surface of the first without a factor (every
+  // shot of its elements hides them, solver/shot_occluders.h: a wall
+  // between, or the point in the shooter's plane) and get exactly 0; the second room's floor gets
+  // light through the door.
+  std::vector<RadiositySurface> scene;
+  test::addRoom(scene, 0, 4, 0, 5, 3, false, true);
+  test::addRoom(scene, 4, 8, 0, 5, 3, true, false);
+  test::addRoom(scene, 8.15, 12.15, 0, 5, 3, false, false);
+  const ElementMesh mesh = buildElementMesh(scene, 0.5);
+  std::vector<Rgb> reflected(mesh.elements.size());
+  for (std::size_t j = 0; j < reflected.size(); ++j)
+    if (mesh.elements[j].surface < 8) reflected[j] = grey(1);
+  const RayVisibility visibility(scene, 2);
+  const IndirectGather gather(mesh, reflected, visibility, {}, {0.2});
+  std::vector<Vec3d> third;
+  std::vector<int> on;
+  for (int s = 16; s < 24; ++s) {
+    third.push_back(polygonCentroid(scene[static_cast<std::size_t>(s)].outer));
+    on.push_back(s);
+  }
+  for (const Rgb& e : gather.at(third, on))
+    EXPECT_EQ(luminance(e), 0);
+  EXPECT_EQ(gather.factors(), 0u);
+  const Vec3d floor[] = {{5, 2.5, 0}};
+  const int floorOn[] = {8};
+  EXPECT_GT(luminance(gather.at(floor, floorOn)[0]), 0);
+  EXPECT_GT(gather.factors(), 0u);
 }
 
 TEST(GatherClusters, DoNotDependOnTheThreadCount) {

@@ -1,11 +1,16 @@
 // Small scenes for the radiosity tests and benchmark: a closed box seen from
 // inside, an open corner (floor and two walls under a lamp), the corner
-// furnished, a box above a floor, and the Cornell box.
+// furnished, a box above a floor, the Cornell box, rooms with doors; and a
+// brute-force segment test against surfaces.
 #pragma once
 
+#include <algorithm>
+#include <random>
 #include <vector>
 
 #include "core/colour.h"
+#include "core/geometry.h"
+#include "core/polygon.h"
 #include "core/vecmath.h"
 #include "solver/radiosity_elements.h"
 
@@ -16,9 +21,6 @@ inline std::vector<Vec3d> quad(const Vec3d& o, const Vec3d& u, const Vec3d& v) {
   return {o, o + u, o + u + v, o + v};
 }
 
-// The six faces of [0, a] x [0, b] x [0, c], facing inwards: floor,
-// ceiling, x = 0, x = a, y = 0, y = b. Each has reflectance `rho`; the
-// ceiling emits `ceilingRadiance`.
 // A surface of reflectance 0.5 with optional holes (zones and shells tests).
 inline RadiositySurface surface(std::vector<Vec3d> outer,
                                 std::vector<std::vector<Vec3d>> holes = {}) {
@@ -29,6 +31,9 @@ inline RadiositySurface surface(std::vector<Vec3d> outer,
   return s;
 }
 
+// The six faces of [0, a] x [0, b] x [0, c], facing inwards: floor,
+// ceiling, x = 0, x = a, y = 0, y = b. Each has reflectance `rho`; the
+// ceiling emits `ceilingRadiance`.
 inline std::vector<RadiositySurface> closedBox(double a, double b, double c, const Rgb& rho,
                                                const Rgb& ceilingRadiance) {
   const Vec3d x{a, 0, 0}, y{0, b, 0}, z{0, 0, c}, o{0, 0, 0};
@@ -136,6 +141,83 @@ inline std::vector<RadiositySurface> cornellBox() {
   for (const auto& face : blocks)
     box.push_back({face, {}, white, {}});
   return box;
+}
+
+// A rectangle x0..x1 by z0..z1 in the plane y = y, facing +y or -y; the
+// others likewise. Counter-clockwise from the front.
+inline std::vector<Vec3d> planeY(double y, double x0, double x1, double z0, double z1,
+                                 bool facePlus) {
+  if (facePlus) return {{x0, y, z0}, {x0, y, z1}, {x1, y, z1}, {x1, y, z0}};
+  return {{x0, y, z0}, {x1, y, z0}, {x1, y, z1}, {x0, y, z1}};
+}
+inline std::vector<Vec3d> planeX(double x, double y0, double y1, double z0, double z1,
+                                 bool facePlus) {
+  if (facePlus) return {{x, y0, z0}, {x, y1, z0}, {x, y1, z1}, {x, y0, z1}};
+  return {{x, y0, z0}, {x, y0, z1}, {x, y1, z1}, {x, y1, z0}};
+}
+inline std::vector<Vec3d> planeZ(double z, double x0, double x1, double y0, double y1,
+                                 bool facePlus) {
+  if (facePlus) return {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};
+  return {{x0, y0, z}, {x0, y1, z}, {x1, y1, z}, {x1, y0, z}};
+}
+inline std::vector<Vec3d> reversed(std::vector<Vec3d> v) {
+  std::reverse(v.begin(), v.end());
+  return v;
+}
+
+// The inside of the box [x0, x1] x [y0, y1] x [0, h]: six faces facing
+// inwards, a lamp under the ceiling, a desk top. `eastDoor` / `westDoor`:
+// a door (a 0.9 x 2 m hole over a 0.1 m sill) in that wall, centred in y.
+inline void addRoom(std::vector<RadiositySurface>& out, double x0, double x1, double y0, double y1,
+                    double h, bool westDoor = false, bool eastDoor = false) {
+  const double ym = (y0 + y1) / 2;
+  const auto door = [&](double x, bool facePlus) {
+    return std::vector<std::vector<Vec3d>>{
+        reversed(planeX(x, ym - 0.45, ym + 0.45, 0.1, 2.1, facePlus))};
+  };
+  out.push_back(surface(planeZ(0, x0, x1, y0, y1, true)));   // floor
+  out.push_back(surface(planeZ(h, x0, x1, y0, y1, false)));  // ceiling
+  out.push_back(surface(planeX(x0, y0, y1, 0, h, true),
+                        westDoor ? door(x0, true) : std::vector<std::vector<Vec3d>>{}));
+  out.push_back(surface(planeX(x1, y0, y1, 0, h, false),
+                        eastDoor ? door(x1, false) : std::vector<std::vector<Vec3d>>{}));
+  out.push_back(surface(planeY(y0, x0, x1, 0, h, true)));
+  out.push_back(surface(planeY(y1, x0, x1, 0, h, false)));
+  const double xm = (x0 + x1) / 2;
+  RadiositySurface lamp = surface(planeZ(h - 0.05, xm - 0.3, xm + 0.3, ym - 0.3, ym + 0.3, false));
+  lamp.radiance = grey(100);
+  out.push_back(lamp);
+  out.push_back(surface(planeZ(0.75, xm - 0.6, xm + 0.6, ym - 0.4, ym + 0.4, true)));
+}
+
+// Segment against polygon (outer less holes), brute force.
+inline bool crosses(const Vec3d& a, const Vec3d& b, const RadiositySurface& s) {
+  const Vec3d n = normalize(newellNormal(s.outer));
+  const double da = dot(n, a - s.outer[0]), db = dot(n, b - s.outer[0]);
+  if ((da > 0) == (db > 0) || da == db) return false;
+  const Vec3d p = a + (da / (da - db)) * (b - a);
+  const Frame f = Frame::fromNormal(s.outer[0], n);
+  const auto inside = [&](const std::vector<Vec3d>& loop) {
+    bool in = false;
+    const Vec3d q = f.toLocal(p);
+    for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+      const Vec3d u = f.toLocal(loop[i]), v = f.toLocal(loop[j]);
+      if ((u.y > q.y) != (v.y > q.y) && q.x < (v.x - u.x) * (q.y - u.y) / (v.y - u.y) + u.x)
+        in = !in;
+    }
+    return in;
+  };
+  if (!inside(s.outer)) return false;
+  for (const std::vector<Vec3d>& h : s.holes)
+    if (inside(h)) return false;
+  return true;
+}
+
+inline Vec3d pointOn(const std::vector<Vec3d>& quad, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.001, 0.999);
+  const double s = u(rng), t = u(rng);
+  return (1 - s) * (1 - t) * quad[0] + s * (1 - t) * quad[1] + s * t * quad[2] +
+         (1 - s) * t * quad[3];
 }
 
 }  // namespace isolux::test

@@ -11,58 +11,17 @@
 #include <cmath>
 #include <random>
 
-#include "core/geometry.h"
 #include "core/polygon.h"
 #include "tests/solver/radiosity_scenes.h"
 
 namespace isolux {
 namespace {
 
+using test::addRoom;
+using test::crosses;
+using test::planeX;
+using test::pointOn;
 using test::surface;
-
-// A rectangle x0..x1 by z0..z1 in the plane y = y, facing +y or -y; the
-// others likewise. Counter-clockwise from the front.
-std::vector<Vec3d> planeY(double y, double x0, double x1, double z0, double z1, bool facePlus) {
-  if (facePlus) return {{x0, y, z0}, {x0, y, z1}, {x1, y, z1}, {x1, y, z0}};
-  return {{x0, y, z0}, {x1, y, z0}, {x1, y, z1}, {x0, y, z1}};
-}
-std::vector<Vec3d> planeX(double x, double y0, double y1, double z0, double z1, bool facePlus) {
-  if (facePlus) return {{x, y0, z0}, {x, y1, z0}, {x, y1, z1}, {x, y0, z1}};
-  return {{x, y0, z0}, {x, y0, z1}, {x, y1, z1}, {x, y1, z0}};
-}
-std::vector<Vec3d> planeZ(double z, double x0, double x1, double y0, double y1, bool facePlus) {
-  if (facePlus) return {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};
-  return {{x0, y0, z}, {x0, y1, z}, {x1, y1, z}, {x1, y0, z}};
-}
-std::vector<Vec3d> reversed(std::vector<Vec3d> v) {
-  std::reverse(v.begin(), v.end());
-  return v;
-}
-
-// The inside of the box [x0, x1] x [y0, y1] x [0, h]: six faces facing
-// inwards, a lamp under the ceiling, a desk top. `eastDoor` / `westDoor`:
-// a door (a 0.9 x 2 m hole over a 0.1 m sill) in that wall, centred in y.
-void addRoom(std::vector<RadiositySurface>& out, double x0, double x1, double y0, double y1,
-             double h, bool westDoor = false, bool eastDoor = false) {
-  const double ym = (y0 + y1) / 2;
-  const auto door = [&](double x, bool facePlus) {
-    return std::vector<std::vector<Vec3d>>{
-        reversed(planeX(x, ym - 0.45, ym + 0.45, 0.1, 2.1, facePlus))};
-  };
-  out.push_back(surface(planeZ(0, x0, x1, y0, y1, true)));   // floor
-  out.push_back(surface(planeZ(h, x0, x1, y0, y1, false)));  // ceiling
-  out.push_back(surface(planeX(x0, y0, y1, 0, h, true),
-                        westDoor ? door(x0, true) : std::vector<std::vector<Vec3d>>{}));
-  out.push_back(surface(planeX(x1, y0, y1, 0, h, false),
-                        eastDoor ? door(x1, false) : std::vector<std::vector<Vec3d>>{}));
-  out.push_back(surface(planeY(y0, x0, x1, 0, h, true)));
-  out.push_back(surface(planeY(y1, x0, x1, 0, h, false)));
-  const double xm = (x0 + x1) / 2;
-  RadiositySurface lamp = surface(planeZ(h - 0.05, xm - 0.3, xm + 0.3, ym - 0.3, ym + 0.3, false));
-  lamp.radiance = grey(100);
-  out.push_back(lamp);
-  out.push_back(surface(planeZ(0.75, xm - 0.6, xm + 0.6, ym - 0.4, ym + 0.4, true)));
-}
 
 std::size_t zoneCount(const std::vector<RadiositySurface>& s) {
   return findZones(s).members.size();
@@ -159,36 +118,6 @@ TEST(Zones, ABoxThatCouldBlockInsideARoomIsJoinedToIt) {
   const SceneZones z = findZones(s);
   EXPECT_EQ(z.members.size(), 1u);
   EXPECT_GT(z.counts.joinedForBlocking, 0u);
-}
-
-// Segment against polygon (outer less holes), brute force.
-bool crosses(const Vec3d& a, const Vec3d& b, const RadiositySurface& s) {
-  const Vec3d n = normalize(newellNormal(s.outer));
-  const double da = dot(n, a - s.outer[0]), db = dot(n, b - s.outer[0]);
-  if ((da > 0) == (db > 0) || da == db) return false;
-  const Vec3d p = a + (da / (da - db)) * (b - a);
-  const Frame f = Frame::fromNormal(s.outer[0], n);
-  const auto inside = [&](const std::vector<Vec3d>& loop) {
-    bool in = false;
-    const Vec3d q = f.toLocal(p);
-    for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
-      const Vec3d u = f.toLocal(loop[i]), v = f.toLocal(loop[j]);
-      if ((u.y > q.y) != (v.y > q.y) && q.x < (v.x - u.x) * (q.y - u.y) / (v.y - u.y) + u.x)
-        in = !in;
-    }
-    return in;
-  };
-  if (!inside(s.outer)) return false;
-  for (const std::vector<Vec3d>& h : s.holes)
-    if (inside(h)) return false;
-  return true;
-}
-
-Vec3d pointOn(const std::vector<Vec3d>& quad, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.001, 0.999);
-  const double s = u(rng), t = u(rng);
-  return (1 - s) * (1 - t) * quad[0] + s * (1 - t) * quad[1] + s * t * quad[2] +
-         (1 - s) * t * quad[3];
 }
 
 TEST(Zones, EverySegmentBetweenZonesIsBlocked) {
