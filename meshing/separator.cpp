@@ -69,50 +69,58 @@ Separator::Separator(std::span<const Vec3d> outer, std::span<const std::vector<V
     }
     return convexHull2(std::move(out));  // counter-clockwise, collinear points gone
   };
-  outer2d_ = flat(outer);
+  const std::vector<Vec2d> loop = flat(outer);
+  if (loop.size() < 3) return;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const Vec2d& e0 = loop[k];
+    const Vec2d& e1 = loop[(k + 1) % loop.size()];
+    const double len = std::hypot(e1.x - e0.x, e1.y - e0.y);
+    // Counter-clockwise: the inside is on the left of each edge.
+    const double nx = -(e1.y - e0.y) / len, ny = (e1.x - e0.x) / len;
+    edges_.push_back({nx, ny, -(nx * e0.x + ny * e0.y)});
+  }
   for (const std::vector<Vec3d>& hole : holes)
     holes2d_.push_back(flat(hole));
 }
 
 bool Separator::separates(std::span<const Vec3d> a, std::span<const Vec3d> b, double eps) const {
-  if (outer2d_.size() < 3) return false;
+  if (edges_.empty()) return false;
   if (lowest(a, plane_) < -eps) std::swap(a, b);
   if (lowest(a, plane_) < -eps || highest(b, plane_) > eps) return false;
   // Each strictly on its side somewhere: a polygon in the separator's plane
   // (a wall back to back with it) is not kept from anything by it.
   if (highest(a, plane_) <= eps || lowest(b, plane_) >= -eps) return false;
-  // The cross-section: where the segments between their vertices cross the
-  // plane (a vertex in the plane is its own crossing).
-  std::vector<Vec2d> section;
-  section.reserve(a.size() * b.size());
-  const auto add = [&](const Vec3d& p) {
+  // The cross-section is the convex hull of the points where the segments
+  // between their vertices cross the plane (a vertex in the plane is its
+  // own crossing): inside the convex outer loop (to within eps) when each
+  // of them is, which is tested as they come, so that most failures stop
+  // at the first point and nothing is allocated. The hull itself is built
+  // only to test the holes.
+  const bool holes = !holes2d_.empty();
+  thread_local std::vector<Vec2d> section;
+  section.clear();
+  const auto take = [&](const Vec3d& p) {
     const Vec3d q = frame_.toLocal(p);
-    section.push_back({q.x, q.y});
+    for (const EdgeLine& e : edges_)
+      if (e.nx * q.x + e.ny * q.y + e.c < -eps) return false;
+    if (holes) section.push_back({q.x, q.y});
+    return true;
   };
   for (const Vec3d& p : a) {
     const double dp = plane_.signedDistance(p);
     for (const Vec3d& q : b) {
       const double dq = plane_.signedDistance(q);
       if (dp - dq <= eps) {
-        add(p);
-        add(q);
-      } else {
-        add(p + (dp / (dp - dq)) * (q - p));
+        if (!take(p) || !take(q)) return false;
+      } else if (!take(p + (dp / (dp - dq)) * (q - p))) {
+        return false;
       }
     }
   }
-  const std::vector<Vec2d> hull = convexHull2(std::move(section));
-  // Inside the convex outer loop, to within eps.
-  const std::vector<Vec2d>& o = outer2d_;
-  for (std::size_t k = 0; k < o.size(); ++k) {
-    const Vec2d& e0 = o[k];
-    const Vec2d& e1 = o[(k + 1) % o.size()];
-    const double len = std::hypot(e1.x - e0.x, e1.y - e0.y);
-    for (const Vec2d& p : hull)
-      if (cross2(e0, e1, p) < -eps * len) return false;
-  }
+  if (!holes) return true;
   // Through no hole (a cross-section that is a segment or a point too: the
   // separating axis test holds for them).
+  const std::vector<Vec2d> hull = convexHull2(section);
   for (const std::vector<Vec2d>& hole : holes2d_)
     if (hole.size() >= 3 && convexOverlap(hull, hole, eps)) return false;
   return true;

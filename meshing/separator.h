@@ -40,9 +40,15 @@ class Separator {
   bool separates(std::span<const Vec3d> a, std::span<const Vec3d> b, double eps) const;
 
  private:
+  // An edge of the convex outer loop as the line nx x + ny y + c = 0 of
+  // its frame, the inside where the left side is positive (unit normal:
+  // the value is a distance, m).
+  struct EdgeLine {
+    double nx = 0, ny = 0, c = 0;
+  };
   Plane plane_;
   Frame frame_;
-  std::vector<Vec2d> outer2d_;               // convex, counter-clockwise; empty: never separates
+  std::vector<EdgeLine> edges_;              // empty: never separates (not convex)
   std::vector<std::vector<Vec2d>> holes2d_;  // each hole's convex hull
 };
 
