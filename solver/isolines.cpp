@@ -183,6 +183,10 @@ constexpr EdgeShape kTriangleEdges[3] = {{0, 1, {0, 0}, {2, 0}, {0, -1}},
                                          {1, 2, {2, 0}, {0, 2}, {1, 1}},
                                          {2, 0, {0, 2}, {0, 0}, {-1, 0}}};
 
+// Two cells agree on an edge when its values and middle differ by at most
+// this, relative to the values and to the edge's length: rounding.
+constexpr double kAgreement = 1e-12;
+
 // One edge of the mesh as a level sees it: its canonical values (from the
 // lexicographically first corner to the other) and its crossings, shared by the cells on
 // both sides that agree on those values.
@@ -335,11 +339,20 @@ std::vector<LevelTracer::CellCrossing> LevelTracer::crossingsOf(std::size_t c,
       std::swap(v[0], v[2]);
       std::swap(x[0], x[2]);
     }
-    // Shared with a neighbour that agrees on the edge's three values.
+    // Shared with a neighbour that agrees on the edge's three values and
+    // its middle, to rounding: a linear cell's middle is its corners' mean,
+    // a biquadratic neighbour's the node written there, which may differ in
+    // the last bit (a real jump is many orders larger).
     std::vector<EdgeRecord>& records = edges_[{x[0].x, x[0].y, x[0].z, x[2].x, x[2].y, x[2].z}];
+    const double valueRounding =
+        kAgreement * std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+    const double positionRounding = kAgreement * length(x[2] - x[0]);
     const EdgeRecord* record = nullptr;
     for (const EdgeRecord& r : records)
-      if (r.values[0] == v[0] && r.values[1] == v[1] && r.values[2] == v[2] && r.middle == x[1])
+      if (std::abs(r.values[0] - v[0]) <= valueRounding &&
+          std::abs(r.values[1] - v[1]) <= valueRounding &&
+          std::abs(r.values[2] - v[2]) <= valueRounding &&
+          length(r.middle - x[1]) <= positionRounding)
         record = &r;
     if (!record) {
       EdgeRecord r{

@@ -25,8 +25,8 @@
 // Joining: two cells that share an edge (corners at the same two places,
 // whether the nodes are shared, as in a tensor face, or doubled, as across
 // the faces of a shadowed receiver's discontinuity mesh) and agree on its
-// polynomial (the same three values at its ends and middle) share its
-// crossings, and their pieces are joined there into one polyline.
+// polynomial (the same three values at its ends and middle, to rounding)
+// share its crossings, and their pieces are joined there into one polyline.
 // Where neighbours disagree (a linear triangle beside a quadratic one on a
 // shadowed receiver) the field itself is not continuous and the pieces stay
 // separate polylines.

@@ -203,8 +203,8 @@ TEST(Isolines, PiecesJoinAcrossASharedEdge) {
 
 // A linear triangle beside a quadratic one across the diagonal of a square:
 // joined into one line where the quadratic's midpoint on the diagonal is the
-// mean of its ends (the field is continuous), two lines where it is not (the
-// field jumps across the diagonal; no continuity is faked).
+// mean of its ends (the field is continuous, to rounding), two lines where
+// it is not (the field jumps across the diagonal; no continuity is faked).
 TEST(Isolines, PiecesJoinOnlyWhereNeighboursAgreeOnTheEdge) {
   Mesh m;
   // Square (0,0) (1,0) (1,1) (0,1), split along its diagonal 1-3; points
@@ -224,6 +224,13 @@ TEST(Isolines, PiecesJoinOnlyWhereNeighboursAgreeOnTheEdge) {
   EXPECT_FALSE(lines[0].closed);
   expectEnds(lines[0], {0, 2.0 / 3}, {1, 1.0 / 3});
   EXPECT_EQ(lines[0].points.size(), 3u);  // straight in both: the chords
+  // The quadratic's middle node a rounding away from the linear
+  // triangle's mean of its corners, in place and value (as a field file
+  // writes a biquadratic cell's node beside a linear cell): still one.
+  Mesh nudged = m;
+  nudged.points[4].x = std::nextafter(nudged.points[4].x, 10.0);
+  nudged.values[4] = std::nextafter(2.0, 3.0);
+  EXPECT_EQ(trace(nudged, 2).size(), 1u);
   m.values[4] = 2.2;
   lines = trace(m, 2);
   EXPECT_EQ(lines.size(), 2u);
