@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <string>
 
 #include "core/geometry.h"
@@ -26,6 +27,25 @@ DirectLight::DirectLight(std::vector<Emitter> emitters, std::vector<int> emitter
       emitterIds_(std::move(emitterIds)),
       occluders_(std::move(occluders)) {
   emitterIds_.resize(emitters_.size(), -1);
+  Bounds scene;
+  for (const Occluder& o : occluders_.occluders()) {
+    separators_.emplace_back(o.vertices);
+    for (const Vec3d& p : o.vertices)
+      scene.extend(p);
+  }
+  // As solver/zones.h: rounding, and polygons sharing an edge.
+  separatorEps_ = 1e-9 * std::max(scene.diagonal(), 1e-300);
+}
+
+bool DirectLight::separated(int emitter, std::span<const Vec3d> points,
+                            std::span<const int> candidates) const {
+  const auto* polygon = std::get_if<PolygonEmitter>(&emitters_[static_cast<std::size_t>(emitter)]);
+  if (!polygon) return false;
+  for (int k : candidates)
+    if (separators_[static_cast<std::size_t>(k)].separates(polygon->vertices, points,
+                                                           separatorEps_))
+      return true;
+  return false;
 }
 
 std::vector<int> DirectLight::candidates(int emitter, std::span<const Vec3d> points,

@@ -10,6 +10,7 @@
 #include "core/vecmath.h"
 #include "meshing/backprojection.h"
 #include "meshing/occluders.h"
+#include "meshing/separator.h"
 #include "sampling/emitter.h"
 
 namespace isolux {
@@ -48,11 +49,18 @@ class DirectLight {
                               std::span<const int> excludedIds = {}) const;
   // The emitter's radiance (its luminance), W/(m^2 sr).
   double radiance(int emitter) const;
+  // True when one of `candidates` (occluders in the emitter's shaft to
+  // `points`) covers the whole shaft (meshing/separator.h: a wall between
+  // two rooms): no point of the points' hull sees any of the emitter.
+  // Polygon emitters only (a disc: false).
+  bool separated(int emitter, std::span<const Vec3d> points, std::span<const int> candidates) const;
 
  private:
   std::vector<Emitter> emitters_;
   std::vector<int> emitterIds_;
   OccluderSet occluders_;
+  std::vector<Separator> separators_;  // per occluder
+  double separatorEps_ = 0;            // m
 };
 
 // The points that bound an emitter: a polygon's vertices, a disc's

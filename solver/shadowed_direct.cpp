@@ -56,7 +56,8 @@ double ShadowedReceiver::exact(const DirectLight& light, std::span<const double>
     const Emitter& em = light.emitters()[e];
     const Region r = f.regions[e];
     if (r == Region::kUmbra &&
-        (singleGroup[e] || hidden[static_cast<std::size_t>(face) * light.emitters().size() + e]))
+        (singleGroup[e] || separated[e] ||
+         hidden[static_cast<std::size_t>(face) * light.emitters().size() + e]))
       continue;
     double g;
     if (r == Region::kLit) {
@@ -140,17 +141,22 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, std::span<const
 ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedInput& receiver,
                                        FaceReconstruction unoccluded,
                                        const ShadowedOptions& options) {
-  ShadowedReceiver out{std::move(unoccluded), false, {}, {}, {}, {}, 0, {}, {}, {}, {}, {}};
+  ShadowedReceiver out{std::move(unoccluded), false, {}, {}, {}, {}, 0, {}, {}, {}, {}, {}, {}};
   auto clock = std::chrono::steady_clock::now();
 
   const std::size_t emitterCount = light.emitters().size();
   out.candidates.resize(emitterCount);
   out.singleGroup.resize(emitterCount);
+  out.separated.resize(emitterCount);
   for (std::size_t e = 0; e < emitterCount; ++e) {
     // An emitter that cannot light the receiver casts no shadow on it.
     if (!canLight(light.emitters()[e], receiver.outer)) continue;
     out.candidates[e] = light.candidates(static_cast<int>(e), receiver.outer, receiver.ids);
     out.singleGroup[e] = groupCount(light.occluders(), out.candidates[e]) <= 1;
+    // Hidden whole by one occluder (another room's panel behind a wall):
+    // its single region, the whole receiver, is umbra; nothing to trace.
+    out.separated[e] = !out.candidates[e].empty() &&
+                       light.separated(static_cast<int>(e), receiver.outer, out.candidates[e]);
     if (!out.candidates[e].empty()) out.shadowingEmitters.push_back(static_cast<int>(e));
   }
   out.seconds.candidates = lap(clock);
@@ -161,6 +167,7 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   const ReceiverPlane plane = ReceiverPlane::of(receiver.outer, receiver.holes);
   for (int e : out.shadowingEmitters) {
     throwIfCancelled();  // each emitter's events: many occluders' traces
+    if (out.separated[static_cast<std::size_t>(e)]) continue;
     const Emitter& em = light.emitters()[static_cast<std::size_t>(e)];
     const std::vector<int>& near = out.candidates[static_cast<std::size_t>(e)];
     // A disc's events are not traced: it must not be shadowed anywhere on
@@ -176,13 +183,15 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   out.tiles.resize(emitterCount);
   for (int e : out.shadowingEmitters)
     if (const auto* polygon =
-            std::get_if<PolygonEmitter>(&light.emitters()[static_cast<std::size_t>(e)]))
+            std::get_if<PolygonEmitter>(&light.emitters()[static_cast<std::size_t>(e)]);
+        polygon && !out.separated[static_cast<std::size_t>(e)])
       out.tiles[static_cast<std::size_t>(e)] = CandidateTiles(
           plane, polygon->vertices, light.occluders(), out.candidates[static_cast<std::size_t>(e)]);
   const Vec3d n = plane.frame.w;
   auto visibility = [&](int e, const Vec3d& p) {
     const std::vector<int>& near = out.candidates[static_cast<std::size_t>(e)];
     if (near.empty()) return Visibility::kFull;
+    if (out.separated[static_cast<std::size_t>(e)]) return Visibility::kNone;
     const Emitter& em = light.emitters()[static_cast<std::size_t>(e)];
     // The fragment method's visibility (its areas decide, at 1e-12 of the
     // emitter's) with the candidates of the point's tile: interior points
@@ -230,7 +239,9 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
       const Vec3d p = plane.toWorld(f.interior);
       for (std::size_t e = 0; e < emitterCount; ++e) {
         const auto* polygon = std::get_if<PolygonEmitter>(&light.emitters()[e]);
-        if (f.regions[e] != Region::kUmbra || out.singleGroup[e] || polygon == nullptr) continue;
+        if (f.regions[e] != Region::kUmbra || out.singleGroup[e] || out.separated[e] ||
+            polygon == nullptr)
+          continue;
         // The tile's candidates, one group after the other (each group's
         // polygons in index order).
         const std::span<const int> near = out.tiles[e].near(f.interior);
@@ -267,7 +278,8 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
     const MeshFace& f = mesh.faces()[static_cast<std::size_t>(face)];
     for (std::size_t e = 0; e < emitterCount; ++e)
       if (f.regions[e] != Region::kUmbra ||
-          !(out.singleGroup[e] || out.hidden[static_cast<std::size_t>(face) * emitterCount + e]))
+          !(out.singleGroup[e] || out.separated[e] ||
+            out.hidden[static_cast<std::size_t>(face) * emitterCount + e]))
         return false;
     return true;
   };

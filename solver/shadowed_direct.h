@@ -48,6 +48,9 @@ struct ShadowedReceiver {
   std::uint64_t exactEvaluations = 0;        // kernel or backprojection calls in shadowed faces
   std::vector<std::vector<int>> candidates;  // per emitter, the occluders in its shaft
   std::vector<bool> singleGroup;             // per emitter: one connected occluder at most
+  // Per emitter: one candidate covers its whole shaft to the receiver
+  // (DirectLight::separated): umbra everywhere, no events traced.
+  std::vector<bool> separated;
   // Per mesh face and emitter (face * emitters + emitter): 1 where one
   // connected group alone hides the emitter from the face's interior point.
   // That group's umbra is bounded by its extremal events, all in the mesh,

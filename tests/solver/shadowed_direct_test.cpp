@@ -79,6 +79,39 @@ TEST(ShadowedDirect, SquareOccluderWithinToleranceOnARaster) {
   EXPECT_EQ(e.darkMismatches, 0);
 }
 
+// A second lamp behind a wall that covers its whole shaft to the floor
+// (another room's panel): separated, so its events are not traced, and its
+// light is exactly 0 everywhere while the first lamp's shadow is as before,
+// against exact backprojection on a raster.
+TEST(ShadowedDirect, ALampBehindAWallIsSeparatedAndTracesNoEvents) {
+  const std::vector<Vec3d> near = testing::rectangleDown(-0.5, 0.5, -0.5, 0.5, 2);
+  const std::vector<Vec3d> far = testing::rectangleDown(5.5, 6.5, -0.5, 0.5, 2);
+  const std::vector<Vec3d> floor = rectangleUp(-2, 2, -2, 2, 0);
+  // The wall x = 3 facing -x, y in [-5, 5], z in [-1, 5]; a plate under the
+  // near lamp.
+  const std::vector<Vec3d> wall = {{3, -5, -1}, {3, -5, 5}, {3, 5, 5}, {3, 5, -1}};
+  const std::vector<Occluder> occluders = {
+      {near, 0}, {far, 1}, {floor, 2}, {wall, 3}, {rectangleUp(-0.35, 0.3, -0.25, 0.35, 1), 4}};
+  const DirectLight light(
+      {PolygonEmitter::fromVertices(near, 10), PolygonEmitter::fromVertices(far, 10)}, {0, 1},
+      OccluderSet(occluders));
+  ShadowedOptions options;
+  options.tolerance = 0.05;
+  const ShadowedReceiver r = solveShadowedReceiver(light, floor, 2, options);
+  ASSERT_TRUE(r.shadowed);
+  EXPECT_FALSE(r.separated[0]);
+  EXPECT_TRUE(r.separated[1]);
+  for (const DiscontinuitySegment& s : r.segments)
+    EXPECT_NE(s.emitter, 1);
+  // The far lamp sends nothing: every point's exact value is the near
+  // lamp's alone.
+  EXPECT_EQ(light.factor(1, {1.9, 0, 0}, {0, 0, 1}).visibility, Visibility::kNone);
+  const RasterError e = rasterError(r, light, 120, options.tolerance);
+  EXPECT_EQ(r.field.unresolved, 0u);
+  EXPECT_LT(e.violationRate, 0.01);
+  EXPECT_EQ(e.darkMismatches, 0);
+}
+
 // Regression (make demo's desk render showed faint straight lines on the
 // floor and the back wall): where a linear triangle met a quadratic one,
 // one followed the chord along their common edge and the other the
