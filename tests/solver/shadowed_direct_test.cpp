@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -110,6 +111,59 @@ TEST(ShadowedDirect, ALampBehindAWallIsSeparatedAndTracesNoEvents) {
   EXPECT_EQ(r.field.unresolved, 0u);
   EXPECT_LT(e.violationRate, 0.01);
   EXPECT_EQ(e.darkMismatches, 0);
+}
+
+// Regression (a generated building's desk panel, doors K = 4: 0 where the
+// exact light was 8 to 25 W/m^2): a corridor luminaire seen at a grazing
+// angle through a door, under the door's top reveal. The occluders form one
+// connected group, and the emitter's coarse region holding the lit sliver
+// was classified umbra at its own interior point; the mesh face's own
+// interior point is partly lit and the face must be refined, not set dark.
+TEST(ShadowedDirect, AGrazingSliverThroughADoorIsNotSetDark) {
+  const std::vector<Vec3d> lamp = {
+      {1.375, 0.85, 2.95}, {1.375, 1.15, 2.95}, {1.975, 1.15, 2.95}, {1.975, 0.85, 2.95}};
+  const std::vector<Vec3d> panel = {
+      {0.85, 3.75, 0}, {2.45, 3.75, 0}, {2.45, 3.75, 0.75}, {0.85, 3.75, 0.75}};
+  // The wall y in [2, 2.15] with a door x in [1.75, 2.65], z in [0, 2.1]:
+  // its faces left of and above the door on both sides, the left and top
+  // reveals.
+  const std::vector<Occluder> occluders = {
+      {lamp, 0},
+      {panel, 1},
+      {{{1.75, 2, 0}, {1.75, 2, 2.1}, {1.75, 2, 3}, {0.15, 2, 3}, {0.15, 2, 0}}, 2},
+      {{{2.65, 2, 2.1}, {9.3, 2, 2.1}, {9.3, 2, 3}, {1.75, 2, 3}, {1.75, 2, 2.1}}, 3},
+      {{{0.15, 2.15, 0}, {0.15, 2.15, 3}, {1.75, 2.15, 3}, {1.75, 2.15, 2.1}, {1.75, 2.15, 0}}, 4},
+      {{{1.75, 2.15, 2.1}, {1.75, 2.15, 3}, {3.15, 2.15, 3}, {3.15, 2.15, 2.1}, {2.65, 2.15, 2.1}},
+       5},
+      {{{1.75, 2, 0}, {1.75, 2.15, 0}, {1.75, 2.15, 2.1}, {1.75, 2, 2.1}}, 6},
+      {{{1.75, 2.15, 2.1}, {2.65, 2.15, 2.1}, {2.65, 2, 2.1}, {1.75, 2, 2.1}}, 7},
+  };
+  const DirectLight light({PolygonEmitter::fromVertices(lamp, 6730)}, {0}, OccluderSet(occluders));
+  ShadowedOptions options;
+  options.tolerance = 0.025;
+  const ShadowedReceiver r = solveShadowedReceiver(light, panel, 1, options);
+  ASSERT_TRUE(r.shadowed);
+  // Every raster point within the tolerance of exact backprojection (of
+  // the largest value: the light is a sliver, small everywhere), and none
+  // dark where more than that arrives (a fringe of the sliver, under 3.4%
+  // of the peak, is still dark: the missing event is not found).
+  const Vec3d n{0, -1, 0};
+  std::vector<Vec3d> points;
+  for (int i = 0; i < 64; ++i)
+    for (int j = 0; j < 24; ++j)
+      points.push_back({0.85 + 1.6 * (i + 0.5) / 64, 3.75, 0.75 * (j + 0.5) / 24});
+  const std::vector<Vec3d> normals = {n};
+  const std::vector<double> exact = light.irradiance(points, normals);
+  const double peak = *std::max_element(exact.begin(), exact.end());
+  ASSERT_GT(peak, 10);
+  int darkButLit = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double got = r.at(points[k]);
+    EXPECT_LT(std::abs(got - exact[k]), 2 * options.tolerance * peak)
+        << points[k].x << " " << points[k].z << ": " << got << " for " << exact[k];
+    darkButLit += got == 0 && exact[k] > 2 * options.tolerance * peak;
+  }
+  EXPECT_EQ(darkButLit, 0);
 }
 
 // Regression (make demo's desk render showed faint straight lines on the
