@@ -357,14 +357,61 @@ std::vector<DiscontinuitySegment> discontinuitySegments(const ReceiverPlane& rec
             break;
           }
       }
+      // The candidates' edges that end at w (each geometric edge once per
+      // occluder that has it).
+      std::vector<const OccluderEdge*> incident;
+      if (!free)
+        for (int other : owners) {
+          const auto [first, last] = occluders.edgesOf(other);
+          for (int j = first; j < last; ++j) {
+            const OccluderEdge& e = occluders.edges()[static_cast<std::size_t>(j)];
+            if (e.a == w || e.b == w) incident.push_back(&e);
+          }
+        }
+      // Whether w is a corner of the outline seen from `from`: two
+      // silhouette edges that meet there with different far ends.
+      const auto cornerFrom = [&](const Vec3d& from) {
+        const Vec3d* first = nullptr;
+        for (const OccluderEdge* e : incident) {
+          const std::optional<Plane> plane = planeThrough(from, e->a, e->b);
+          if (!plane || !silhouetteFrom(*e, *plane, tol)) continue;
+          const Vec3d& far = e->a == w ? e->b : e->a;
+          if (!first) {
+            first = &far;
+          } else if (!(far == *first)) {
+            return true;
+          }
+        }
+        return false;
+      };
+      // Whether the line through w along d goes, one way or the other,
+      // behind every polygon that has w (into a solid whose faces face
+      // out, as a box's corner seen through it): then the emitter's edge
+      // crossing w is hidden, no event.
+      const auto entersSolid = [&](const Vec3d& d) {
+        bool forward = true, backward = true;
+        for (int other : owners) {
+          const double along = dot(occluders.plane(other).normal, d);
+          forward = forward && along < 0;
+          backward = backward && along > 0;
+        }
+        return forward || backward;
+      };
       for (std::size_t i = 0; i < ev.size(); ++i) {
         const Vec3d& e1 = ev[i];
         const Vec3d& e2 = ev[(i + 1) % ev.size()];
         const std::optional<Plane> wedge = planeThrough(e1, e2, w);
         if (!wedge) continue;
         const bool tangent = allOnOneSide(*wedge, around, tol);
-        if (!free && !tangent) continue;
-        const bool extremal = tangent && allOnOneSide(*wedge, ev, tol);
+        // A corner of an aperture (a door's in a thick wall): the wedge cuts
+        // the solid at w, which is no tangency, but the window's outline
+        // turns there, where two silhouette edges meet, and an emitter edge
+        // seen past it bounds the light all the same (without it, the umbra
+        // of the door's top and side together had no boundary there).
+        const bool corner = !free && !tangent && (cornerFrom(e1) || cornerFrom(e2)) &&
+                            !entersSolid(w - 0.5 * (e1 + e2));
+        if (!free && !tangent && !corner) continue;
+        const bool extremal = (tangent || corner) && allOnOneSide(*wedge, ev, tol);
         add(trace(frame, window, w, e1, e2, false, std::nullopt), EventType::kVE, extremal, k, w,
             owners);
       }

@@ -116,9 +116,10 @@ TEST(ShadowedDirect, ALampBehindAWallIsSeparatedAndTracesNoEvents) {
 // Regression (a generated building's desk panel, doors K = 4: 0 where the
 // exact light was 8 to 25 W/m^2): a corridor luminaire seen at a grazing
 // angle through a door, under the door's top reveal. The occluders form one
-// connected group, and the emitter's coarse region holding the lit sliver
-// was classified umbra at its own interior point; the mesh face's own
-// interior point is partly lit and the face must be refined, not set dark.
+// connected group; the VE events of the door's top corner were not traced
+// (the wedge cuts the wall there: no tangency), so the emitter's coarse
+// region holding the lit sliver was one with the umbra beside it, and was
+// classified umbra at its own interior point.
 TEST(ShadowedDirect, AGrazingSliverThroughADoorIsNotSetDark) {
   const std::vector<Vec3d> lamp = {
       {1.375, 0.85, 2.95}, {1.375, 1.15, 2.95}, {1.975, 1.15, 2.95}, {1.975, 0.85, 2.95}};
@@ -145,8 +146,9 @@ TEST(ShadowedDirect, AGrazingSliverThroughADoorIsNotSetDark) {
   ASSERT_TRUE(r.shadowed);
   // Every raster point within the tolerance of exact backprojection (of
   // the largest value: the light is a sliver, small everywhere), and none
-  // dark where more than that arrives (a fringe of the sliver, under 3.4%
-  // of the peak, is still dark: the missing event is not found).
+  // dark where more than 1% of the peak arrives (with the per-face test
+  // alone, a fringe under 3.4% of it stayed dark: the door's corner had no
+  // event until aperture corners got theirs).
   const Vec3d n{0, -1, 0};
   std::vector<Vec3d> points;
   for (int i = 0; i < 64; ++i)
@@ -161,7 +163,7 @@ TEST(ShadowedDirect, AGrazingSliverThroughADoorIsNotSetDark) {
     const double got = r.at(points[k]);
     EXPECT_LT(std::abs(got - exact[k]), 2 * options.tolerance * peak)
         << points[k].x << " " << points[k].z << ": " << got << " for " << exact[k];
-    darkButLit += got == 0 && exact[k] > 2 * options.tolerance * peak;
+    darkButLit += got == 0 && exact[k] > 0.01 * peak;
   }
   EXPECT_EQ(darkButLit, 0);
 }
