@@ -1,6 +1,9 @@
 // Planes and orthonormal frames.
 #pragma once
 
+#include <algorithm>
+#include <span>
+
 #include "core/vecmath.h"
 
 namespace isolux {
@@ -19,6 +22,21 @@ struct Plane {
   }
   double signedDistance(const Vec3d& p) const { return dot(normal, p) - offset; }
 };
+
+// The largest and the smallest signed distance of `points` from `plane`
+// (-1e300 and 1e300 for none).
+inline double highest(std::span<const Vec3d> points, const Plane& plane) {
+  double h = -1e300;
+  for (const Vec3d& p : points)
+    h = std::max(h, plane.signedDistance(p));
+  return h;
+}
+inline double lowest(std::span<const Vec3d> points, const Plane& plane) {
+  double l = 1e300;
+  for (const Vec3d& p : points)
+    l = std::min(l, plane.signedDistance(p));
+  return l;
+}
 
 // A right-handed orthonormal frame: origin plus axes u, v, w (w the normal of
 // the (u, v) plane).

@@ -39,20 +39,6 @@ bool convexOverlap(std::span<const Vec2d> a, std::span<const Vec2d> b, double to
   return true;
 }
 
-double highest(std::span<const Vec3d> points, const Plane& plane) {
-  double h = -1e300;
-  for (const Vec3d& p : points)
-    h = std::max(h, plane.signedDistance(p));
-  return h;
-}
-
-double lowest(std::span<const Vec3d> points, const Plane& plane) {
-  double l = 1e300;
-  for (const Vec3d& p : points)
-    l = std::min(l, plane.signedDistance(p));
-  return l;
-}
-
 }  // namespace
 
 Separator::Separator(std::span<const Vec3d> outer, std::span<const std::vector<Vec3d>> holes) {

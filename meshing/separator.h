@@ -15,13 +15,22 @@
 // shaft, do not separate.
 #pragma once
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
 #include "core/geometry.h"
 #include "core/vecmath.h"
+#include "meshing/shaft.h"
 
 namespace isolux {
+
+// The rounding the separators of a scene allow (Separator::separates'
+// eps): 1e-9 of the diagonal of its bounding box, as solver/enclosure.h's,
+// so that polygons sharing an edge lie on each other's planes.
+inline double separatorTolerance(const Bounds& scene) {
+  return 1e-9 * std::max(scene.diagonal(), 1e-300);
+}
 
 class Separator {
  public:

@@ -111,6 +111,21 @@ std::optional<std::pair<LineSample, LineSample>> guessBracket(LineSampler& sampl
   return std::nullopt;
 }
 
+// [lo, hi], with E'' of opposite signs at its ends, narrowed to the first
+// two consecutive samples already taken inside it between which E''
+// changes sign.
+void narrowToSampledSignChange(const LineSampler& sampler, LineSample& lo, LineSample& hi) {
+  for (const LineSample& s : sampler.samples()) {
+    if (s.t <= lo.t || s.t >= hi.t) continue;
+    if ((s.second > 0) == (lo.second > 0)) {
+      lo = s;
+    } else {
+      hi = s;
+      break;
+    }
+  }
+}
+
 std::pair<double, double> inflectionIn(LineSampler& sampler, LineSample lo, LineSample hi,
                                        const CriticalPointSearch& search, int& iterations) {
   // Inflections only split regions: any point within 1e-9 of t_1 does, or
@@ -121,15 +136,7 @@ std::pair<double, double> inflectionIn(LineSampler& sampler, LineSample lo, Line
     if (const auto bracket = guessBracket(sampler, lo, hi, search, zero1, iterations))
       return {bracket->first.t, bracket->second.t};
     // Continue from the narrowest bracket the guesses left.
-    for (const LineSample& s : sampler.samples()) {
-      if (s.t <= lo.t || s.t >= hi.t) continue;
-      if ((s.second > 0) == (lo.second > 0)) {
-        lo = s;
-      } else {
-        hi = s;
-        break;
-      }
-    }
+    narrowToSampledSignChange(sampler, lo, hi);
   }
   std::uintmax_t maxIter = 100;
   auto f = [&](double t) { return sampler.at(t).second; };
@@ -307,15 +314,7 @@ CriticalPoints findCriticalPoints(LineSampler& sampler, const CriticalPointSearc
       // Narrow the bracket with the samples the maximum search already
       // took: E'' changes sign between two consecutive ones.
       LineSample left = end.t < top.t ? end : top, right = end.t < top.t ? top : end;
-      for (const LineSample& s : sampler.samples()) {
-        if (s.t <= left.t || s.t >= right.t) continue;
-        if ((s.second > 0) == (left.second > 0)) {
-          left = s;
-        } else {
-          right = s;
-          break;
-        }
-      }
+      narrowToSampledSignChange(sampler, left, right);
       const std::pair<double, double> bracket =
           inflectionIn(sampler, left, right, search, cp.inflectionIterations);
       cp.inflections.push_back(0.5 * (bracket.first + bracket.second));

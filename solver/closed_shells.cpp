@@ -29,15 +29,13 @@ struct Polytope {
   double lowest(const Plane& p) const {
     double l = 1e300;
     for (const std::vector<Vec3d>& f : faces)
-      for (const Vec3d& v : f)
-        l = std::min(l, p.signedDistance(v));
+      l = std::min(l, isolux::lowest(f, p));
     return l;
   }
   double highest(const Plane& p) const {
     double h = -1e300;
     for (const std::vector<Vec3d>& f : faces)
-      for (const Vec3d& v : f)
-        h = std::max(h, p.signedDistance(v));
+      h = std::max(h, isolux::highest(f, p));
     return h;
   }
 };

@@ -33,8 +33,7 @@ DirectLight::DirectLight(std::vector<Emitter> emitters, std::vector<int> emitter
     for (const Vec3d& p : o.vertices)
       scene.extend(p);
   }
-  // As solver/zones.h: rounding, and polygons sharing an edge.
-  separatorEps_ = 1e-9 * std::max(scene.diagonal(), 1e-300);
+  separatorEps_ = separatorTolerance(scene);
 }
 
 bool DirectLight::separated(int emitter, std::span<const Vec3d> points,

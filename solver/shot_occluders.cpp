@@ -2,8 +2,6 @@
 
 #include <tbb/parallel_for.h>
 
-#include <algorithm>
-
 #include "core/parallel.h"
 #include "core/triangulate.h"
 #include "meshing/shaft.h"
@@ -61,8 +59,7 @@ SceneCulling::SceneCulling(std::span<const RadiositySurface> surfaces)
     for (const Vec3d& p : s.outer)
       scene.extend(p);
   }
-  // As solver/zones.h: rounding, and surfaces sharing an edge.
-  eps = 1e-9 * std::max(scene.diagonal(), 1e-300);
+  eps = separatorTolerance(scene);
 }
 
 ShotOccluders::ShotOccluders(const PolygonEmitter& shooter, int shooterSurface,
@@ -75,6 +72,7 @@ ShotOccluders::ShotOccluders(const PolygonEmitter& shooter, int shooterSurface,
       near_(mesh.surfaceCount()),
       hidden_(mesh.surfaceCount(), 0) {
   const OccluderSet& occluders = culling.occluders;
+  const Plane shooterPlane = Plane::throughPoint(shooter.normal, shooter.vertices[0]);
   parallelFor(std::size_t(0), mesh.surfaceCount(), [&](std::size_t s) {
     if (static_cast<int>(s) == shooterSurface || mesh.elementsOf(s).empty()) return;
     if (!receivers.empty() && !receivers[s]) return;
@@ -82,9 +80,7 @@ ShotOccluders::ShotOccluders(const PolygonEmitter& shooter, int shooterSurface,
     // Wholly behind the shooter's plane, or in it to within rounding
     // (a floor beside another): the kernel is 0 there (at most of the order
     // eps / distance, far below any tolerance).
-    if (std::all_of(outline.begin(), outline.end(), [&](const Vec3d& p) {
-          return dot(shooter.normal, p - shooter.vertices[0]) <= culling.eps;
-        })) {
+    if (highest(outline, shooterPlane) <= culling.eps) {
       hidden_[s] = 1;
       return;
     }

@@ -34,14 +34,6 @@ ZoneSurface zoneSurface(const RadiositySurface& s) {
   return z;
 }
 
-// The largest signed distance of `points` from `plane`.
-double highest(std::span<const Vec3d> points, const Plane& plane) {
-  double h = -1e300;
-  for (const Vec3d& p : points)
-    h = std::max(h, plane.signedDistance(p));
-  return h;
-}
-
 class ZoneSearch {
  public:
   explicit ZoneSearch(std::span<const RadiositySurface> surfaces) {
@@ -55,7 +47,7 @@ class ZoneSearch {
     }
     // As solver/enclosure.h: rounding, and surfaces sharing an edge, are
     // not taken for a point in front.
-    eps_ = 1e-9 * std::max(scene.diagonal(), 1e-300);
+    eps_ = separatorTolerance(scene);
     tree_ = BoundsTree(boxes);
     shells_ = closedShells(surfaces, eps_);
     insideOf_.resize(surfaces_.size());

@@ -22,15 +22,12 @@ namespace {
 
 using testing::angleRange;
 using testing::asymmetricTable;
+using testing::distributionOf;
 using testing::downlightTable;
 using testing::floodlightTable;
 using testing::kDeg;
 using testing::kPi;
 using testing::tabulate;
-
-std::shared_ptr<const PhotometricDistribution> distributionOf(const CandelaTable& t) {
-  return std::make_shared<const PhotometricDistribution>(t);
-}
 
 // I0 cos gamma below the opening, nothing above, on a fine rotational grid
 // (the bilinear interpolant is within h^2/6 of the cosine, relative).

@@ -26,14 +26,11 @@ namespace {
 
 using testing::angleRange;
 using testing::asymmetricTable;
+using testing::distributionOf;
 using testing::downlightTable;
 using testing::floodlightTable;
 using testing::kDeg;
 using testing::tabulate;
-
-std::shared_ptr<const PhotometricDistribution> distributionOf(const CandelaTable& t) {
-  return std::make_shared<const PhotometricDistribution>(t);
-}
 
 // The plates of these tests: horizontal at height z, x in [x0, x1], y in
 // [y0, y1], facing up.

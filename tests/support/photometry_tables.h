@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -25,6 +26,11 @@ inline std::vector<double> angleRange(double first, double last, double step) {
   for (int i = 0; i <= n; ++i)
     out.push_back(first + i * step);
   return out;
+}
+
+// A table as the shared distribution a luminaire holds.
+inline std::shared_ptr<const PhotometricDistribution> distributionOf(const CandelaTable& t) {
+  return std::make_shared<const PhotometricDistribution>(t);
 }
 
 // The table of f(horizontal, vertical) (degrees) on the given knots.
