@@ -56,7 +56,8 @@ double ShadowedReceiver::exact(const DirectLight& light, std::span<const double>
     const Emitter& em = light.emitters()[e];
     const Region r = f.regions[e];
     if (r == Region::kUmbra &&
-        (separated[e] || hidden[static_cast<std::size_t>(face) * light.emitters().size() + e]))
+        (singleGroup[e] || separated[e] ||
+         hidden[static_cast<std::size_t>(face) * light.emitters().size() + e]))
       continue;
     double g;
     if (r == Region::kLit) {
@@ -227,48 +228,41 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
   // Umbra faces hidden by one group alone (EEE events, between two groups,
   // are not traced: an umbra of several groups together may have light
   // through a gap somewhere inside the face, and is refined like penumbra).
-  // Each umbra face is tested at its own interior point, even where one
-  // group is all the shaft holds: the emitter's coarse regions are
-  // classified at their own interior points, and where an extremal event
-  // is missing (a desk panel under its top's edge, lit at a grazing angle)
-  // a region said to be umbra holds penumbra; the face's own point catches
-  // that, and the face is then refined like penumbra. Events clipped to
-  // their visible parts may lack a group's umbra boundary where another
-  // group hides it: then only singleGroup decides, as it does for a disc
-  // (never shadowed: its classification throws first).
+  // Events clipped to their visible parts may lack a group's umbra
+  // boundary where another group hides it: then only singleGroup decides.
   out.hidden.assign(mesh.faces().size() * emitterCount, 0);
-  parallelFor(std::size_t{0}, mesh.faces().size(), [&](std::size_t i) {
-    throwIfCancelled();
-    thread_local std::vector<int> members;
-    const MeshFace& f = mesh.faces()[i];
-    const Vec3d p = plane.toWorld(f.interior);
-    for (std::size_t e = 0; e < emitterCount; ++e) {
-      if (f.regions[e] != Region::kUmbra || out.separated[e]) continue;
-      const auto* polygon = std::get_if<PolygonEmitter>(&light.emitters()[e]);
-      if (polygon == nullptr || options.events.visibleOnly) {
-        if (out.singleGroup[e]) out.hidden[i * emitterCount + e] = 1;
-        continue;
-      }
-      // The tile's candidates, one group after the other (each group's
-      // polygons in index order).
-      const std::span<const int> near = out.tiles[e].near(f.interior);
-      std::vector<int> groups;
-      for (int k : near)
-        groups.push_back(light.occluders().group(k));
-      std::sort(groups.begin(), groups.end());
-      groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
-      for (int g : groups) {
-        members.clear();
+  if (!options.events.visibleOnly) {
+    parallelFor(std::size_t{0}, mesh.faces().size(), [&](std::size_t i) {
+      throwIfCancelled();
+      thread_local std::vector<int> members;
+      const MeshFace& f = mesh.faces()[i];
+      const Vec3d p = plane.toWorld(f.interior);
+      for (std::size_t e = 0; e < emitterCount; ++e) {
+        const auto* polygon = std::get_if<PolygonEmitter>(&light.emitters()[e]);
+        if (f.regions[e] != Region::kUmbra || out.singleGroup[e] || out.separated[e] ||
+            polygon == nullptr)
+          continue;
+        // The tile's candidates, one group after the other (each group's
+        // polygons in index order).
+        const std::span<const int> near = out.tiles[e].near(f.interior);
+        std::vector<int> groups;
         for (int k : near)
-          if (light.occluders().group(k) == g) members.push_back(k);
-        if (occludedFactor(*polygon, p, n, light.occluders(), members).visibility ==
-            Visibility::kNone) {
-          out.hidden[i * emitterCount + e] = 1;
-          break;
+          groups.push_back(light.occluders().group(k));
+        std::sort(groups.begin(), groups.end());
+        groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+        for (int g : groups) {
+          members.clear();
+          for (int k : near)
+            if (light.occluders().group(k) == g) members.push_back(k);
+          if (occludedFactor(*polygon, p, n, light.occluders(), members).visibility ==
+              Visibility::kNone) {
+            out.hidden[i * emitterCount + e] = 1;
+            break;
+          }
         }
       }
-    }
-  });
+    });
+  }
   out.seconds.classify = lap(clock);
 
   const std::vector<double> ones(emitterCount, 1.0);
@@ -284,7 +278,8 @@ ShadowedReceiver solveShadowedReceiver(const DirectLight& light, const ShadowedI
     const MeshFace& f = mesh.faces()[static_cast<std::size_t>(face)];
     for (std::size_t e = 0; e < emitterCount; ++e)
       if (f.regions[e] != Region::kUmbra ||
-          !(out.separated[e] || out.hidden[static_cast<std::size_t>(face) * emitterCount + e]))
+          !(out.singleGroup[e] || out.separated[e] ||
+            out.hidden[static_cast<std::size_t>(face) * emitterCount + e]))
         return false;
     return true;
   };

@@ -52,11 +52,9 @@ struct ShadowedReceiver {
   // (DirectLight::separated): umbra everywhere, no events traced.
   std::vector<bool> separated;
   // Per mesh face and emitter (face * emitters + emitter): 1 where one
-  // connected group alone hides the emitter from the face's interior point
-  // (with events clipped to their visible parts, or for a disc: where the
-  // face is umbra and one group is all the shaft holds). That group's
-  // umbra is bounded by its extremal events, all in the mesh, so the whole
-  // face is dark: no exact value is needed there.
+  // connected group alone hides the emitter from the face's interior point.
+  // That group's umbra is bounded by its extremal events, all in the mesh,
+  // so the whole face is dark: no exact value is needed there.
   std::vector<char> hidden;
   // Per polygon emitter with candidates: those culled per tile of the
   // receiver, so that each exact value culls a short list (they refer to

@@ -146,9 +146,7 @@ TEST(ShadowedDirect, AGrazingSliverThroughADoorIsNotSetDark) {
   ASSERT_TRUE(r.shadowed);
   // Every raster point within the tolerance of exact backprojection (of
   // the largest value: the light is a sliver, small everywhere), and none
-  // dark where more than 1% of the peak arrives (with the per-face test
-  // alone, a fringe under 3.4% of it stayed dark: the door's corner had no
-  // event until aperture corners got theirs).
+  // dark where more than 1% of the peak arrives.
   const Vec3d n{0, -1, 0};
   std::vector<Vec3d> points;
   for (int i = 0; i < 64; ++i)
